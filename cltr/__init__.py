@@ -1,0 +1,84 @@
+"""cltr — H∞ state feedback with closed-loop transfer recovery, and LQG/LTR.
+
+A small library implementing the algorithms of the 1991 M.S. thesis
+*H∞ state feedback with closed-loop transfer recovery (H∞/CLTR) design
+method* (H. N. Al-Dawaish, KFUPM), on numpy, scipy and python-control.
+
+Sign conventions
+----------------
+Every controller K(s) returned by :mod:`cltr` is used in **negative feedback
+on the error** e = r − y:
+
+    u = K(s) e,   e = r − y,   y = G(s) u,
+
+so the loop transfer function broken at the plant output is G K, the
+sensitivity is S = (I + GK)⁻¹ (eq. 2.3.1-4) and the complementary sensitivity
+T = GK(I + GK)⁻¹ (eq. 2.3.1-5). The LQG/LTR compensator is therefore
+K(s) = K_c(sI − A + BK_c + K_fC)⁻¹K_f with a plus sign (section 2.4.2.2), and
+the target loop broken at the plant input is L(s) = K_c(sI − A)⁻¹B, which the
+recovered loop K(s)G(s) approaches. State feedback is u = −K_c x.
+
+Errors
+------
+Every refusal is a :class:`~cltr.errors.CLTRError` whose message names the
+condition that failed (dimensions, NaN, time domain, stabilizability, Riccati
+verification, ...).
+"""
+
+from cltr.errors import (
+    CLTRError,
+    ConvergenceError,
+    DimensionError,
+    NonFiniteError,
+    RiccatiError,
+    StabilizabilityError,
+    TimeDomainError,
+    UnstableSystemError,
+)
+from cltr.lti import (
+    HinfNorm,
+    InternalStability,
+    SystemComparison,
+    bandwidth,
+    compare_systems,
+    crossing_frequencies,
+    frequency_grid,
+    frequency_response,
+    hinf_norm,
+    internal_stability,
+    is_stable,
+    loop_sensitivities,
+    minimal_realization,
+    singular_values,
+)
+from cltr.riccati import RiccatiSolution, solve_care, solve_dare
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "CLTRError",
+    "ConvergenceError",
+    "DimensionError",
+    "HinfNorm",
+    "InternalStability",
+    "NonFiniteError",
+    "RiccatiError",
+    "RiccatiSolution",
+    "StabilizabilityError",
+    "SystemComparison",
+    "TimeDomainError",
+    "UnstableSystemError",
+    "bandwidth",
+    "compare_systems",
+    "crossing_frequencies",
+    "frequency_grid",
+    "frequency_response",
+    "hinf_norm",
+    "internal_stability",
+    "is_stable",
+    "loop_sensitivities",
+    "minimal_realization",
+    "singular_values",
+    "solve_care",
+    "solve_dare",
+]

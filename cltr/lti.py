@@ -1,0 +1,554 @@
+"""Linear time-invariant tools: frequency responses, loop functions, exact H∞ norm.
+
+Everything here takes python-control systems (or ``(A, B, C, D)`` tuples) and
+returns python-control systems or plain arrays. The H∞ norm is computed
+exactly, by the Hamiltonian bisection of Boyd–Balakrishnan and
+Bruinsma–Steinbuch, never as the maximum over a frequency grid.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import control as ct
+import numpy as np
+import scipy.linalg as sla
+from numpy.typing import ArrayLike, NDArray
+from scipy.optimize import brentq, linear_sum_assignment
+
+from cltr.errors import ConvergenceError, DimensionError, UnstableSystemError
+from cltr.validation import (
+    SystemLike,
+    as_statespace,
+    domain_of,
+    sample_period,
+    unstable_region,
+)
+
+__all__ = [
+    "HinfNorm",
+    "InternalStability",
+    "SystemComparison",
+    "bandwidth",
+    "compare_systems",
+    "crossing_frequencies",
+    "frequency_grid",
+    "frequency_response",
+    "hinf_norm",
+    "internal_stability",
+    "is_stable",
+    "loop_sensitivities",
+    "minimal_realization",
+    "singular_values",
+]
+
+
+# ----------------------------------------------------------------------------- frequency response
+
+def frequency_grid(*systems: SystemLike, points: int = 400, decades_beyond: float = 2.0
+                   ) -> NDArray[np.float64]:
+    """A logarithmic frequency grid (rad/s) covering the dynamics of ``systems``.
+
+    The grid spans ``decades_beyond`` decades below the slowest and above the
+    fastest nonzero pole or zero; for discrete systems it stops at the Nyquist
+    frequency π/T.
+
+    Examples
+    --------
+    >>> w = frequency_grid(([[-10.0]], [[1.0]], [[1.0]], [[0.0]]), points=5)
+    >>> w.round(3)
+    array([1.e-01, 1.e+00, 1.e+01, 1.e+02, 1.e+03])
+    """
+    magnitudes, nyquist = [], np.inf
+    for sys in systems:
+        G = as_statespace(sys)
+        roots = G.poles()
+        if domain_of(G) == "discrete":
+            T = sample_period(G)
+            nyquist = min(nyquist, np.pi / T)
+            roots = np.log(roots[np.abs(roots) > 0].astype(complex)) / T
+        magnitudes.extend(np.abs(roots[np.abs(roots) > 1e-12]))
+    low, high = (min(magnitudes), max(magnitudes)) if magnitudes else (1.0, 1.0)
+    start = np.floor(np.log10(low) - decades_beyond)
+    stop = np.ceil(np.log10(high) + decades_beyond)
+    if np.isfinite(nyquist):
+        stop = min(stop, np.log10(nyquist))
+    return np.logspace(start, stop, points)
+
+
+def frequency_response(sys: SystemLike, omega: ArrayLike) -> NDArray[np.complex128]:
+    """Complex frequency response, shape ``(len(omega), outputs, inputs)``.
+
+    Continuous systems are evaluated at s = jω, discrete ones at z = e^{jωT}
+    (python-control's ``frequency_response``).
+    """
+    G = as_statespace(sys, name="sys")
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    response = G.frequency_response(omega, squeeze=False)
+    return np.moveaxis(np.asarray(response.complex), -1, 0)
+
+
+def singular_values(sys: SystemLike, omega: ArrayLike) -> NDArray[np.float64]:
+    """Singular values σ_i(G(jω)), largest first, shape ``(len(omega), min(p, m))``.
+
+    Examples
+    --------
+    >>> G = ([[-1.0, 0.0], [0.0, -2.0]], [[1.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [0.0, 3.0]],
+    ...      [[0.0, 0.0], [0.0, 0.0]])
+    >>> singular_values(G, [0.0]).round(6)
+    array([[1.5, 1. ]])
+    """
+    return np.linalg.svd(frequency_response(sys, omega), compute_uv=False)
+
+
+def _sigma_max_at(A: NDArray, B: NDArray, C: NDArray, D: NDArray, omega: float) -> float:
+    """σ̄(C(jωI − A)⁻¹B + D), with ω = ∞ meaning σ̄(D)."""
+    if not np.isfinite(omega):
+        return float(np.linalg.norm(D, 2)) if D.size else 0.0
+    n = A.shape[0]
+    value = C @ np.linalg.solve(1j * omega * np.eye(n) - A, B) + D
+    return float(np.linalg.norm(value, 2))
+
+
+# ----------------------------------------------------------------------------- loop functions
+
+@dataclass(frozen=True)
+class InternalStability:
+    """The 2×2 block transfer matrix of eq. (2.3.2-1) and its stability.
+
+    Attributes
+    ----------
+    closed_loop
+        The system from ``[r; u']`` to ``[y; u]``: its four blocks are
+        G K(I+GK)⁻¹, (I+GK)⁻¹G, K(I+GK)⁻¹ and −K(I+GK)⁻¹G.
+    poles
+        Eigenvalues of the closed-loop state matrix (plant states then
+        controller states).
+    stable
+        True when every pole lies in the open left half plane (continuous) or
+        the open unit disc (discrete).
+    plant_outputs
+        The number p of plant outputs (the size of y and of r).
+    """
+
+    closed_loop: ct.StateSpace
+    poles: NDArray[np.complex128]
+    stable: bool
+    plant_outputs: int
+
+    def block(self, output: str, input: str) -> ct.StateSpace:
+        """One block of (2.3.2-1): ``output`` in {"y", "u"}, ``input`` in {"r", "u'"}."""
+        if output not in ("y", "u") or input not in ("r", "u'"):
+            raise DimensionError("blocks are named by output 'y' or 'u' and input 'r' or \"u'\"")
+        p = self.plant_outputs
+        rows = slice(0, p) if output == "y" else slice(p, None)
+        cols = slice(0, p) if input == "r" else slice(p, None)
+        sys = self.closed_loop
+        return ct.ss(sys.A, sys.B[:, cols], sys.C[rows, :], sys.D[rows, cols], sys.dt)
+
+
+def internal_stability(G: SystemLike, K: SystemLike) -> InternalStability:
+    """Interconnect plant and controller as in Fig. 2.3 and test internal stability.
+
+    The loop is y = G(u + u'), u = K(r − y): negative feedback with the error
+    e = r − y, the sign convention of every :mod:`cltr` controller. The result
+    holds the 2×2 block transfer matrix of eq. (2.3.2-1); the loop is
+    internally stable when all its poles are stable [22].
+
+    Raises
+    ------
+    DimensionError
+        If G and K do not fit (K must have as many inputs as G has outputs and
+        the reverse), or the loop is ill-posed (I + D_G D_K singular).
+
+    Examples
+    --------
+    >>> G = ([[1.0]], [[1.0]], [[1.0]], [[0.0]])          # unstable 1/(s − 1)
+    >>> K = 3.0                                            # static gain
+    >>> result = internal_stability(G, K)
+    >>> result.stable, result.poles.real.round(6)
+    (True, array([-2.]))
+    """
+    Gs = as_statespace(G, name="G")
+    Ks = as_statespace(K, name="K", domain=domain_of(Gs))
+    if Ks.ninputs != Gs.noutputs or Ks.noutputs != Gs.ninputs:
+        raise DimensionError(
+            f"K must map the {Gs.noutputs} outputs of G to its {Gs.ninputs} inputs; "
+            f"K has {Ks.ninputs} inputs and {Ks.noutputs} outputs")
+    closed = _closed_loop_2x2(Gs, Ks)
+    poles = np.linalg.eigvals(closed.A) if closed.A.size else np.array([], dtype=complex)
+    stable = not bool(unstable_region(poles, domain_of(Gs)).any())
+    return InternalStability(closed_loop=closed, poles=poles, stable=stable,
+                             plant_outputs=Gs.noutputs)
+
+
+def _closed_loop_2x2(G: ct.StateSpace, K: ct.StateSpace) -> ct.StateSpace:
+    """State-space realization of (2.3.2-1) from inputs [r; u'] to outputs [y; u]."""
+    p, m = G.noutputs, G.ninputs
+    ng, nk = G.nstates, K.nstates
+    loop = np.eye(p) + G.D @ K.D
+    if np.linalg.cond(loop) > 1e12:
+        raise DimensionError("the feedback loop is ill-posed: I + D_G D_K is singular")
+    # y = Cy x + Dy w with x = [x_G; x_K], w = [r; u'].
+    Cy = np.linalg.solve(loop, np.hstack([G.C, G.D @ K.C]))
+    Dy = np.linalg.solve(loop, np.hstack([G.D @ K.D, G.D]))
+    Ce, De = -Cy, np.hstack([np.eye(p), np.zeros((p, m))]) - Dy
+    Cu, Du = np.hstack([np.zeros((m, ng)), K.C]) + K.D @ Ce, K.D @ De
+    Dv = Du + np.hstack([np.zeros((m, p)), np.eye(m)])
+    A = np.block([[G.A, np.zeros((ng, nk))], [np.zeros((nk, ng)), K.A]])
+    A = A + np.vstack([G.B @ Cu, K.B @ Ce])
+    B = np.vstack([G.B @ Dv, K.B @ De])
+    return ct.ss(A, B, np.vstack([Cy, Cu]), np.vstack([Dy, Du]), G.dt)
+
+
+class LoopSensitivities(NamedTuple):
+    """S = (I + GK)⁻¹ and T = GK(I + GK)⁻¹ (eqs. 2.3.1-4 and 2.3.1-5)."""
+
+    S: ct.StateSpace
+    T: ct.StateSpace
+
+
+def loop_sensitivities(G: SystemLike, K: SystemLike) -> LoopSensitivities:
+    """Output sensitivity S = (I+GK)⁻¹ and complementary sensitivity T = GK(I+GK)⁻¹.
+
+    Both share the realization of the internally-stable loop of
+    :func:`internal_stability`, so S + T = I holds exactly (eq. 2.3.1-6).
+
+    Examples
+    --------
+    >>> G = ([[-1.0]], [[1.0]], [[1.0]], [[0.0]])
+    >>> S, T = loop_sensitivities(G, 4.0)
+    >>> round(float(T.dcgain()), 6), round(float(S.dcgain()), 6)
+    (0.8, 0.2)
+    """
+    T = internal_stability(G, K).block("y", "r")
+    S = ct.ss(T.A, T.B, -T.C, np.eye(T.noutputs) - T.D, T.dt)
+    return LoopSensitivities(S=S, T=T)
+
+
+# ----------------------------------------------------------------------------- stability, bandwidth
+
+def is_stable(sys: SystemLike) -> bool:
+    """True when every pole is in the open LHP (continuous) or open unit disc (discrete)."""
+    G = as_statespace(sys, name="sys")
+    return not bool(unstable_region(G.poles(), domain_of(G)).any())
+
+
+def crossing_frequencies(sys: SystemLike, level: float, *, which: str = "max",
+                         omega: ArrayLike | None = None) -> NDArray[np.float64]:
+    """Frequencies where σ̄ (``which="max"``) or σ̲ (``"min"``) of G(jω) equals ``level``.
+
+    Crossings are bracketed on ``omega`` (default :func:`frequency_grid` with
+    4000 points) and each is refined to machine precision with Brent's method.
+
+    Examples
+    --------
+    >>> G = ([[-1.0]], [[1.0]], [[10.0]], [[0.0]])       # 10/(s + 1)
+    >>> crossing_frequencies(G, 1.0).round(6)
+    array([9.949874])
+    """
+    G = as_statespace(sys, name="sys")
+    index = {"max": 0, "min": -1}[which]
+    grid = frequency_grid(G, points=4000) if omega is None else np.asarray(omega, dtype=float)
+
+    def excess(w: float) -> float:
+        return float(singular_values(G, [w])[0, index] - level)
+
+    values = singular_values(G, grid)[:, index] - level
+    roots = []
+    for i in np.flatnonzero(np.sign(values[:-1]) * np.sign(values[1:]) < 0):
+        roots.append(brentq(excess, grid[i], grid[i + 1], xtol=1e-14 * grid[i + 1], rtol=1e-14))
+    roots.extend(grid[values == 0.0])
+    return np.sort(np.asarray(roots, dtype=float))
+
+
+def bandwidth(T: SystemLike, *, drop_db: float = 3.0, omega: ArrayLike | None = None) -> float:
+    """Closed-loop bandwidth: the first frequency where σ̄(T(jω)) drops ``drop_db`` below σ̄(T(0)).
+
+    Returns ``inf`` if σ̄(T) never falls that far on the grid.
+
+    Examples
+    --------
+    >>> round(bandwidth(([[-2.0]], [[2.0]], [[1.0]], [[0.0]])), 6)   # 2/(s + 2)
+    2.0
+    """
+    G = as_statespace(T, name="T")
+    low = float(singular_values(G, [0.0])[0, 0])
+    crossings = crossing_frequencies(G, low * 10 ** (-drop_db / 20), omega=omega)
+    return float(crossings[0]) if crossings.size else float("inf")
+
+
+# ----------------------------------------------------------------------------- exact H∞ norm
+
+class HinfNorm(NamedTuple):
+    """The H∞ norm ‖G‖∞ = sup_ω σ̄(G(jω)) and a frequency (rad/s) where it is attained."""
+
+    norm: float
+    peak_frequency: float
+
+
+def hinf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
+    """Exact H∞ norm of a stable system by Hamiltonian bisection.
+
+    The two-step algorithm of Bruinsma and Steinbuch (1990), a quadratically
+    convergent refinement of Boyd–Balakrishnan bisection: a level γ above the
+    current lower bound is tested by the purely imaginary eigenvalues of the
+    Hamiltonian
+
+        H(γ) = [[A − B R⁻¹DᵀC, −γ B R⁻¹Bᵀ], [γ CᵀS⁻¹C, −(A − B R⁻¹DᵀC)ᵀ]],
+        R = DᵀD − γ²I, S = DDᵀ − γ²I,
+
+    which are the frequencies where a singular value of G(jω) equals γ; the
+    lower bound is then raised to the largest σ̄ at the midpoints between them.
+    A discrete system is mapped to continuous time by the bilinear
+    transformation z = (1 + s)/(1 − s), which preserves the norm.
+
+    Parameters
+    ----------
+    sys
+        A stable continuous or discrete system.
+    tol
+        Relative accuracy of the returned norm.
+
+    Returns
+    -------
+    HinfNorm
+        ``(norm, peak_frequency)``; the peak frequency is in rad/s (for a
+        discrete system, ω with z = e^{jωT}); ``inf`` if the supremum is
+        approached as ω → ∞.
+
+    Raises
+    ------
+    UnstableSystemError
+        If the system has a pole on or outside the stability boundary.
+
+    Examples
+    --------
+    A lightly damped mode (ζ = 10⁻⁴) whose peak a grid misses:
+
+    >>> import control as ct
+    >>> G = ct.tf([1.0], [1.0, 2e-4, 1.0])
+    >>> norm, peak = hinf_norm(G)
+    >>> round(norm, 2), round(peak, 6)
+    (5000.0, 1.0)
+    """
+    G = as_statespace(sys, name="sys")
+    domain = domain_of(G)
+    if unstable_region(G.poles(), domain).any():
+        raise UnstableSystemError(
+            "the H∞ norm is defined for stable systems only; this system has poles "
+            f"{_format_roots(G.poles()[unstable_region(G.poles(), domain)])} outside the "
+            "stability region")
+    if domain == "discrete":
+        A, B, C, D = _unit_bilinear_to_continuous(G)
+        norm, peak = _bruinsma_steinbuch(A, B, C, D, tol)
+        return HinfNorm(norm, 2.0 * np.arctan(peak) / sample_period(G))
+    return HinfNorm(*_bruinsma_steinbuch(G.A, G.B, G.C, G.D, tol))
+
+
+def _format_roots(roots: NDArray[np.complex128]) -> str:
+    return ", ".join(f"{r:.6g}" for r in roots)
+
+
+def _unit_bilinear_to_continuous(G: ct.StateSpace) -> tuple[NDArray, ...]:
+    """Continuous realization of G((1 + s)/(1 − s)); the unit circle maps to s = j tan(θ/2)."""
+    n = G.nstates
+    shifted = G.A + np.eye(n)
+    A = np.linalg.solve(shifted, G.A - np.eye(n))
+    B = np.sqrt(2.0) * np.linalg.solve(shifted, G.B)
+    C = np.sqrt(2.0) * np.linalg.solve(shifted.T, G.C.T).T
+    D = G.D - G.C @ np.linalg.solve(shifted, G.B)
+    return A, B, C, D
+
+
+def _hamiltonian(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float) -> NDArray:
+    """The Hamiltonian H(γ) whose imaginary eigenvalues jω mark σ_i(G(jω)) = γ."""
+    p, m = D.shape
+    R = D.T @ D - gamma**2 * np.eye(m)
+    S = D @ D.T - gamma**2 * np.eye(p)
+    F = A - B @ np.linalg.solve(R, D.T @ C)
+    return np.block([[F, -gamma * B @ np.linalg.solve(R, B.T)],
+                     [gamma * C.T @ np.linalg.solve(S, C), -F.T]])
+
+
+def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: float,
+                        max_iterations: int = 200) -> tuple[float, float]:
+    """H∞ norm and peak frequency of a stable continuous system (A, B, C, D)."""
+    poles = np.linalg.eigvals(A) if A.size else np.array([], dtype=complex)
+    candidates = np.unique(np.concatenate([[0.0, np.inf], np.abs(poles), np.abs(poles.imag)]))
+    values = [_sigma_max_at(A, B, C, D, w) for w in candidates]
+    lower = max(values)
+    peak = float(candidates[int(np.argmax(values))])
+    if A.shape[0] == 0 or lower == 0.0:
+        return lower, peak
+    for _ in range(max_iterations):
+        gamma = (1.0 + 2.0 * tol) * lower
+        H = _hamiltonian(A, B, C, D, gamma)
+        eigenvalues = sla.eigvals(H, check_finite=False)
+        threshold = 1e-6 * np.abs(eigenvalues) + 1e-10 * np.linalg.norm(H, 1)
+        imaginary = np.abs(eigenvalues.real) <= threshold
+        crossings = np.unique(np.abs(eigenvalues[imaginary].imag))
+        if crossings.size == 0:
+            return (lower + gamma) / 2.0, peak
+        edges = np.concatenate([[0.0], crossings])
+        midpoints = (edges[:-1] + edges[1:]) / 2.0
+        values = [_sigma_max_at(A, B, C, D, w) for w in midpoints]
+        best = int(np.argmax(values))
+        if values[best] < gamma:  # the eigenvalues flagged were not crossings of σ̄ above γ
+            return (lower + gamma) / 2.0, peak
+        lower, peak = values[best], float(midpoints[best])
+    raise ConvergenceError(f"H∞ norm bisection did not converge in {max_iterations} iterations")
+
+
+# ----------------------------------------------------------------------------- realizations
+
+def minimal_realization(sys: SystemLike, rtol: float = 1e-9) -> ct.StateSpace:
+    """Remove uncontrollable and unobservable states by orthogonal staircase reductions.
+
+    A rank decision counts a singular value as zero below ``rtol`` times the
+    norm of [A B] (or [Aᵀ Cᵀ]). Works without slycot.
+
+    Examples
+    --------
+    >>> G = ([[-1.0, 0.0], [0.0, -2.0]], [[1.0], [0.0]], [[1.0, 1.0]], [[0.0]])
+    >>> minimal_realization(G).nstates
+    1
+    """
+    G = as_statespace(sys, name="sys")
+    A, B, C = G.A, G.B, G.C
+    V = _reachable_basis(A, B, rtol)
+    A, B, C = V.T @ A @ V, V.T @ B, C @ V
+    W = _reachable_basis(A.T, C.T, rtol)
+    A, B, C = W.T @ A @ W, W.T @ B, C @ W
+    return ct.ss(A, B, C, G.D, G.dt)
+
+
+def _reachable_basis(A: NDArray, B: NDArray, rtol: float) -> NDArray:
+    """Orthonormal basis of the reachable subspace of (A, B).
+
+    Block Krylov iteration with re-orthogonalization and SVD rank decisions.
+    """
+    n = A.shape[0]
+    scale = max(np.linalg.norm(np.hstack([A, B]), 2), np.finfo(float).tiny)
+    basis = np.zeros((n, 0))
+    block = B
+    while basis.shape[1] < n:
+        for _ in range(2):
+            block = block - basis @ (basis.T @ block)
+        if block.size == 0:
+            break
+        U, s, _ = np.linalg.svd(block, full_matrices=False)
+        rank = int(np.sum(s > rtol * scale))
+        if rank == 0:
+            break
+        new = U[:, :rank]
+        basis = np.hstack([basis, new])
+        block = A @ new
+    return basis
+
+
+@dataclass(frozen=True)
+class SystemComparison:
+    """Realization-invariant differences between two systems.
+
+    Attributes
+    ----------
+    response_error
+        max over the grid of σ̄(G₁(jω) − G₂(jω)) / σ̄(G₁(jω)).
+    hinf_error
+        ‖G₁ − G₂‖∞ / ‖G₁‖∞ (exact), or ``None`` if either system is unstable.
+    dc_gain_error
+        Relative difference of the DC gains (``None`` if either has a pole at s = 0).
+    pole_error, zero_error
+        Largest relative distance between matched poles (zeros) of the minimal
+        realizations, ``inf`` if their numbers differ, ``None`` for zeros of
+        non-square systems.
+    orders
+        McMillan degrees (minimal orders) of the two systems.
+    equivalent
+        True when every available error is at most ``rtol``.
+    rtol
+        The tolerance used for ``equivalent``.
+    """
+
+    response_error: float
+    hinf_error: float | None
+    dc_gain_error: float | None
+    pole_error: float
+    zero_error: float | None
+    orders: tuple[int, int]
+    equivalent: bool
+    rtol: float
+
+
+def _match_error(first: NDArray[np.complex128], second: NDArray[np.complex128]) -> float:
+    """Largest relative distance between two root sets after optimal matching."""
+    if first.size != second.size:
+        return float("inf")
+    if first.size == 0:
+        return 0.0
+    cost = np.abs(first[:, None] - second[None, :]) / np.maximum(1.0, np.abs(first[:, None]))
+    rows, cols = linear_sum_assignment(cost)
+    return float(cost[rows, cols].max())
+
+
+def _dc_gain(G: ct.StateSpace) -> NDArray | None:
+    point = 1.0 if domain_of(G) == "discrete" else 0.0
+    poles = G.poles()
+    if np.any(np.abs(poles - point) < 1e-12):
+        return None
+    return np.atleast_2d(np.asarray(G(point)))
+
+
+def compare_systems(first: SystemLike, second: SystemLike, *, omega: ArrayLike | None = None,
+                    rtol: float = 1e-6) -> SystemComparison:
+    """Compare two systems through invariants, never matrix entries.
+
+    Frequency response on a grid, exact H∞ norm of the difference, DC gain,
+    poles and (for square systems) transmission zeros of minimal realizations.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> G = ct.ss(ct.tf([1.0, 2.0], [1.0, 3.0, 5.0]))
+    >>> T = [[0.0, 1.0], [1.0, 1.0]]
+    >>> similar = ct.similarity_transform(G, T)
+    >>> compare_systems(G, similar).equivalent
+    True
+    """
+    G1 = as_statespace(first, name="first")
+    G2 = as_statespace(second, name="second", domain=domain_of(G1))
+    if (G1.noutputs, G1.ninputs) != (G2.noutputs, G2.ninputs):
+        raise DimensionError(
+            f"systems of different sizes cannot be compared: {G1.noutputs}×{G1.ninputs} and "
+            f"{G2.noutputs}×{G2.ninputs}")
+    grid = frequency_grid(G1, G2) if omega is None else np.asarray(omega, dtype=float)
+    R1, R2 = frequency_response(G1, grid), frequency_response(G2, grid)
+    reference = np.linalg.norm(R1, 2, axis=(1, 2))
+    floor = max(float(reference.max()), np.finfo(float).tiny) * 1e-12
+    response_error = float(np.max(np.linalg.norm(R1 - R2, 2, axis=(1, 2))
+                                  / np.maximum(reference, floor)))
+    hinf_error = None
+    if is_stable(G1) and is_stable(G2):
+        size = hinf_norm(G1).norm
+        hinf_error = hinf_norm(G1 - G2).norm / size if size > 0 else hinf_norm(G1 - G2).norm
+    dc1, dc2 = _dc_gain(G1), _dc_gain(G2)
+    dc_error = None
+    if dc1 is not None and dc2 is not None:
+        dc_error = float(np.linalg.norm(dc1 - dc2, 2) / max(np.linalg.norm(dc1, 2), 1e-300))
+    M1, M2 = minimal_realization(G1), minimal_realization(G2)
+    pole_error = _match_error(M1.poles(), M2.poles())
+    zero_error = None
+    if G1.noutputs == G1.ninputs:
+        zero_error = _match_error(_finite(M1.zeros()), _finite(M2.zeros()))
+    errors = [response_error, hinf_error, dc_error, pole_error, zero_error]
+    equivalent = all(e <= rtol for e in errors if e is not None)
+    return SystemComparison(response_error, hinf_error, dc_error, pole_error, zero_error,
+                            (M1.nstates, M2.nstates), bool(equivalent), rtol)
+
+
+def _finite(roots: NDArray) -> NDArray[np.complex128]:
+    roots = np.asarray(roots, dtype=complex)
+    return roots[np.isfinite(roots)]
+

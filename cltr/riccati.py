@@ -1,0 +1,218 @@
+"""Verified algebraic Riccati equation solvers.
+
+scipy's :func:`~scipy.linalg.solve_continuous_are` and
+:func:`~scipy.linalg.solve_discrete_are` do the solving; this module checks
+what they return. Every solution comes back as a :class:`RiccatiSolution` with
+its residual, whether it stabilizes, and its sign-definiteness; a solution that
+fails any requested check raises :class:`~cltr.errors.RiccatiError`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import scipy.linalg as sla
+from numpy.typing import ArrayLike, NDArray
+
+from cltr.errors import DimensionError, RiccatiError
+from cltr.validation import Domain, as_matrix, unstable_region
+
+__all__ = ["RiccatiSolution", "definiteness", "solve_care", "solve_dare"]
+
+Definiteness = Literal["positive definite", "positive semidefinite", "negative semidefinite",
+                       "negative definite", "indefinite"]
+Requirement = Literal["psd", "pd"] | None
+
+#: Default bound on the relative residual of an accepted solution.
+RESIDUAL_RTOL = 1e-8
+
+
+@dataclass(frozen=True)
+class RiccatiSolution:
+    """A verified solution X of an algebraic Riccati equation.
+
+    Attributes
+    ----------
+    X
+        The symmetric solution.
+    gain
+        The gain the solution defines: K = R⁻¹(BᵀX + Sᵀ) (continuous) or
+        K = (R + BᵀXB)⁻¹(BᵀXA + Sᵀ) (discrete), so that A − BK is the closed loop.
+    closed_loop_eigenvalues
+        Eigenvalues of A − BK.
+    residual
+        Frobenius norm of the equation's left-hand side at X.
+    relative_residual
+        ``residual`` divided by the sum of the Frobenius norms of the equation's terms.
+    stabilizing
+        Whether A − BK is Hurwitz (continuous) or Schur (discrete).
+    definiteness
+        The sign-definiteness of X, e.g. ``"positive semidefinite"``.
+    min_eigenvalue
+        The smallest eigenvalue of X.
+    domain
+        ``"continuous"`` or ``"discrete"``.
+    """
+
+    X: NDArray[np.float64]
+    gain: NDArray[np.float64]
+    closed_loop_eigenvalues: NDArray[np.complex128]
+    residual: float
+    relative_residual: float
+    stabilizing: bool
+    definiteness: Definiteness
+    min_eigenvalue: float
+    domain: Domain
+
+
+def definiteness(X: ArrayLike, rtol: float = 1e-10) -> Definiteness:
+    """Classify a symmetric matrix by the signs of its eigenvalues.
+
+    An eigenvalue whose magnitude is below ``rtol`` times the largest magnitude
+    (times the size) counts as zero.
+
+    Examples
+    --------
+    >>> definiteness([[1.0, 0.0], [0.0, 0.0]])
+    'positive semidefinite'
+    """
+    X = as_matrix("X", X)
+    eigenvalues = np.linalg.eigvalsh((X + X.T) / 2)
+    zero = rtol * X.shape[0] * max(float(np.max(np.abs(eigenvalues))), np.finfo(float).tiny)
+    positive, negative = eigenvalues > zero, eigenvalues < -zero
+    if positive.all():
+        return "positive definite"
+    if negative.all():
+        return "negative definite"
+    if not negative.any():
+        return "positive semidefinite"
+    if not positive.any():
+        return "negative semidefinite"
+    return "indefinite"
+
+
+def _weights(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLike | None
+             ) -> tuple[NDArray[np.float64], ...]:
+    A = as_matrix("A", A)
+    n = A.shape[0]
+    if A.shape != (n, n):
+        raise DimensionError(f"A must be square, got {A.shape}")
+    B = as_matrix("B", B, (n, None))
+    m = B.shape[1]
+    Q = as_matrix("Q", Q, (n, n))
+    R = as_matrix("R", R, (m, m))
+    S = np.zeros((n, m)) if S is None else as_matrix("S", S, (n, m))
+    for name, M in (("Q", Q), ("R", R)):
+        if not np.allclose(M, M.T, rtol=1e-12, atol=1e-14 * max(1.0, np.abs(M).max())):
+            raise DimensionError(f"{name} must be symmetric")
+    return A, B, Q, R, S
+
+
+def _verify(X: NDArray[np.float64], gain: NDArray[np.float64], residual: NDArray[np.float64],
+            terms: list[NDArray[np.float64]], closed_loop: NDArray[np.float64], domain: Domain,
+            require: Requirement, rtol: float) -> RiccatiSolution:
+    """Check a candidate solution and package it, raising where a check fails."""
+    norm = float(np.linalg.norm(residual, "fro"))
+    scale = sum(float(np.linalg.norm(t, "fro")) for t in terms)
+    relative = norm / scale if scale > 0 else norm
+    eigenvalues = np.linalg.eigvals(closed_loop)
+    stabilizing = not bool(unstable_region(eigenvalues, domain).any())
+    kind = definiteness(X)
+    solution = RiccatiSolution(
+        X=X, gain=gain, closed_loop_eigenvalues=eigenvalues, residual=norm,
+        relative_residual=relative, stabilizing=stabilizing, definiteness=kind,
+        min_eigenvalue=float(np.linalg.eigvalsh(X).min()), domain=domain)
+    if not relative <= rtol:
+        raise RiccatiError(
+            f"{domain} ARE residual too large: relative residual {relative:.3e} > {rtol:.1e}")
+    if not stabilizing:
+        worst = eigenvalues[unstable_region(eigenvalues, domain)][0]
+        raise RiccatiError(
+            f"{domain} ARE solution is not stabilizing: closed-loop eigenvalue {worst:.6g}")
+    accepted = {"psd": ("positive definite", "positive semidefinite"),
+                "pd": ("positive definite",), None: None}[require]
+    if accepted is not None and kind not in accepted:
+        raise RiccatiError(
+            f"{domain} ARE solution is {kind} (smallest eigenvalue "
+            f"{solution.min_eigenvalue:.3e}) but must be {' or '.join(accepted)}")
+    return solution
+
+
+def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLike | None = None,
+               *, require: Requirement = "psd", rtol: float = RESIDUAL_RTOL) -> RiccatiSolution:
+    """Solve and verify AᵀX + XA − (XB + S)R⁻¹(BᵀX + Sᵀ) + Q = 0.
+
+    This is eq. (2.4-4) of the thesis (with S = 0, Q = HᵀH, R = ρI) and, with
+    an indefinite R, the H∞ form of section 2.6.2.
+
+    Parameters
+    ----------
+    A, B, Q, R, S
+        The equation's matrices; R must be nonsingular, Q and R symmetric.
+    require
+        ``"psd"`` (default) requires X ≥ 0, ``"pd"`` requires X > 0, ``None``
+        accepts any sign.
+    rtol
+        Largest accepted relative residual.
+
+    Raises
+    ------
+    RiccatiError
+        If scipy finds no solution, or the solution is not stabilizing, has a
+        relative residual above ``rtol`` or the wrong definiteness.
+
+    Examples
+    --------
+    >>> A, B = [[0.0, 1.0], [0.0, 0.0]], [[0.0], [1.0]]
+    >>> sol = solve_care(A, B, [[1.0, 0.0], [0.0, 0.0]], [[1.0]])
+    >>> sol.gain.round(6)
+    array([[1.      , 1.414214]])
+    >>> sol.stabilizing, sol.definiteness
+    (True, 'positive definite')
+    """
+    A, B, Q, R, S = _weights(A, B, Q, R, S)
+    try:
+        X = sla.solve_continuous_are(A, B, Q, R, s=S)
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise RiccatiError(f"continuous ARE has no stabilizing solution: {exc}") from exc
+    X = (X + X.T) / 2
+    gain = np.linalg.solve(R, B.T @ X + S.T)
+    quadratic = (X @ B + S) @ gain
+    residual = A.T @ X + X @ A - quadratic + Q
+    return _verify(X, gain, residual, [A.T @ X, X @ A, quadratic, Q], A - B @ gain,
+                   "continuous", require, rtol)
+
+
+def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLike | None = None,
+               *, require: Requirement = "psd", rtol: float = RESIDUAL_RTOL) -> RiccatiSolution:
+    """Solve and verify AᵀXA − X − (AᵀXB + S)(R + BᵀXB)⁻¹(BᵀXA + Sᵀ) + Q = 0.
+
+    The discrete LQR equation of section 3.4 of the thesis.
+
+    Parameters
+    ----------
+    A, B, Q, R, S
+        The equation's matrices; Q and R symmetric.
+    require, rtol
+        As for :func:`solve_care`.
+
+    Examples
+    --------
+    >>> A, B = [[1.0, 1.0], [0.0, 1.0]], [[0.5], [1.0]]
+    >>> sol = solve_dare(A, B, [[1.0, 0.0], [0.0, 0.0]], [[1.0]])
+    >>> bool(sol.stabilizing), bool(sol.relative_residual < 1e-12)
+    (True, True)
+    """
+    A, B, Q, R, S = _weights(A, B, Q, R, S)
+    try:
+        X = sla.solve_discrete_are(A, B, Q, R, s=S)
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise RiccatiError(f"discrete ARE has no stabilizing solution: {exc}") from exc
+    X = (X + X.T) / 2
+    gain = np.linalg.solve(R + B.T @ X @ B, B.T @ X @ A + S.T)
+    quadratic = (A.T @ X @ B + S) @ gain
+    residual = A.T @ X @ A - X - quadratic + Q
+    return _verify(X, gain, residual, [A.T @ X @ A, X, quadratic, Q], A - B @ gain,
+                   "discrete", require, rtol)

@@ -1,0 +1,220 @@
+"""Argument checks shared by every algorithm of :mod:`cltr`.
+
+Each function either returns a clean value (a float ``ndarray`` or a
+python-control :class:`~control.StateSpace`) or raises a
+:class:`~cltr.errors.CLTRError` whose message names the failed condition.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Literal
+
+import control as ct
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from cltr.errors import (
+    DimensionError,
+    NonFiniteError,
+    StabilizabilityError,
+    TimeDomainError,
+)
+
+__all__ = [
+    "Domain",
+    "SystemLike",
+    "as_matrix",
+    "as_statespace",
+    "domain_of",
+    "require_detectable",
+    "require_square",
+    "require_stabilizable",
+    "sample_period",
+    "unstable_region",
+]
+
+Domain = Literal["continuous", "discrete"]
+SystemLike = ct.StateSpace | ct.TransferFunction | Sequence[ArrayLike] | float | np.ndarray
+
+#: Relative threshold under which a PBH singular value counts as zero.
+PBH_RTOL = 1e-9
+
+
+def as_matrix(name: str, value: ArrayLike, shape: tuple[int | None, int | None] | None = None
+              ) -> NDArray[np.float64]:
+    """Return ``value`` as a finite 2-D float array, checking its shape.
+
+    Parameters
+    ----------
+    name
+        The argument's name, used in error messages.
+    value
+        Anything :func:`numpy.asarray` accepts; scalars and vectors become 2-D
+        (a vector becomes a row).
+    shape
+        Expected ``(rows, cols)``; ``None`` in either place accepts any size.
+
+    Examples
+    --------
+    >>> as_matrix("H", [1.0, 2.0]).shape
+    (1, 2)
+    """
+    array = np.asarray(value, dtype=float)
+    if array.ndim > 2:
+        raise DimensionError(f"{name} must be a matrix, got an array of {array.ndim} dimensions")
+    array = np.atleast_2d(array)
+    if not np.all(np.isfinite(array)):
+        raise NonFiniteError(f"{name} has NaN or infinite entries")
+    if shape is not None:
+        for axis, expected in enumerate(shape):
+            if expected is not None and array.shape[axis] != expected:
+                raise DimensionError(
+                    f"{name} must have shape {_shape_text(shape)}, got {array.shape}")
+    return array
+
+
+def _shape_text(shape: tuple[int | None, int | None]) -> str:
+    return "(" + ", ".join("any" if s is None else str(s) for s in shape) + ")"
+
+
+def domain_of(sys: ct.LTI) -> Domain:
+    """Return ``"continuous"`` or ``"discrete"`` for a python-control system.
+
+    A system whose ``dt`` is ``None`` (python-control's "unspecified") counts as
+    continuous.
+    """
+    return "discrete" if ct.isdtime(sys, strict=True) else "continuous"
+
+
+def sample_period(sys: ct.LTI) -> float:
+    """Return the sampling period T of a discrete system (``dt=True`` means T = 1)."""
+    if domain_of(sys) != "discrete":
+        raise TimeDomainError("a sampling period was asked of a continuous-time system")
+    return 1.0 if sys.dt is True else float(sys.dt)
+
+
+def as_statespace(sys: SystemLike, *, name: str = "G", domain: Domain | None = None
+                  ) -> ct.StateSpace:
+    """Convert a system argument to a checked python-control ``StateSpace``.
+
+    Parameters
+    ----------
+    sys
+        A ``StateSpace``, a ``TransferFunction``, a tuple ``(A, B, C, D)``
+        (a continuous-time system) or a number or ``ndarray`` (a static gain).
+    name
+        The argument's name, used in error messages.
+    domain
+        If given, the time domain the caller requires; a system of the other
+        domain raises :class:`~cltr.errors.TimeDomainError`.
+
+    Examples
+    --------
+    >>> G = as_statespace(([[-1.0]], [[1.0]], [[2.0]], [[0.0]]))
+    >>> float(G.dcgain())
+    2.0
+    """
+    if isinstance(sys, ct.TransferFunction):
+        sys = ct.tf2ss(sys)
+    elif isinstance(sys, ct.StateSpace):
+        pass
+    elif isinstance(sys, (int, float, np.ndarray)):
+        sys = ct.ss(np.zeros((0, 0)), np.zeros((0, np.atleast_2d(sys).shape[1])),
+                    np.zeros((np.atleast_2d(sys).shape[0], 0)), as_matrix(f"{name}.D", sys))
+    elif isinstance(sys, (tuple, list)) and len(sys) == 4:
+        A, B, C, D = (np.asarray(m, dtype=float) for m in sys)
+        A = as_matrix(f"{name}.A", A)
+        n = A.shape[0]
+        B = as_matrix(f"{name}.B", B, (n, None))
+        C = as_matrix(f"{name}.C", C, (None, n))
+        D = as_matrix(f"{name}.D", D, (C.shape[0], B.shape[1]))
+        sys = ct.ss(A, B, C, D)
+    else:
+        raise DimensionError(
+            f"{name} must be a StateSpace, a TransferFunction or a tuple (A, B, C, D); "
+            f"got {type(sys).__name__}")
+    for part in ("A", "B", "C", "D"):
+        if not np.all(np.isfinite(getattr(sys, part))):
+            raise NonFiniteError(f"{name}.{part} has NaN or infinite entries")
+    if sys.A.shape[0] != sys.A.shape[1]:
+        raise DimensionError(f"{name}.A must be square, got {sys.A.shape}")
+    if domain is not None and domain_of(sys) != domain:
+        raise TimeDomainError(
+            f"{name} is a {domain_of(sys)}-time system (dt={sys.dt}) but a {domain}-time "
+            "system is required")
+    return sys
+
+
+def require_square(sys: ct.StateSpace, name: str = "G") -> int:
+    """Return the size m of a square system, or raise :class:`DimensionError`."""
+    p, m = sys.noutputs, sys.ninputs
+    if p != m:
+        raise DimensionError(
+            f"{name} must be square (as many outputs as inputs) for this loop; "
+            f"it has {p} outputs and {m} inputs")
+    return m
+
+
+def unstable_region(eigenvalues: NDArray[np.complex128], domain: Domain,
+                    margin: float = 0.0) -> NDArray[np.bool_]:
+    """Mask of eigenvalues outside the open stability region (LHP or unit disc).
+
+    ``margin`` moves the boundary inwards: with ``margin > 0`` a continuous
+    eigenvalue counts as unstable when Re λ ≥ −margin.
+    """
+    if domain == "continuous":
+        return eigenvalues.real >= -margin
+    return np.abs(eigenvalues) >= 1.0 - margin
+
+
+def _pbh_failures(A: NDArray[np.float64], B: NDArray[np.float64], domain: Domain
+                  ) -> list[complex]:
+    """Unstable eigenvalues λ of A at which rank [A − λI, B] < n (PBH test)."""
+    n = A.shape[0]
+    scale = max(1.0, np.linalg.norm(np.hstack([A, B]), 2))
+    eigenvalues = np.linalg.eigvals(A)
+    failures = []
+    for lam in eigenvalues[unstable_region(eigenvalues, domain)]:
+        pencil = np.hstack([A - lam * np.eye(n), B.astype(complex)])
+        smallest = np.linalg.svd(pencil, compute_uv=False)[-1]
+        if smallest <= PBH_RTOL * scale:
+            failures.append(complex(lam))
+    return failures
+
+
+def require_stabilizable(A: ArrayLike, B: ArrayLike, *, domain: Domain = "continuous",
+                         names: tuple[str, str] = ("A", "B")) -> None:
+    """Raise :class:`StabilizabilityError` unless (A, B) is stabilizable.
+
+    The PBH test: every eigenvalue λ of A outside the stability region must
+    satisfy rank [A − λI, B] = n.
+
+    Examples
+    --------
+    >>> require_stabilizable([[1.0, 0.0], [0.0, -1.0]], [[0.0], [1.0]])
+    Traceback (most recent call last):
+    ...
+    cltr.errors.StabilizabilityError: (A, B) is not stabilizable: ...
+    """
+    A = as_matrix(names[0], A)
+    B = as_matrix(names[1], B, (A.shape[0], None))
+    failures = _pbh_failures(A, B, domain)
+    if failures:
+        modes = ", ".join(f"{lam:.6g}" for lam in failures)
+        raise StabilizabilityError(
+            f"({names[0]}, {names[1]}) is not stabilizable: the unstable mode(s) {modes} "
+            f"cannot be moved by {names[1]} (PBH rank test)")
+
+
+def require_detectable(A: ArrayLike, C: ArrayLike, *, domain: Domain = "continuous",
+                       names: tuple[str, str] = ("A", "C")) -> None:
+    """Raise :class:`StabilizabilityError` unless (A, C) is detectable (dual PBH test)."""
+    A = as_matrix(names[0], A)
+    C = as_matrix(names[1], C, (None, A.shape[0]))
+    failures = _pbh_failures(A.T, C.T, domain)
+    if failures:
+        modes = ", ".join(f"{lam:.6g}" for lam in failures)
+        raise StabilizabilityError(
+            f"({names[0]}, {names[1]}) is not detectable: the unstable mode(s) {modes} "
+            f"are unobservable from {names[1]} (PBH rank test)")
