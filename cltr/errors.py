@@ -15,6 +15,7 @@ __all__ = [
     "ConvergenceError",
     "DimensionError",
     "NonFiniteError",
+    "PlantAssumptionError",
     "RiccatiError",
     "StabilizabilityError",
     "TimeDomainError",
@@ -40,6 +41,13 @@ class TimeDomainError(CLTRError, ValueError):
 
 class StabilizabilityError(CLTRError, ValueError):
     """(A, B) is not stabilizable or (A, C) is not detectable (PBH test)."""
+
+
+class PlantAssumptionError(CLTRError, ValueError):
+    """The plant violates an assumption of the method.
+
+    For example: not strictly proper, not minimum phase, det CB = 0.
+    """
 
 
 class UnstableSystemError(CLTRError, ValueError):

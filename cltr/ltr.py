@@ -1,0 +1,287 @@
+"""Continuous LQG/LTR (thesis section 2.4): LQR loop shaping, Kalman–Bucy filter, recovery.
+
+The design has two steps. Loop shaping: an LQR gain K_c with Q = HᵀH and
+R = ρI shapes the target loop L(s) = K_c(sI − A)⁻¹B through the Kalman
+equality (2.4-6). Recovery: a Kalman–Bucy filter with R_w = q²BBᵀ, R_v = I
+gives the compensator K(s) = K_c(sI − A + BK_c + K_fC)⁻¹K_f, and
+K(s)G(s) → L(s) as q → ∞ for minimum-phase square plants (Doyle–Stein [12]).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from cltr.errors import DimensionError
+from cltr.lti import frequency_response
+from cltr.observers import full_order_observer, state_feedback_loop, strictly_proper_plant
+from cltr.riccati import RiccatiSolution, solve_care
+from cltr.validation import (
+    SystemLike,
+    as_matrix,
+    require_detectable,
+    require_square,
+    require_stabilizable,
+)
+
+__all__ = [
+    "KalmanBucyFilter",
+    "KalmanEquality",
+    "LQGLTRDesign",
+    "LQRDesign",
+    "crossover_estimate",
+    "kalman_bucy_filter",
+    "kalman_equality",
+    "lqg_compensator",
+    "lqg_ltr",
+    "lqr_loop_shaping",
+]
+
+
+def _positive(name: str, value: float) -> float:
+    value = float(value)
+    if not np.isfinite(value):
+        raise DimensionError(f"{name} must be finite, got {value}")
+    if value <= 0:
+        raise DimensionError(f"{name} must be positive, got {value}")
+    return value
+
+
+@dataclass(frozen=True)
+class LQRDesign:
+    """An LQR loop-shaping design (eqs. 2.4-4, 2.4-5).
+
+    Attributes
+    ----------
+    Kc
+        The state-feedback gain K_c = R⁻¹BᵀP_c (u = −K_c x).
+    riccati
+        The verified solution P_c of (2.4-4).
+    H, rho
+        The weights Q = HᵀH and R = ρI.
+    target_loop
+        L(s) = K_c(sI − A)⁻¹B.
+    design_loop
+        W(s) = H(sI − A)⁻¹B, which L(s) follows as σ_i(L) ≈ σ_i(W)/√ρ (2.4-7).
+    """
+
+    Kc: NDArray[np.float64]
+    riccati: RiccatiSolution
+    H: NDArray[np.float64]
+    rho: float
+    target_loop: ct.StateSpace
+    design_loop: ct.StateSpace
+
+
+def lqr_loop_shaping(G: SystemLike, H: ArrayLike, rho: float) -> LQRDesign:
+    """Solve the LQR problem of section 2.4.1 with Q = HᵀH and R = ρI.
+
+    Parameters
+    ----------
+    G
+        Continuous plant (A, B, C); only A and B enter the gain.
+    H
+        Weight on the states, a matrix with n columns.
+    rho
+        Control weight ρ > 0.
+
+    Raises
+    ------
+    StabilizabilityError
+        If (A, B) is not stabilizable or (A, H) not detectable.
+
+    Examples
+    --------
+    >>> design = lqr_loop_shaping(([[0.0]], [[1.0]], [[1.0]], [[0.0]]), [[1.0]], 0.25)
+    >>> design.Kc
+    array([[2.]])
+    """
+    plant = strictly_proper_plant(G)
+    n, m = plant.nstates, plant.ninputs
+    H = as_matrix("H", H, (None, n))
+    rho = _positive("rho", rho)
+    require_stabilizable(plant.A, plant.B)
+    require_detectable(plant.A, H, names=("A", "H"))
+    riccati = solve_care(plant.A, plant.B, H.T @ H, rho * np.eye(m))
+    Kc = riccati.gain
+    design_loop = ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m)))
+    return LQRDesign(Kc=Kc, riccati=riccati, H=H, rho=rho,
+                     target_loop=state_feedback_loop(plant, Kc), design_loop=design_loop)
+
+
+@dataclass(frozen=True)
+class KalmanEquality:
+    """Both sides of the Kalman equality (2.4-6) on a frequency grid.
+
+    [I + L(jω)]ᴴ R [I + L(jω)] = R + Wᴴ(jω)W(jω),   R = ρI.
+    """
+
+    omega: NDArray[np.float64]
+    lhs: NDArray[np.complex128]
+    rhs: NDArray[np.complex128]
+
+    @property
+    def relative_error(self) -> float:
+        """Max over ω of ‖lhs − rhs‖₂ / ‖rhs‖₂."""
+        difference = np.linalg.norm(self.lhs - self.rhs, 2, axis=(1, 2))
+        return float(np.max(difference / np.linalg.norm(self.rhs, 2, axis=(1, 2))))
+
+
+def kalman_equality(G: SystemLike, H: ArrayLike, rho: float, Kc: ArrayLike, omega: ArrayLike
+                    ) -> KalmanEquality:
+    """Evaluate both sides of the Kalman equality (2.4-6) for a given gain K_c.
+
+    It holds for the LQR gain of (2.4-5) and fails for any other, so it checks a
+    gain independently of the Riccati solver.
+
+    Examples
+    --------
+    >>> plant = ([[0.0]], [[1.0]], [[1.0]], [[0.0]])
+    >>> check = kalman_equality(plant, [[1.0]], 0.25, [[2.0]], [0.1, 1.0, 10.0])
+    >>> check.relative_error < 1e-14
+    True
+    """
+    plant = strictly_proper_plant(G)
+    n, m = plant.nstates, plant.ninputs
+    H = as_matrix("H", H, (None, n))
+    rho = _positive("rho", rho)
+    omega = np.asarray(omega, dtype=float)
+    L = frequency_response(state_feedback_loop(plant, Kc), omega)
+    W = frequency_response(ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m))), omega)
+    return_difference = np.eye(m) + L
+    lhs = rho * np.conj(np.swapaxes(return_difference, 1, 2)) @ return_difference
+    rhs = rho * np.eye(m) + np.conj(np.swapaxes(W, 1, 2)) @ W
+    return KalmanEquality(omega=omega, lhs=lhs, rhs=rhs)
+
+
+def crossover_estimate(G: SystemLike, H: ArrayLike, rho: float) -> float:
+    """The maximum asymptotic crossover frequency ω_c,max = σ̄(HB)/√ρ (eq. 2.4-8).
+
+    Examples
+    --------
+    >>> crossover_estimate(([[0.0]], [[2.0]], [[1.0]], [[0.0]]), [[3.0]], 4.0)
+    3.0
+    """
+    plant = strictly_proper_plant(G)
+    H = as_matrix("H", H, (None, plant.nstates))
+    return float(np.linalg.norm(H @ plant.B, 2) / np.sqrt(_positive("rho", rho)))
+
+
+@dataclass(frozen=True)
+class KalmanBucyFilter:
+    """A Kalman–Bucy filter: gain K_f = P_f CᵀR_v⁻¹ and the verified solution P_f.
+
+    P_f solves AP_f + P_fAᵀ + R_w − P_fCᵀR_v⁻¹CP_f = 0 (section 2.4.2.2; the OCR
+    copy prints R_w⁻¹ where R_v⁻¹ is meant).
+    """
+
+    Kf: NDArray[np.float64]
+    riccati: RiccatiSolution
+    Rw: NDArray[np.float64]
+    Rv: NDArray[np.float64]
+
+
+def kalman_bucy_filter(G: SystemLike, q: float) -> KalmanBucyFilter:
+    """The LTR Kalman–Bucy filter with R_w = q²BBᵀ and R_v = I (section 2.4.2.2).
+
+    Raises
+    ------
+    StabilizabilityError
+        If (A, C) is not detectable or (A, B) not stabilizable.
+
+    Examples
+    --------
+    >>> kbf = kalman_bucy_filter(([[0.0]], [[1.0]], [[1.0]], [[0.0]]), 3.0)
+    >>> kbf.Kf
+    array([[3.]])
+    """
+    plant = strictly_proper_plant(G)
+    q = _positive("q", q)
+    require_detectable(plant.A, plant.C)
+    require_stabilizable(plant.A, plant.B)
+    Rw = q**2 * plant.B @ plant.B.T
+    Rv = np.eye(plant.noutputs)
+    riccati = solve_care(plant.A.T, plant.C.T, Rw, Rv)
+    return KalmanBucyFilter(Kf=riccati.gain.T, riccati=riccati, Rw=Rw, Rv=Rv)
+
+
+def lqg_compensator(G: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -> ct.StateSpace:
+    """K(s) = K_c(sI − A + BK_c + K_fC)⁻¹K_f, used as u = K(s)e with e = r − y.
+
+    Examples
+    --------
+    >>> K = lqg_compensator(([[0.0]], [[1.0]], [[1.0]], [[0.0]]), [[2.0]], [[3.0]])
+    >>> K.poles().real
+    array([-5.])
+    """
+    return full_order_observer(G, Kc, Kf).compensator()
+
+
+@dataclass(frozen=True)
+class LQGLTRDesign:
+    """An LQG/LTR design (section 2.4).
+
+    Attributes
+    ----------
+    Kc, Kf
+        State-feedback and filter gains.
+    controller
+        K(s) = K_c(sI − A + BK_c + K_fC)⁻¹K_f, used as u = K(s)e.
+    target_loop
+        L(s) = K_c(sI − A)⁻¹B.
+    recovered_loop
+        K(s)G(s), the loop broken at the plant input, which approaches L(s).
+    lqr, kbf
+        The two Riccati designs behind the gains.
+    q
+        The recovery parameter.
+    """
+
+    Kc: NDArray[np.float64]
+    Kf: NDArray[np.float64]
+    controller: ct.StateSpace
+    target_loop: ct.StateSpace
+    recovered_loop: ct.StateSpace
+    lqr: LQRDesign
+    kbf: KalmanBucyFilter
+    q: float
+
+    def recovery_error(self, omega: ArrayLike) -> float:
+        """Max over ``omega`` of σ̄(L(jω) − K(jω)G(jω)) / σ̄(L(jω)), on that grid."""
+        omega = np.asarray(omega, dtype=float)
+        L = frequency_response(self.target_loop, omega)
+        KG = frequency_response(self.recovered_loop, omega)
+        return float(np.max(np.linalg.norm(L - KG, 2, axis=(1, 2))
+                            / np.linalg.norm(L, 2, axis=(1, 2))))
+
+
+def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, q: float) -> LQGLTRDesign:
+    """Design an LQG/LTR compensator: LQR loop shaping, then Kalman–Bucy recovery.
+
+    Parameters
+    ----------
+    G
+        Square, strictly proper continuous plant (as many outputs as inputs).
+    H, rho
+        Loop-shaping weights, Q = HᵀH and R = ρI (section 2.4.1).
+    q
+        Recovery parameter: R_w = q²BBᵀ, R_v = I (section 2.4.2.2).
+
+    Examples
+    --------
+    >>> plant = ([[0.0, 1.0], [-1.0, -1.0]], [[0.0], [1.0]], [[1.0, 1.0]], [[0.0]])
+    >>> design = lqg_ltr(plant, [[1.0, 1.0]], 1.0, 1e4)
+    >>> design.recovery_error([0.1, 1.0, 10.0]) < 1e-3
+    True
+    """
+    plant = strictly_proper_plant(G)
+    require_square(plant)
+    lqr = lqr_loop_shaping(plant, H, rho)
+    kbf = kalman_bucy_filter(plant, q)
+    K = lqg_compensator(plant, lqr.Kc, kbf.Kf)
+    return LQGLTRDesign(Kc=lqr.Kc, Kf=kbf.Kf, controller=K, target_loop=lqr.target_loop,
+                        recovered_loop=K * plant, lqr=lqr, kbf=kbf, q=float(q))
+
