@@ -2,13 +2,16 @@
 
 scipy's :func:`~scipy.linalg.solve_continuous_are` and
 :func:`~scipy.linalg.solve_discrete_are` do the solving; this module checks
-what they return. Every solution comes back as a :class:`RiccatiSolution` with
+what they return, after Newton refinement (one closed-loop Lyapunov solve per
+step), which matters for the ill-conditioned high-gain equations of LTR. Every
+solution comes back as a :class:`RiccatiSolution` with
 its residual, whether it stabilizes, and its sign-definiteness; a solution that
 fails any requested check raises :class:`~cltr.errors.RiccatiError`.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
@@ -46,6 +49,8 @@ class RiccatiSolution:
         Frobenius norm of the equation's left-hand side at X.
     relative_residual
         ``residual`` divided by the sum of the Frobenius norms of the equation's terms.
+    forward_error
+        Estimated error of X: the Frobenius norm of the last Newton correction.
     stabilizing
         Whether A − BK is Hurwitz (continuous) or Schur (discrete).
     definiteness
@@ -61,17 +66,19 @@ class RiccatiSolution:
     closed_loop_eigenvalues: NDArray[np.complex128]
     residual: float
     relative_residual: float
+    forward_error: float
     stabilizing: bool
     definiteness: Definiteness
     min_eigenvalue: float
     domain: Domain
 
 
-def definiteness(X: ArrayLike, rtol: float = 1e-10) -> Definiteness:
+def definiteness(X: ArrayLike, rtol: float = 1e-10, absolute: float = 0.0) -> Definiteness:
     """Classify a symmetric matrix by the signs of its eigenvalues.
 
     An eigenvalue whose magnitude is below ``rtol`` times the largest magnitude
-    (times the size) counts as zero.
+    (times the size), or below ``absolute`` (e.g. the estimated forward error
+    of a computed X), counts as zero.
 
     Examples
     --------
@@ -80,7 +87,8 @@ def definiteness(X: ArrayLike, rtol: float = 1e-10) -> Definiteness:
     """
     X = as_matrix("X", X)
     eigenvalues = np.linalg.eigvalsh((X + X.T) / 2)
-    zero = rtol * X.shape[0] * max(float(np.max(np.abs(eigenvalues))), np.finfo(float).tiny)
+    zero = max(rtol * X.shape[0] * max(float(np.max(np.abs(eigenvalues))), np.finfo(float).tiny),
+               absolute)
     positive, negative = eigenvalues > zero, eigenvalues < -zero
     if positive.all():
         return "positive definite"
@@ -110,20 +118,66 @@ def _weights(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLik
     return A, B, Q, R, S
 
 
-def _verify(X: NDArray[np.float64], gain: NDArray[np.float64], residual: NDArray[np.float64],
-            terms: list[NDArray[np.float64]], closed_loop: NDArray[np.float64], domain: Domain,
+@dataclass(frozen=True)
+class _Evaluation:
+    """The equation evaluated at a candidate X: residual F(X), gain, closed loop, terms."""
+
+    residual: NDArray[np.float64]
+    gain: NDArray[np.float64]
+    closed_loop: NDArray[np.float64]
+    terms: list[NDArray[np.float64]]
+
+
+Evaluator = Callable[[NDArray[np.float64]], _Evaluation]
+Corrector = Callable[[NDArray[np.float64], NDArray[np.float64]], NDArray[np.float64]]
+
+
+def _refine(X: NDArray[np.float64], evaluate: Evaluator, correct: Corrector,
+            max_steps: int = 4) -> tuple[NDArray[np.float64], _Evaluation, float]:
+    """Newton refinement of a Riccati solution.
+
+    Each step solves the closed-loop Lyapunov (or Stein) equation for the
+    correction Δ that cancels the residual to first order. The norm of the
+    last correction estimates the forward error of X; the refinement stops
+    when the residual no longer decreases. For the high-gain filters of LTR
+    (q up to 10¹⁰) the first step typically removes most of the error of the
+    direct solver.
+    """
+    X = (X + X.T) / 2
+    current = evaluate(X)
+    error = np.inf
+    for _ in range(max_steps):
+        try:
+            delta = correct(current.closed_loop, current.residual)
+        except (np.linalg.LinAlgError, ValueError):
+            break
+        delta = (delta + delta.T) / 2
+        candidate = X + delta
+        trial = evaluate(candidate)
+        step = float(np.linalg.norm(delta, "fro"))
+        if not np.all(np.isfinite(candidate)) or (
+                np.linalg.norm(trial.residual) >= np.linalg.norm(current.residual)):
+            error = min(error, step)
+            break
+        X, current, error = candidate, trial, step
+    return X, current, float(error)
+
+
+def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, domain: Domain,
             require: Requirement, rtol: float) -> RiccatiSolution:
-    """Check a candidate solution and package it, raising where a check fails."""
-    norm = float(np.linalg.norm(residual, "fro"))
-    scale = sum(float(np.linalg.norm(t, "fro")) for t in terms)
+    """Check a refined solution and package it, raising where a check fails."""
+    norm = float(np.linalg.norm(current.residual, "fro"))
+    scale = sum(float(np.linalg.norm(t, "fro")) for t in current.terms)
     relative = norm / scale if scale > 0 else norm
-    eigenvalues = np.linalg.eigvals(closed_loop)
+    eigenvalues = np.linalg.eigvals(current.closed_loop)
     stabilizing = not bool(unstable_region(eigenvalues, domain).any())
-    kind = definiteness(X)
+    if not np.isfinite(forward_error):
+        forward_error = 0.0
+    kind = definiteness(X, absolute=forward_error)
     solution = RiccatiSolution(
-        X=X, gain=gain, closed_loop_eigenvalues=eigenvalues, residual=norm,
-        relative_residual=relative, stabilizing=stabilizing, definiteness=kind,
-        min_eigenvalue=float(np.linalg.eigvalsh(X).min()), domain=domain)
+        X=X, gain=current.gain, closed_loop_eigenvalues=eigenvalues, residual=norm,
+        relative_residual=relative, forward_error=forward_error, stabilizing=stabilizing,
+        definiteness=kind, min_eigenvalue=float(np.linalg.eigvalsh(X).min()), domain=domain)
     if not relative <= rtol:
         raise RiccatiError(
             f"{domain} ARE residual too large: relative residual {relative:.3e} > {rtol:.1e}")
@@ -136,7 +190,8 @@ def _verify(X: NDArray[np.float64], gain: NDArray[np.float64], residual: NDArray
     if accepted is not None and kind not in accepted:
         raise RiccatiError(
             f"{domain} ARE solution is {kind} (smallest eigenvalue "
-            f"{solution.min_eigenvalue:.3e}) but must be {' or '.join(accepted)}")
+            f"{solution.min_eigenvalue:.3e}, estimated forward error {forward_error:.1e}) "
+            f"but must be {' or '.join(accepted)}")
     return solution
 
 
@@ -177,12 +232,19 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
         X = sla.solve_continuous_are(A, B, Q, R, s=S)
     except (np.linalg.LinAlgError, ValueError) as exc:
         raise RiccatiError(f"continuous ARE has no stabilizing solution: {exc}") from exc
-    X = (X + X.T) / 2
-    gain = np.linalg.solve(R, B.T @ X + S.T)
-    quadratic = (X @ B + S) @ gain
-    residual = A.T @ X + X @ A - quadratic + Q
-    return _verify(X, gain, residual, [A.T @ X, X @ A, quadratic, Q], A - B @ gain,
-                   "continuous", require, rtol)
+
+    def evaluate(X: NDArray[np.float64]) -> _Evaluation:
+        gain = np.linalg.solve(R, B.T @ X + S.T)
+        quadratic = (X @ B + S) @ gain
+        residual = A.T @ X + X @ A - quadratic + Q
+        return _Evaluation(residual, gain, A - B @ gain, [A.T @ X, X @ A, quadratic, Q])
+
+    def correct(closed_loop: NDArray[np.float64], residual: NDArray[np.float64]
+                ) -> NDArray[np.float64]:
+        return sla.solve_continuous_lyapunov(closed_loop.T, -residual)
+
+    X, current, error = _refine(X, evaluate, correct)
+    return _verify(X, current, error, "continuous", require, rtol)
 
 
 def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLike | None = None,
@@ -210,9 +272,16 @@ def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
         X = sla.solve_discrete_are(A, B, Q, R, s=S)
     except (np.linalg.LinAlgError, ValueError) as exc:
         raise RiccatiError(f"discrete ARE has no stabilizing solution: {exc}") from exc
-    X = (X + X.T) / 2
-    gain = np.linalg.solve(R + B.T @ X @ B, B.T @ X @ A + S.T)
-    quadratic = (A.T @ X @ B + S) @ gain
-    residual = A.T @ X @ A - X - quadratic + Q
-    return _verify(X, gain, residual, [A.T @ X @ A, X, quadratic, Q], A - B @ gain,
-                   "discrete", require, rtol)
+
+    def evaluate(X: NDArray[np.float64]) -> _Evaluation:
+        gain = np.linalg.solve(R + B.T @ X @ B, B.T @ X @ A + S.T)
+        quadratic = (A.T @ X @ B + S) @ gain
+        residual = A.T @ X @ A - X - quadratic + Q
+        return _Evaluation(residual, gain, A - B @ gain, [A.T @ X @ A, X, quadratic, Q])
+
+    def correct(closed_loop: NDArray[np.float64], residual: NDArray[np.float64]
+                ) -> NDArray[np.float64]:
+        return sla.solve_discrete_lyapunov(closed_loop.T, residual)
+
+    X, current, error = _refine(X, evaluate, correct)
+    return _verify(X, current, error, "discrete", require, rtol)
