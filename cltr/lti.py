@@ -8,6 +8,7 @@ Bruinsma–Steinbuch, never as the maximum over a frequency grid.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -15,7 +16,7 @@ import control as ct
 import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import brentq, linear_sum_assignment
+from scipy.optimize import brentq, linear_sum_assignment, minimize_scalar
 
 from cltr.errors import ConvergenceError, DimensionError, UnstableSystemError
 from cltr.validation import (
@@ -239,8 +240,11 @@ def crossing_frequencies(sys: SystemLike, level: float, *, which: str = "max",
                          omega: ArrayLike | None = None) -> NDArray[np.float64]:
     """Frequencies where σ̄ (``which="max"``) or σ̲ (``"min"``) of G(jω) equals ``level``.
 
-    Crossings are bracketed on ``omega`` (default :func:`frequency_grid` with
-    4000 points) and each is refined to machine precision with Brent's method.
+    Crossings are bracketed on ``omega`` and each is refined to machine
+    precision with Brent's method. The default grid is :func:`frequency_grid`
+    with 4000 points, extended a decade at a time at either end (up to 12
+    decades) while the response there is still moving towards ``level``, since
+    beyond the last pole it is monotone and can cross only once more.
 
     Examples
     --------
@@ -250,32 +254,64 @@ def crossing_frequencies(sys: SystemLike, level: float, *, which: str = "max",
     """
     G = as_statespace(sys, name="sys")
     index = {"max": 0, "min": -1}[which]
-    grid = frequency_grid(G, points=4000) if omega is None else np.asarray(omega, dtype=float)
 
-    def excess(w: float) -> float:
-        return float(singular_values(G, [w])[0, index] - level)
+    def excess(w: ArrayLike) -> NDArray[np.float64]:
+        return singular_values(G, w)[:, index] - level
 
-    values = singular_values(G, grid)[:, index] - level
-    roots = []
-    for i in np.flatnonzero(np.sign(values[:-1]) * np.sign(values[1:]) < 0):
-        roots.append(brentq(excess, grid[i], grid[i + 1], xtol=1e-14 * grid[i + 1], rtol=1e-14))
+    if omega is None:
+        grid = _extend_towards_level(G, frequency_grid(G, points=4000), excess)
+    else:
+        grid = np.asarray(omega, dtype=float)
+    values = excess(grid)
+    roots = [brentq(lambda w: float(excess([w])[0]), grid[i], grid[i + 1],
+                    xtol=1e-14 * grid[i + 1], rtol=1e-14)
+             for i in np.flatnonzero(np.sign(values[:-1]) * np.sign(values[1:]) < 0)]
     roots.extend(grid[values == 0.0])
     return np.sort(np.asarray(roots, dtype=float))
 
 
-def bandwidth(T: SystemLike, *, drop_db: float = 3.0, omega: ArrayLike | None = None) -> float:
-    """Closed-loop bandwidth: the first frequency where σ̄(T(jω)) drops ``drop_db`` below σ̄(T(0)).
+def _extend_towards_level(G: ct.StateSpace, grid: NDArray[np.float64],
+                          excess: Callable[[ArrayLike], NDArray[np.float64]],
+                          max_decades: int = 12) -> NDArray[np.float64]:
+    """Add decades at the ends of ``grid`` while the response there still nears the level."""
+    nyquist = np.pi / sample_period(G) if domain_of(G) == "discrete" else np.inf
 
-    Returns ``inf`` if σ̄(T) never falls that far on the grid.
+    def extend(edge: float, factor: float) -> float:
+        for _ in range(max_decades):
+            step = min(edge * factor, nyquist)
+            if step == edge:
+                break
+            inner, outer = excess([edge, step])
+            if np.sign(inner) != np.sign(outer):
+                return step
+            if abs(outer) >= abs(inner):
+                break
+            edge = step
+        return edge
+
+    low, high = extend(grid[0], 0.1), extend(grid[-1], 10.0)
+    if (low, high) == (grid[0], grid[-1]):
+        return grid
+    per_decade = grid.size / max(np.log10(grid[-1] / grid[0]), 1.0)
+    return np.logspace(np.log10(low), np.log10(high),
+                       int(np.ceil(per_decade * np.log10(high / low))) + 1)
+
+
+def bandwidth(T: SystemLike, *, ratio: float = 1 / np.sqrt(2), omega: ArrayLike | None = None
+              ) -> float:
+    """Closed-loop bandwidth: the first ω where σ̄(T(jω)) falls to ``ratio``·σ̄(T(0)).
+
+    The default ratio 1/√2 is the half-power (−3.01 dB) bandwidth. Returns
+    ``inf`` if σ̄(T) never falls that far on the grid.
 
     Examples
     --------
-    >>> round(bandwidth(([[-2.0]], [[2.0]], [[1.0]], [[0.0]])), 6)   # 2/(s + 2)
+    >>> round(bandwidth(([[-2.0]], [[2.0]], [[1.0]], [[0.0]])), 12)   # 2/(s + 2)
     2.0
     """
     G = as_statespace(T, name="T")
     low = float(singular_values(G, [0.0])[0, 0])
-    crossings = crossing_frequencies(G, low * 10 ** (-drop_db / 20), omega=omega)
+    crossings = crossing_frequencies(G, low * ratio, omega=omega)
     return float(crossings[0]) if crossings.size else float("inf")
 
 
@@ -309,7 +345,8 @@ def hinf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
     sys
         A stable continuous or discrete system.
     tol
-        Relative accuracy of the returned norm.
+        Relative accuracy: the returned norm is a value of σ̄ attained at the
+        returned frequency, and the true norm is at most (1 + 2·tol) times it.
 
     Returns
     -------
@@ -374,7 +411,11 @@ def _hamiltonian(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float) -
 
 def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: float,
                         max_iterations: int = 200) -> tuple[float, float]:
-    """H∞ norm and peak frequency of a stable continuous system (A, B, C, D)."""
+    """H∞ norm and peak frequency of a stable continuous system (A, B, C, D).
+
+    Returns the lower bound, a value σ̄(G(jω)) actually attained at the returned
+    frequency; the true norm lies within a factor (1 + 2·tol) above it.
+    """
     poles = np.linalg.eigvals(A) if A.size else np.array([], dtype=complex)
     candidates = np.unique(np.concatenate([[0.0, np.inf], np.abs(poles), np.abs(poles.imag)]))
     values = [_sigma_max_at(A, B, C, D, w) for w in candidates]
@@ -382,6 +423,7 @@ def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: flo
     peak = float(candidates[int(np.argmax(values))])
     if A.shape[0] == 0 or lower == 0.0:
         return lower, peak
+    bracket: tuple[float, float] | None = None
     for _ in range(max_iterations):
         gamma = (1.0 + 2.0 * tol) * lower
         H = _hamiltonian(A, B, C, D, gamma)
@@ -390,15 +432,35 @@ def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: flo
         imaginary = np.abs(eigenvalues.real) <= threshold
         crossings = np.unique(np.abs(eigenvalues[imaginary].imag))
         if crossings.size == 0:
-            return (lower + gamma) / 2.0, peak
+            break
         edges = np.concatenate([[0.0], crossings])
         midpoints = (edges[:-1] + edges[1:]) / 2.0
         values = [_sigma_max_at(A, B, C, D, w) for w in midpoints]
         best = int(np.argmax(values))
         if values[best] < gamma:  # the eigenvalues flagged were not crossings of σ̄ above γ
-            return (lower + gamma) / 2.0, peak
+            break
         lower, peak = values[best], float(midpoints[best])
-    raise ConvergenceError(f"H∞ norm bisection did not converge in {max_iterations} iterations")
+        bracket = (float(edges[best]), float(edges[best + 1]))
+    else:
+        raise ConvergenceError(f"H∞ norm bisection did not converge in {max_iterations} iterations")
+    if bracket is not None:
+        lower, peak = _polish_peak(A, B, C, D, bracket, lower, peak)
+    return lower, peak
+
+
+def _polish_peak(A: NDArray, B: NDArray, C: NDArray, D: NDArray, bracket: tuple[float, float],
+                 lower: float, peak: float) -> tuple[float, float]:
+    """Locate the maximum of σ̄ inside the last crossing interval more precisely.
+
+    The Hamiltonian iteration fixes the norm to ``tol`` but the frequency only
+    to about √tol, because σ̄ is flat at its peak; a bounded scalar search on
+    the interval between the last two crossings sharpens the frequency.
+    """
+    result = minimize_scalar(lambda w: -_sigma_max_at(A, B, C, D, w), bounds=bracket,
+                             method="bounded", options={"xatol": 1e-12 * max(bracket[1], 1e-300)})
+    if result.success and -result.fun > lower:
+        return float(-result.fun), float(result.x)
+    return lower, peak
 
 
 # ----------------------------------------------------------------------------- realizations

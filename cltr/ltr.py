@@ -15,7 +15,7 @@ import control as ct
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.errors import DimensionError
+from cltr.errors import DimensionError, NonFiniteError
 from cltr.lti import frequency_response
 from cltr.observers import full_order_observer, state_feedback_loop, strictly_proper_plant
 from cltr.riccati import RiccatiSolution, solve_care
@@ -44,7 +44,7 @@ __all__ = [
 def _positive(name: str, value: float) -> float:
     value = float(value)
     if not np.isfinite(value):
-        raise DimensionError(f"{name} must be finite, got {value}")
+        raise NonFiniteError(f"{name} must be finite, got {value}")
     if value <= 0:
         raise DimensionError(f"{name} must be positive, got {value}")
     return value

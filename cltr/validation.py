@@ -126,6 +126,8 @@ def as_statespace(sys: SystemLike, *, name: str = "G", domain: Domain | None = N
         A, B, C, D = (np.asarray(m, dtype=float) for m in sys)
         A = as_matrix(f"{name}.A", A)
         n = A.shape[0]
+        if A.shape != (n, n):
+            raise DimensionError(f"{name}.A must be square, got {A.shape}")
         B = as_matrix(f"{name}.B", B, (n, None))
         C = as_matrix(f"{name}.C", C, (None, n))
         D = as_matrix(f"{name}.D", D, (C.shape[0], B.shape[1]))
