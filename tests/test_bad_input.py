@@ -42,11 +42,14 @@ G = two_by_two_example()
                                           0.1)), TimeDomainError, "continuous-time system is"),
     # unstabilizable / undetectable
     (lambda: lqr_loop_shaping(([[1.0, 0.0], [0.0, -1.0]], [[0.0], [1.0]], [[1.0, 1.0]], [[0.0]]),
-                              [[1.0, 1.0]], 1.0), StabilizabilityError, r"\(A, B\) is not stabilizable"),
+                              [[1.0, 1.0]], 1.0),
+     StabilizabilityError, r"\(A, B\) is not stabilizable"),
     (lambda: lqr_loop_shaping(([[1.0, 0.0], [0.0, -1.0]], [[1.0], [1.0]], [[1.0, 1.0]], [[0.0]]),
-                              [[0.0, 1.0]], 1.0), StabilizabilityError, r"\(A, H\) is not detectable"),
+                              [[0.0, 1.0]], 1.0),
+     StabilizabilityError, r"\(A, H\) is not detectable"),
     (lambda: kalman_bucy_filter(([[1.0, 0.0], [0.0, -1.0]], [[1.0], [1.0]], [[0.0, 1.0]],
-                                 [[0.0]]), 10.0), StabilizabilityError, r"\(A, C\) is not detectable"),
+                                 [[0.0]]), 10.0),
+     StabilizabilityError, r"\(A, C\) is not detectable"),
     # not a system
     (lambda: hinf_norm("G(s)"), DimensionError, "must be a StateSpace"),
 ])
