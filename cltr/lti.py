@@ -522,10 +522,11 @@ class SystemComparison:
         ‖G₁ − G₂‖∞ / ‖G₁‖∞ (exact), or ``None`` if either system is unstable.
     dc_gain_error
         Relative difference of the DC gains (``None`` if either has a pole at s = 0).
-    pole_error, zero_error
-        Largest relative distance between matched poles (zeros) of the minimal
-        realizations, ``inf`` if their numbers differ, ``None`` for zeros of
-        non-square systems.
+    pole_error
+        Largest relative distance between matched poles of the minimal
+        realizations, ``inf`` if their numbers differ.
+    zero_error
+        The same for transmission zeros, ``None`` for non-square systems.
     orders
         McMillan degrees (minimal orders) of the two systems.
     equivalent

@@ -60,8 +60,10 @@ class LQRDesign:
         The state-feedback gain K_c = R⁻¹BᵀP_c (u = −K_c x).
     riccati
         The verified solution P_c of (2.4-4).
-    H, rho
-        The weights Q = HᵀH and R = ρI.
+    H
+        The state weight, Q = HᵀH.
+    rho
+        The control weight ρ, R = ρI.
     target_loop
         L(s) = K_c(sI − A)⁻¹B.
     design_loop
@@ -226,16 +228,20 @@ class LQGLTRDesign:
 
     Attributes
     ----------
-    Kc, Kf
-        State-feedback and filter gains.
+    Kc
+        State-feedback gain K_c.
+    Kf
+        Filter gain K_f.
     controller
         K(s) = K_c(sI − A + BK_c + K_fC)⁻¹K_f, used as u = K(s)e.
     target_loop
         L(s) = K_c(sI − A)⁻¹B.
     recovered_loop
         K(s)G(s), the loop broken at the plant input, which approaches L(s).
-    lqr, kbf
-        The two Riccati designs behind the gains.
+    lqr
+        The LQR design behind K_c.
+    kbf
+        The Kalman–Bucy filter behind K_f.
     q
         The recovery parameter.
     """

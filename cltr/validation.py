@@ -149,7 +149,7 @@ def as_statespace(sys: SystemLike, *, name: str = "G", domain: Domain | None = N
 
 
 def require_square(sys: ct.StateSpace, name: str = "G") -> int:
-    """Return the size m of a square system, or raise :class:`DimensionError`."""
+    """Return the size m of a square system, or raise :class:`~cltr.errors.DimensionError`."""
     p, m = sys.noutputs, sys.ninputs
     if p != m:
         raise DimensionError(
@@ -187,7 +187,7 @@ def _pbh_failures(A: NDArray[np.float64], B: NDArray[np.float64], domain: Domain
 
 def require_stabilizable(A: ArrayLike, B: ArrayLike, *, domain: Domain = "continuous",
                          names: tuple[str, str] = ("A", "B")) -> None:
-    """Raise :class:`StabilizabilityError` unless (A, B) is stabilizable.
+    """Raise :class:`~cltr.errors.StabilizabilityError` unless (A, B) is stabilizable.
 
     The PBH test: every eigenvalue λ of A outside the stability region must
     satisfy rank [A − λI, B] = n.
@@ -211,7 +211,7 @@ def require_stabilizable(A: ArrayLike, B: ArrayLike, *, domain: Domain = "contin
 
 def require_detectable(A: ArrayLike, C: ArrayLike, *, domain: Domain = "continuous",
                        names: tuple[str, str] = ("A", "C")) -> None:
-    """Raise :class:`StabilizabilityError` unless (A, C) is detectable (dual PBH test)."""
+    """Raise :class:`~cltr.errors.StabilizabilityError` unless (A, C) is detectable (dual PBH)."""
     A = as_matrix(names[0], A)
     C = as_matrix(names[1], C, (None, A.shape[0]))
     failures = _pbh_failures(A.T, C.T, domain)

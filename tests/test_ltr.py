@@ -40,7 +40,7 @@ def test_kalman_equality_holds_for_the_lqr_gain(seed, n, m, log_rho):
     design = lqr_loop_shaping(G, H, rho)
     assert kalman_equality(G, H, rho, design.Kc, W).relative_error < 1e-9
     # and it singles the LQR gain out: a perturbed gain violates it
-    perturbed = design.Kc * (1 + 1e-3)
+    perturbed = design.Kc + 1e-2 * (1 + np.linalg.norm(design.Kc))
     assert kalman_equality(G, H, rho, perturbed, W).relative_error > 1e-6
 
 

@@ -1,0 +1,54 @@
+# Jupyter Book (v1) configuration. book/_config.yml is a link to this file, so
+# `jupyter-book build book/` finds it; paths below are relative to book/.
+title: "H∞/CLTR — a reproducibility book"
+author: "The cltr developers, after H. N. Al-Dawaish (1991)"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+
+execute:
+  execute_notebooks: force     # every build recomputes every number
+  allow_errors: false          # a failing cell fails the build
+  stderr_output: show          # warnings stay visible to the reader
+  timeout: 600
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+
+bibtex_bibfiles:
+  - references.bib
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: classic
+  binderhub_url: ""
+  colab_url: ""
+  thebe: false
+
+sphinx:
+  extra_extensions:
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
+  config:
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    napoleon_use_ivar: true
+    # numpy, scipy, python-control and matplotlib objects cannot be linked
+    # offline (no intersphinx); every reference to cltr itself must resolve.
+    nitpick_ignore_regex:
+      - ["py:(class|func|obj|meth|data)", "(numpy|np|scipy|control|ct|matplotlib)\\..*"]
+    bibtex_reference_style: label
+    bibtex_default_style: plain
+    html_show_copyright: false
+    suppress_warnings: ["mystnb.unknown_mime_type"]

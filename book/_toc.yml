@@ -1,0 +1,18 @@
+format: jb-book
+root: intro
+parts:
+  - caption: Reading guide
+    chapters:
+      - file: notation
+  - caption: Chapter 2 — continuous-time LQG/LTR
+    chapters:
+      - file: ch2/index
+        sections:
+          - file: ch2/sensitivity
+          - file: ch2/lqr_loop_shaping
+          - file: ch2/doyle_stein
+          - file: ch2/observers
+  - caption: Back matter
+    chapters:
+      - file: api
+      - file: bibliography

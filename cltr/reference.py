@@ -1,0 +1,155 @@
+"""The project's reference data: reading, regenerating and checking it.
+
+``data/reference/<name>.json`` holds the arrays of :data:`cltr.figures.FIGURES`
+``[name]`` as this project last regenerated them. They are written only by
+
+    python -m cltr.reference regenerate [NAME ...]
+
+and a change to them is a reviewed change. Notebooks call
+:func:`assert_matches_reference`, so a drift of any figure fails nbval.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from cltr.figures import FIGURES, FigureData
+
+__all__ = [
+    "DEFAULT_RTOL",
+    "ReferenceCheck",
+    "assert_matches_reference",
+    "check_reference",
+    "data_dir",
+    "load_reference",
+    "regenerate",
+]
+
+#: Relative tolerance of a reference comparison. On the development machine
+#: the arrays came out bit-identical with 1 and 2 BLAS threads; 1e-7 leaves
+#: room for other BLAS builds and CPUs while staying far below the printed
+#: precision (3–5 digits) of any thesis number.
+DEFAULT_RTOL = 1e-7
+
+
+def data_dir() -> Path:
+    """The repository's ``data/`` folder (override with the ``CLTR_DATA`` variable)."""
+    return Path(os.environ.get("CLTR_DATA", Path(__file__).resolve().parents[1] / "data"))
+
+
+def _reference_path(name: str) -> Path:
+    return data_dir() / "reference" / f"{name}.json"
+
+
+def load_reference(name: str) -> dict[str, np.ndarray]:
+    """The stored arrays of figure ``name``."""
+    path = _reference_path(name)
+    stored = json.loads(path.read_text())
+    return {key: np.asarray(value, dtype=float) for key, value in stored["arrays"].items()}
+
+
+@dataclass(frozen=True)
+class ReferenceCheck:
+    """The largest deviation of each array from its reference, relative to the array's size."""
+
+    name: str
+    deviations: dict[str, float]
+    missing: tuple[str, ...]
+    rtol: float
+
+    @property
+    def passed(self) -> bool:
+        """True when no array is missing and every deviation is within ``rtol``."""
+        return not self.missing and all(d <= self.rtol for d in self.deviations.values())
+
+    def report(self) -> str:
+        """One line per array, worst first."""
+        lines = [f"{self.name}: {'matches' if self.passed else 'DOES NOT MATCH'} its reference "
+                 f"(rtol {self.rtol:g})"]
+        for key, value in sorted(self.deviations.items(), key=lambda kv: -kv[1]):
+            lines.append(f"  {key:34s} {value:.2e}{'  <-- exceeds' if value > self.rtol else ''}")
+        lines.extend(f"  {key:34s} missing" for key in self.missing)
+        return "\n".join(lines)
+
+
+def _relative_deviation(computed: np.ndarray, stored: np.ndarray) -> float:
+    if computed.shape != stored.shape:
+        return float("inf")
+    if computed.size == 0:
+        return 0.0
+    both_inf = np.isinf(computed) & np.isinf(stored) & (np.sign(computed) == np.sign(stored))
+    difference = np.where(both_inf, 0.0, np.abs(computed - stored))
+    scale = np.maximum(np.abs(stored), 1e-12 * np.max(np.abs(stored[np.isfinite(stored)]),
+                                                       initial=1e-300))
+    return float(np.max(np.where(both_inf, 0.0, difference / scale)))
+
+
+def check_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCheck:
+    """Compare a figure's arrays, entry by entry relative to each entry, with the stored ones.
+
+    Entries far below an array's largest value are compared relative to
+    10⁻¹² of that value, so that round-off zeros do not count as deviations.
+    """
+    stored = load_reference(data.name)
+    deviations = {key: _relative_deviation(np.asarray(value, dtype=float), stored[key])
+                  for key, value in data.arrays.items() if key in stored}
+    missing = tuple(sorted(set(stored) ^ set(data.arrays)))
+    return ReferenceCheck(data.name, deviations, missing, rtol)
+
+
+def assert_matches_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCheck:
+    """Raise ``AssertionError`` with the full report unless ``data`` matches its reference."""
+    check = check_reference(data, rtol)
+    if not check.passed:
+        raise AssertionError(check.report())
+    return check
+
+
+def regenerate(names: Sequence[str] | None = None) -> list[Path]:
+    """Recompute figures and write their arrays to ``data/reference/``."""
+    written = []
+    for name in names or sorted(FIGURES):
+        data = FIGURES[name]()
+        path = _reference_path(name)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        payload = {"name": name, "title": data.title,
+                   "generated_by": "python -m cltr.reference regenerate",
+                   "arrays": {key: np.asarray(value, dtype=float).tolist()
+                              for key, value in data.arrays.items()}}
+        path.write_text(json.dumps(payload, indent=1, allow_nan=True) + "\n")
+        written.append(path)
+    return written
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Command line: ``regenerate`` writes references, ``check`` compares against them."""
+    parser = argparse.ArgumentParser(prog="python -m cltr.reference", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("action", choices=["regenerate", "check"])
+    parser.add_argument("names", nargs="*", help=f"figures to process (default all: "
+                                                 f"{', '.join(sorted(FIGURES))})")
+    args = parser.parse_args(argv)
+    unknown = sorted(set(args.names) - set(FIGURES))
+    if unknown:
+        parser.error(f"unknown figure name(s): {', '.join(unknown)}")
+    if args.action == "regenerate":
+        for path in regenerate(args.names):
+            print(f"wrote {path}")
+        return 0
+    failures = 0
+    for name in args.names or sorted(FIGURES):
+        check = check_reference(FIGURES[name]())
+        print(check.report())
+        failures += not check.passed
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
