@@ -83,6 +83,11 @@ def frequency_response(sys: SystemLike, omega: ArrayLike) -> NDArray[np.complex1
 
     Continuous systems are evaluated at s = jω, discrete ones at z = e^{jωT}
     (python-control's ``frequency_response``).
+
+    Examples
+    --------
+    >>> frequency_response(([[-1.0]], [[1.0]], [[1.0]], [[0.0]]), [1.0]).round(6)
+    array([[[0.5-0.5j]]])
     """
     G = as_statespace(sys, name="sys")
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
@@ -231,7 +236,17 @@ def loop_sensitivities(G: SystemLike, K: SystemLike) -> LoopSensitivities:
 # ----------------------------------------------------------------------------- stability, bandwidth
 
 def is_stable(sys: SystemLike) -> bool:
-    """True when every pole is in the open LHP (continuous) or open unit disc (discrete)."""
+    """True when every pole is in the open LHP (continuous) or open unit disc (discrete).
+
+    A pole on the boundary (an integrator, say) counts as unstable.
+
+    Examples
+    --------
+    >>> is_stable(([[-1.0]], [[1.0]], [[1.0]], [[0.0]]))
+    True
+    >>> is_stable(([[0.0]], [[1.0]], [[1.0]], [[0.0]]))
+    False
+    """
     G = as_statespace(sys, name="sys")
     return not bool(unstable_region(G.poles(), domain_of(G)).any())
 

@@ -42,7 +42,15 @@ __all__ = [
 
 
 def strictly_proper_plant(G: SystemLike, name: str = "G") -> ct.StateSpace:
-    """Return G as a continuous ``StateSpace`` after checking D = 0 (eq. 2.4-2)."""
+    """Return G as a continuous ``StateSpace`` after checking D = 0 (eq. 2.4-2).
+
+    Examples
+    --------
+    >>> strictly_proper_plant(([[-1.0]], [[1.0]], [[1.0]], [[0.5]]))
+    Traceback (most recent call last):
+    ...
+    cltr.errors.PlantAssumptionError: G must be strictly proper (D = 0, eq. 2.4-2) ...
+    """
     plant = as_statespace(G, name=name, domain="continuous")
     if np.any(plant.D != 0):
         raise PlantAssumptionError(
@@ -144,6 +152,12 @@ def output_coordinates(C: ArrayLike) -> NDArray[np.float64]:
     ------
     PlantAssumptionError
         If C does not have full row rank.
+
+    Examples
+    --------
+    >>> C = [[1.0, 1.0]]
+    >>> (np.asarray(C) @ np.linalg.inv(output_coordinates(C))).round(12) + 0.0
+    array([[1., 0.]])
     """
     C = as_matrix("C", C)
     if np.linalg.matrix_rank(C) < C.shape[0]:
@@ -182,6 +196,13 @@ def minimal_order_observer(G: SystemLike, Kc: ArrayLike, V2: ArrayLike) -> Luenb
         State-feedback gain (m × n), in the plant's own coordinates.
     V2
         Observer gain ((n − m) × p) in the output coordinates.
+
+    Examples
+    --------
+    >>> plant = ([[0.0, 1.0], [-2.0, -3.0]], [[1.0], [1.0]], [[1.0, 0.0]], [[0.0]])
+    >>> obs = minimal_order_observer(plant, [[1.0, 2.0]], [[3.0]])
+    >>> obs.D, obs.conditions(plant, [[1.0, 2.0]]).holds()
+    (array([[-6.]]), True)
     """
     plant = strictly_proper_plant(G)
     n, p = plant.nstates, plant.noutputs
@@ -234,6 +255,16 @@ def recovery_error(observer: LuenbergerObserver, G: SystemLike, Kc: ArrayLike) -
     """E(s) = M(s)(I + M(s))⁻¹(I + L(s)) with L(s) = K_c(sI − A)⁻¹B (section 2.4.2.1).
 
     It equals K_c(sI − A)⁻¹B − K(s)G(s) for every observer of the family.
+
+    Examples
+    --------
+    >>> plant = ([[0.0, 1.0], [-2.0, -3.0]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]])
+    >>> Kc, F = [[1.0, 1.0]], [[5.0], [4.0]]
+    >>> obs = full_order_observer(plant, Kc, F)
+    >>> E = recovery_error(obs, plant, Kc)
+    >>> direct = state_feedback_loop(plant, Kc) - obs.compensator() * as_statespace(plant)
+    >>> bool(abs(complex(E(2j)) - complex(direct(2j))) < 1e-12)
+    True
     """
     M = observer.recovery_matrix()
     identity = np.eye(M.noutputs)

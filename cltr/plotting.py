@@ -18,7 +18,13 @@ __all__ = ["db", "sigma_figure", "sigma_plot"]
 
 
 def db(values: ArrayLike) -> np.ndarray:
-    """20·log₁₀|x|, the thesis's dB scale for singular values."""
+    """20·log₁₀|x|, the thesis's dB scale for singular values.
+
+    Examples
+    --------
+    >>> db([1.0, 10.0, 0.1])
+    array([  0.,  20., -20.])
+    """
     return 20.0 * np.log10(np.abs(np.asarray(values, dtype=float)))
 
 

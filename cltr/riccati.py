@@ -195,6 +195,15 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
     return solution
 
 
+def _scipy_solution(solver: Callable[..., NDArray[np.float64]], A: NDArray, B: NDArray,
+                    Q: NDArray, R: NDArray, S: NDArray, domain: Domain) -> NDArray[np.float64]:
+    """Call a scipy ARE solver, turning its failures into :class:`RiccatiError`."""
+    try:
+        return solver(A, B, Q, R, s=S)
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise RiccatiError(f"{domain} ARE has no stabilizing solution: {exc}") from exc
+
+
 def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLike | None = None,
                *, require: Requirement = "psd", rtol: float = RESIDUAL_RTOL) -> RiccatiSolution:
     """Solve and verify AᵀX + XA − (XB + S)R⁻¹(BᵀX + Sᵀ) + Q = 0.
@@ -228,10 +237,7 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
     (True, 'positive definite')
     """
     A, B, Q, R, S = _weights(A, B, Q, R, S)
-    try:
-        X = sla.solve_continuous_are(A, B, Q, R, s=S)
-    except (np.linalg.LinAlgError, ValueError) as exc:
-        raise RiccatiError(f"continuous ARE has no stabilizing solution: {exc}") from exc
+    X = _scipy_solution(sla.solve_continuous_are, A, B, Q, R, S, "continuous")
 
     def evaluate(X: NDArray[np.float64]) -> _Evaluation:
         gain = np.linalg.solve(R, B.T @ X + S.T)
@@ -268,10 +274,7 @@ def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
     (True, True)
     """
     A, B, Q, R, S = _weights(A, B, Q, R, S)
-    try:
-        X = sla.solve_discrete_are(A, B, Q, R, s=S)
-    except (np.linalg.LinAlgError, ValueError) as exc:
-        raise RiccatiError(f"discrete ARE has no stabilizing solution: {exc}") from exc
+    X = _scipy_solution(sla.solve_discrete_are, A, B, Q, R, S, "discrete")
 
     def evaluate(X: NDArray[np.float64]) -> _Evaluation:
         gain = np.linalg.solve(R + B.T @ X @ B, B.T @ X @ A + S.T)

@@ -83,12 +83,25 @@ def domain_of(sys: ct.LTI) -> Domain:
 
     A system whose ``dt`` is ``None`` (python-control's "unspecified") counts as
     continuous.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> domain_of(ct.tf([1.0], [1.0, 1.0])), domain_of(ct.tf([1.0], [1.0, 0.5], 0.1))
+    ('continuous', 'discrete')
     """
     return "discrete" if ct.isdtime(sys, strict=True) else "continuous"
 
 
 def sample_period(sys: ct.LTI) -> float:
-    """Return the sampling period T of a discrete system (``dt=True`` means T = 1)."""
+    """Return the sampling period T of a discrete system (``dt=True`` means T = 1).
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> sample_period(ct.tf([1.0], [1.0, 0.5], 0.05))
+    0.05
+    """
     if domain_of(sys) != "discrete":
         raise TimeDomainError("a sampling period was asked of a continuous-time system")
     return 1.0 if sys.dt is True else float(sys.dt)
@@ -149,7 +162,16 @@ def as_statespace(sys: SystemLike, *, name: str = "G", domain: Domain | None = N
 
 
 def require_square(sys: ct.StateSpace, name: str = "G") -> int:
-    """Return the size m of a square system, or raise :class:`~cltr.errors.DimensionError`."""
+    """Return the size m of a square system, or raise :class:`~cltr.errors.DimensionError`.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> require_square(ct.ss([[-1.0]], [[1.0, 0.0]], [[1.0]], [[0.0, 0.0]]))
+    Traceback (most recent call last):
+    ...
+    cltr.errors.DimensionError: G must be square (as many outputs as inputs) for this loop; ...
+    """
     p, m = sys.noutputs, sys.ninputs
     if p != m:
         raise DimensionError(
@@ -164,6 +186,11 @@ def unstable_region(eigenvalues: NDArray[np.complex128], domain: Domain,
 
     ``margin`` moves the boundary inwards: with ``margin > 0`` a continuous
     eigenvalue counts as unstable when Re λ ≥ −margin.
+
+    Examples
+    --------
+    >>> unstable_region(np.array([-1.0, 0.0, 0.5j]), "continuous")
+    array([False,  True,  True])
     """
     if domain == "continuous":
         return eigenvalues.real >= -margin
@@ -211,7 +238,12 @@ def require_stabilizable(A: ArrayLike, B: ArrayLike, *, domain: Domain = "contin
 
 def require_detectable(A: ArrayLike, C: ArrayLike, *, domain: Domain = "continuous",
                        names: tuple[str, str] = ("A", "C")) -> None:
-    """Raise :class:`~cltr.errors.StabilizabilityError` unless (A, C) is detectable (dual PBH)."""
+    """Raise :class:`~cltr.errors.StabilizabilityError` unless (A, C) is detectable (dual PBH).
+
+    Examples
+    --------
+    >>> require_detectable([[1.0, 0.0], [0.0, -1.0]], [[1.0, 0.0]])   # detectable: no error
+    """
     A = as_matrix(names[0], A)
     C = as_matrix(names[1], C, (None, A.shape[0]))
     failures = _pbh_failures(A.T, C.T, domain)
