@@ -18,6 +18,12 @@ K(s) = K_c(sI − A + BK_c + K_fC)⁻¹K_f with a plus sign (section 2.4.2.2), a
 the target loop broken at the plant input is L(s) = K_c(sI − A)⁻¹B, which the
 recovered loop K(s)G(s) approaches. State feedback is u = −K_c x.
 
+The H∞ controllers close a generalized plant P as u = K(s)y (the lower LFT of
+eq. 2.5.1-4). For the mixed-sensitivity plants of :func:`augment` the
+measurement is y = e = r − y_p, so this is the same convention; the H∞/CLTR
+compensator is K(s) = −K_c(sI − A + B₂K_c + K_fC₂)⁻¹K_f, the thesis's formula
+of section 2.6.3, with C₂ = −C_p carrying the sign of e.
+
 Errors
 ------
 Every refusal is a :class:`~cltr.errors.CLTRError` whose message names the
@@ -29,6 +35,7 @@ from cltr.errors import (
     CLTRError,
     ConvergenceError,
     DimensionError,
+    InfeasibleGammaError,
     NonFiniteError,
     PlantAssumptionError,
     RiccatiError,
@@ -36,6 +43,8 @@ from cltr.errors import (
     TimeDomainError,
     UnstableSystemError,
 )
+from cltr.generalized import GeneralizedPlant, augment
+from cltr.hinf import HinfDesign, hinf_dgkf
 from cltr.lti import (
     HinfNorm,
     InternalStability,
@@ -64,6 +73,7 @@ from cltr.ltr import (
     lqg_ltr,
     lqr_loop_shaping,
 )
+from cltr.observer_design import appendix_a_observer, minimum_norm_observer_gain
 from cltr.observers import (
     LuenbergerObserver,
     full_order_observer,
@@ -72,7 +82,9 @@ from cltr.observers import (
     recovery_error,
     state_feedback_loop,
 )
+from cltr.recovery import HinfCLTRDesign, hinf_cltr
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
+from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
 
 __version__ = "0.1.0"
 
@@ -80,7 +92,12 @@ __all__ = [
     "CLTRError",
     "ConvergenceError",
     "DimensionError",
+    "GeneralizedPlant",
+    "HinfCLTRDesign",
+    "HinfDesign",
     "HinfNorm",
+    "HinfStateFeedback",
+    "InfeasibleGammaError",
     "InternalStability",
     "KalmanBucyFilter",
     "KalmanEquality",
@@ -95,6 +112,8 @@ __all__ = [
     "SystemComparison",
     "TimeDomainError",
     "UnstableSystemError",
+    "appendix_a_observer",
+    "augment",
     "bandwidth",
     "compare_systems",
     "crossing_frequencies",
@@ -102,7 +121,10 @@ __all__ = [
     "frequency_grid",
     "frequency_response",
     "full_order_observer",
+    "hinf_cltr",
+    "hinf_dgkf",
     "hinf_norm",
+    "hinf_state_feedback",
     "internal_stability",
     "is_stable",
     "kalman_bucy_filter",
@@ -114,6 +136,7 @@ __all__ = [
     "minimal_order_observer",
     "minimal_order_recovery_gain",
     "minimal_realization",
+    "minimum_norm_observer_gain",
     "recovery_error",
     "singular_values",
     "solve_care",

@@ -14,6 +14,7 @@ __all__ = [
     "CLTRError",
     "ConvergenceError",
     "DimensionError",
+    "InfeasibleGammaError",
     "NonFiniteError",
     "PlantAssumptionError",
     "RiccatiError",
@@ -56,6 +57,10 @@ class UnstableSystemError(CLTRError, ValueError):
 
 class RiccatiError(CLTRError):
     """An algebraic Riccati equation has no verified stabilizing solution."""
+
+
+class InfeasibleGammaError(CLTRError, ValueError):
+    """No controller achieves the requested H∞ level γ (an existence condition fails)."""
 
 
 class ConvergenceError(CLTRError):

@@ -11,6 +11,7 @@ fails any requested check raises :class:`~cltr.errors.RiccatiError`.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
@@ -148,8 +149,12 @@ def _refine(X: NDArray[np.float64], evaluate: Evaluator, correct: Corrector,
     error = np.inf
     for _ in range(max_steps):
         try:
-            delta = correct(current.closed_loop, current.residual)
-        except (np.linalg.LinAlgError, ValueError):
+            with warnings.catch_warnings():
+                # scipy warns (and perturbs) when the closed loop has eigenvalue pairs
+                # summing to ~0: the correction is then unreliable, so stop refining.
+                warnings.simplefilter("error", RuntimeWarning)
+                delta = correct(current.closed_loop, current.residual)
+        except (np.linalg.LinAlgError, ValueError, RuntimeWarning):
             break
         delta = (delta + delta.T) / 2
         candidate = X + delta

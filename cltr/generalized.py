@@ -1,0 +1,272 @@
+"""Generalized plants P(s) and the mixed-sensitivity augmentation (thesis section 2.5.5.1).
+
+A generalized plant has exogenous inputs w, controls u, errors z and
+measurements y (eq. 2.6.1-1):
+
+    ẋ = A x + B₁ w + B₂ u
+    z = C₁ x + D₁₁ w + D₁₂ u
+    y = C₂ x + D₂₁ w + D₂₂ u
+
+and a controller closes it as u = K(s) y (the lower LFT of eq. 2.5.1-4).
+In the mixed-sensitivity set-up y is the tracking error e = r − y_p, so this
+is the same u = K(s)e convention as every other controller of :mod:`cltr`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from cltr.errors import DimensionError, PlantAssumptionError
+from cltr.validation import SystemLike, as_matrix, as_statespace
+from cltr.weights import Weight, realize_weight
+
+__all__ = ["GeneralizedPlant", "augment"]
+
+
+@dataclass(frozen=True)
+class GeneralizedPlant:
+    """A continuous generalized plant [A B₁ B₂; C₁ D₁₁ D₁₂; C₂ D₂₁ D₂₂].
+
+    Built by keyword, ``GeneralizedPlant(A=..., B1=..., B2=..., C1=..., D11=..., D12=...,
+    C2=..., D21=..., D22=...)``. ``C2``, ``D21`` and ``D22`` may be omitted for a
+    pure state-feedback problem (then there is no measured output); ``D11``,
+    ``D12``, ``D21`` and ``D22`` default to zero.
+
+    Examples
+    --------
+    >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0], [0.0]],
+    ...                      D12=[[0.0], [1.0]], C2=[[1.0]], D21=[[1.0]])
+    >>> P.n, P.nw, P.nu, P.nz, P.ny
+    (1, 1, 1, 2, 1)
+    >>> P.ss.ninputs, P.ss.noutputs
+    (2, 3)
+    """
+
+    A: NDArray[np.float64]
+    B1: NDArray[np.float64]
+    B2: NDArray[np.float64]
+    C1: NDArray[np.float64]
+    D11: NDArray[np.float64] | None = None
+    D12: NDArray[np.float64] | None = None
+    C2: NDArray[np.float64] | None = None
+    D21: NDArray[np.float64] | None = None
+    D22: NDArray[np.float64] | None = None
+
+    def __post_init__(self) -> None:
+        A = as_matrix("A", self.A)
+        n = A.shape[0]
+        if A.shape != (n, n):
+            raise DimensionError(f"A must be square, got {A.shape}")
+        B1 = as_matrix("B1", self.B1, (n, None))
+        B2 = as_matrix("B2", self.B2, (n, None))
+        C1 = as_matrix("C1", self.C1, (None, n))
+        nw, nu, nz = B1.shape[1], B2.shape[1], C1.shape[0]
+        values = {"A": A, "B1": B1, "B2": B2, "C1": C1,
+                  "D11": self._block("D11", self.D11, nz, nw),
+                  "D12": self._block("D12", self.D12, nz, nu)}
+        if self.C2 is None:
+            if self.D21 is not None or self.D22 is not None:
+                raise DimensionError("D21 and D22 need C2 (the measured output) to be given")
+        else:
+            C2 = as_matrix("C2", self.C2, (None, n))
+            ny = C2.shape[0]
+            values.update(C2=C2, D21=self._block("D21", self.D21, ny, nw),
+                          D22=self._block("D22", self.D22, ny, nu))
+        for key, value in values.items():
+            value.setflags(write=False)
+            object.__setattr__(self, key, value)
+
+    @staticmethod
+    def _block(name: str, value: ArrayLike | None, rows: int, cols: int) -> NDArray[np.float64]:
+        return np.zeros((rows, cols)) if value is None else as_matrix(name, value, (rows, cols))
+
+    @property
+    def n(self) -> int:
+        """Number of states."""
+        return self.A.shape[0]
+
+    @property
+    def nw(self) -> int:
+        """Number of exogenous inputs w."""
+        return self.B1.shape[1]
+
+    @property
+    def nu(self) -> int:
+        """Number of control inputs u."""
+        return self.B2.shape[1]
+
+    @property
+    def nz(self) -> int:
+        """Number of errors z."""
+        return self.C1.shape[0]
+
+    @property
+    def ny(self) -> int:
+        """Number of measured outputs y (0 for a pure state-feedback problem)."""
+        return 0 if self.C2 is None else self.C2.shape[0]
+
+    @property
+    def ss(self) -> ct.StateSpace:
+        """The plant as a ``StateSpace`` with inputs [w; u] and outputs [z; y]."""
+        B = np.hstack([self.B1, self.B2])
+        C, D = self.C1, np.hstack([self.D11, self.D12])
+        outputs = [f"z[{i}]" for i in range(self.nz)]
+        if self.C2 is not None:
+            C = np.vstack([C, self.C2])
+            D = np.vstack([D, np.hstack([self.D21, self.D22])])
+            outputs += [f"y[{i}]" for i in range(self.ny)]
+        inputs = [f"w[{i}]" for i in range(self.nw)] + [f"u[{i}]" for i in range(self.nu)]
+        return ct.ss(self.A, B, C, D, inputs=inputs, outputs=outputs)
+
+    def require_measurement(self) -> None:
+        """Raise unless the plant has a measured output (C₂ given)."""
+        if self.C2 is None:
+            raise DimensionError("this method needs the measured output y: give C2 (and D21)")
+
+    def closed_loop(self, K: SystemLike) -> ct.StateSpace:
+        """The lower LFT T_zw = P₁₁ + P₁₂K(I − P₂₂K)⁻¹P₂₁ with u = K(s)y (eq. 2.5.1-4).
+
+        Raises
+        ------
+        DimensionError
+            If K does not map the ny measurements to the nu controls, or the
+            loop is ill-posed (I − D₂₂D_K singular).
+        """
+        self.require_measurement()
+        Ks = as_statespace(K, name="K", domain="continuous")
+        if (Ks.ninputs, Ks.noutputs) != (self.ny, self.nu):
+            raise DimensionError(
+                f"K must map the {self.ny} measurements to the {self.nu} controls; "
+                f"it has {Ks.ninputs} inputs and {Ks.noutputs} outputs")
+        loop = np.eye(self.ny) - self.D22 @ Ks.D
+        if np.linalg.cond(loop) > 1e12:
+            raise DimensionError("the LFT is ill-posed: I − D22 D_K is singular")
+        # y = M⁻¹(C2 x + D22 C_K x_K + D21 w), u = C_K x_K + D_K y
+        inverse = np.linalg.inv(loop)
+        Cy = inverse @ np.hstack([self.C2, self.D22 @ Ks.C])
+        Dy = inverse @ self.D21
+        Cu = np.hstack([np.zeros((self.nu, self.n)), Ks.C]) + Ks.D @ Cy
+        Du = Ks.D @ Dy
+        A = np.block([[self.A, np.zeros((self.n, Ks.nstates))],
+                      [np.zeros((Ks.nstates, self.n)), Ks.A]])
+        A = A + np.vstack([self.B2 @ Cu, Ks.B @ Cy])
+        B = np.vstack([self.B1 + self.B2 @ Du, Ks.B @ Dy])
+        C = np.hstack([self.C1, np.zeros((self.nz, Ks.nstates))]) + self.D12 @ Cu
+        D = self.D11 + self.D12 @ Du
+        return ct.ss(A, B, C, D)
+
+    def state_feedback_closed_loop(self, Kc: ArrayLike) -> ct.StateSpace:
+        """T_cs(s) = (C₁ − D₁₂K_c)(sI − A + B₂K_c)⁻¹B₁ + D₁₁ with u = −K_c x (eq. 2.6.2-3)."""
+        gain = as_matrix("Kc", Kc, (self.nu, self.n))
+        return ct.ss(self.A - self.B2 @ gain, self.B1, self.C1 - self.D12 @ gain, self.D11)
+
+
+def _markov_terms(G: ct.StateSpace, weight: Weight) -> tuple[NDArray, NDArray]:
+    """C₁ and D₁₂ contributions of W's polynomial part Σ P_k s^k acting on y_p = G u.
+
+    s^k y_p = C A^k x + C A^{k−1} B u, valid when D = 0 and C A^j B = 0 for
+    j < k − 1 (otherwise W G is improper and no state space realizes it).
+    """
+    C_term = np.zeros((weight.size, G.nstates))
+    D_term = np.zeros((weight.size, G.ninputs))
+    for k, P in enumerate(weight.polynomial, start=1):
+        if not np.any(P):
+            continue
+        markov = [G.D] + [G.C @ np.linalg.matrix_power(G.A, j) @ G.B for j in range(k - 1)]
+        scale = max(1.0, float(np.abs(G.C).max() * np.abs(G.B).max()))
+        if any(np.abs(M).max(initial=0.0) > 1e-12 * scale for M in markov):
+            raise PlantAssumptionError(
+                f"the improper weight term s^{k} on T needs a plant of relative degree ≥ {k} "
+                "(W(s)G(s) must be proper)")
+        C_term = C_term + P @ G.C @ np.linalg.matrix_power(G.A, k)
+        D_term = D_term + P @ G.C @ np.linalg.matrix_power(G.A, k - 1) @ G.B
+    return C_term, D_term
+
+
+def augment(G: SystemLike, *, ws: object = None, wks: object = None, wt: object = None
+            ) -> GeneralizedPlant:
+    """The mixed-sensitivity generalized plant of section 2.5.5.1.
+
+    With w = r and the measurement y = e = r − y_p (so D₂₁ = I, D₂₂ = −D_p),
+    the errors are z = [W_S e; W_KS u; W_T y_p] for the weights given, so that
+    the closed loop is T_zw = [W_S S; W_KS KS; W_T T]. ``ws`` is the thesis's
+    W₁ (on S), ``wt`` its W₂ (on T); ``wks`` is the control weight of MATLAB's
+    three-weight form (``augw``'s W2). The states are ordered [x_p; x_ws;
+    x_wks; x_wt], as in the thesis.
+
+    Improper ``wt`` (e.g. s/2000 of section 4.5) is absorbed into C₁ and D₁₂
+    through the plant's Markov parameters, which needs W_T G to be proper.
+
+    Raises
+    ------
+    DimensionError
+        If a weight has the wrong size or no weight is given.
+    PlantAssumptionError
+        If ``ws`` or ``wks`` is improper, or W_T G is improper.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> G = ct.tf([9000.0], [1.0, 30.0, 700.0, 1000.0])
+    >>> P = augment(G, ws=ct.tf([5.0], [1.0, 0.001]), wt=ct.tf([9.5, 95.0], [1.0, 300.0]))
+    >>> P.n, P.nz, P.ny, float(np.abs(P.D12).max())
+    (5, 2, 1, 0.0)
+    """
+    plant = as_statespace(G, name="G", domain="continuous")
+    p, m = plant.noutputs, plant.ninputs
+    if ws is None and wks is None and wt is None:
+        raise DimensionError("augment needs at least one of ws, wks, wt")
+    parts = []
+    for name, spec, size in (("ws", ws, p), ("wks", wks, m), ("wt", wt, p)):
+        if spec is None:
+            continue
+        weight = realize_weight(spec, size, name)
+        if weight.polynomial and name != "wt":
+            raise PlantAssumptionError(
+                f"{name} must be proper; only the weight on T (wt) may be improper")
+        parts.append((name, weight))
+    n_p = plant.nstates
+    offsets, total = [], n_p
+    for _, weight in parts:
+        offsets.append(total)
+        total += weight.proper.nstates
+    A = np.zeros((total, total))
+    A[:n_p, :n_p] = plant.A
+    B1 = np.zeros((total, p))
+    B2 = np.zeros((total, m))
+    B2[:n_p] = plant.B
+    C1_list, D11_list, D12_list = [], [], []
+    for (name, weight), offset in zip(parts, offsets, strict=True):
+        W = weight.proper
+        k = W.nstates
+        block = slice(offset, offset + k)
+        A[block, block] = W.A
+        C1 = np.zeros((weight.size, total))
+        C1[:, block] = W.C
+        if name == "ws":            # input e = w − C_p x_p − D_p u
+            A[block, :n_p] = -W.B @ plant.C
+            B1[block] = W.B
+            B2[block] = -W.B @ plant.D
+            C1[:, :n_p] = -W.D @ plant.C
+            D11_list.append(W.D)
+            D12_list.append(-W.D @ plant.D)
+        elif name == "wks":         # input u
+            B2[block] = W.B
+            D11_list.append(np.zeros((m, p)))
+            D12_list.append(W.D)
+        else:                       # input y_p = C_p x_p + D_p u
+            A[block, :n_p] = W.B @ plant.C
+            B2[block] = W.B @ plant.D
+            C_poly, D_poly = _markov_terms(plant, weight)
+            C1[:, :n_p] = W.D @ plant.C + C_poly
+            D11_list.append(np.zeros((p, p)))
+            D12_list.append(W.D @ plant.D + D_poly)
+        C1_list.append(C1)
+    C2 = np.zeros((p, total))
+    C2[:, :n_p] = -plant.C
+    return GeneralizedPlant(A=A, B1=B1, B2=B2, C1=np.vstack(C1_list), D11=np.vstack(D11_list),
+                            D12=np.vstack(D12_list), C2=C2, D21=np.eye(p), D22=-plant.D)

@@ -1,0 +1,243 @@
+"""Output-feedback H∞ synthesis by two Riccati equations (thesis section 2.5.5.2, [13]).
+
+The central controller of Doyle, Glover, Khargonekar and Francis in the
+general form of Glover and Doyle (1988), which covers D₁₁ ≠ 0 and
+non-orthogonal D₁₂ᵀC₁, B₁D₂₁ᵀ. With D₁₁ = 0, D₁₂ᵀ[C₁ D₁₂] = [0 I] and
+[B₁; D₂₁]D₂₁ᵀ = [0; I] it reduces to the thesis's formulas
+
+    AᵀX + XA + X(γ⁻²B₁B₁ᵀ − B₂B₂ᵀ)X + C₁ᵀC₁ = 0              (2.5.5.2-1)
+    AY + YAᵀ + Y(γ⁻²C₁ᵀC₁ − C₂ᵀC₂)Y + B₁B₁ᵀ = 0              (2.5.5.2-2)
+    K(s) = [Â B̂; Ĉ 0],  Ĉ = −B₂ᵀX,  B̂ = (I − γ⁻²YX)⁻¹YC₂ᵀ,
+    Â = A + γ⁻²B₁B₁ᵀX + B₂Ĉ − B̂C₂,
+
+with the three existence conditions X ≥ 0, Y ≥ 0, ρ(XY) < γ². Full-rank but
+unnormalized D₁₂, D₂₁ are normalized by orthogonal transformations of z and
+w (which preserve ‖T_zw‖∞) and scalings of u and y; D₂₂ ≠ 0 is removed by a
+loop shift. The controller is used as u = K(s)y.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+from numpy.typing import NDArray
+
+from cltr.errors import InfeasibleGammaError, PlantAssumptionError, RiccatiError
+from cltr.gamma_search import GammaTrial, bisect_gamma
+from cltr.generalized import GeneralizedPlant
+from cltr.lti import hinf_norm, is_stable
+from cltr.riccati import RiccatiSolution, solve_care
+from cltr.validation import require_detectable, require_stabilizable
+
+__all__ = ["HinfDesign", "hinf_dgkf"]
+
+
+@dataclass(frozen=True)
+class HinfDesign:
+    """A two-Riccati H∞ design.
+
+    Attributes
+    ----------
+    gamma
+        The level γ the controller was built for (the smallest feasible γ
+        found when searching).
+    controller
+        The central controller K(s), used as u = K(s)y.
+    X
+        Verified solution of the control Riccati equation (2.5.5.2-1).
+    Y
+        Verified solution of the filter Riccati equation (2.5.5.2-2).
+    spectral_radius
+        ρ(XY), below γ².
+    closed_loop
+        T_zw with the controller in place.
+    closed_loop_norm
+        ‖T_zw‖∞, computed exactly; below γ.
+    trials
+        Every γ tried, with why it passed or failed.
+    """
+
+    gamma: float
+    controller: ct.StateSpace
+    X: RiccatiSolution
+    Y: RiccatiSolution
+    spectral_radius: float
+    closed_loop: ct.StateSpace
+    closed_loop_norm: float
+    trials: tuple[GammaTrial, ...]
+
+
+@dataclass(frozen=True)
+class _Normalized:
+    """The plant after z, w rotations and u, y scalings that make D₁₂ = [0; I], D₂₁ = [0 I]."""
+
+    A: NDArray
+    B1: NDArray
+    B2: NDArray
+    C1: NDArray
+    C2: NDArray
+    D11: NDArray
+    D22: NDArray
+    u_scale: NDArray   # u = u_scale ũ
+    y_scale: NDArray   # ỹ = y_scale y
+
+
+def _normalize(P: GeneralizedPlant) -> _Normalized:
+    """Rotate and scale P so that D₁₂ = [0; I] and D₂₁ = [0 I] (full rank required)."""
+    nz, nu, nw, ny = P.nz, P.nu, P.nw, P.ny
+    U12, s12, V12t = np.linalg.svd(P.D12)
+    if nu > nz or s12.size < nu or s12[-1] <= 1e-12 * max(1.0, s12[0]):
+        raise PlantAssumptionError(
+            f"DGKF needs D12 of full column rank {nu}; its singular values are "
+            f"{np.array2string(s12, precision=3)}. Add a control weight (augment(..., wks=...)) "
+            "or use hinf_state_feedback, which handles any rank of D12")
+    U21, s21, V21t = np.linalg.svd(P.D21)
+    if ny > nw or s21.size < ny or s21[-1] <= 1e-12 * max(1.0, s21[0]):
+        raise PlantAssumptionError(
+            f"DGKF needs D21 of full row rank {ny}; its singular values are "
+            f"{np.array2string(s21, precision=3)}")
+    theta_z = np.vstack([U12[:, nu:].T, U12[:, :nu].T])          # z̃ = Θ_z z
+    u_scale = V12t.T @ np.diag(1.0 / s12)
+    V21 = V21t.T
+    theta_w = np.hstack([V21[:, ny:], V21[:, :ny]])             # w = Θ_w w̃
+    y_scale = np.diag(1.0 / s21) @ U21.T
+    return _Normalized(
+        A=P.A, B1=P.B1 @ theta_w, B2=P.B2 @ u_scale, C1=theta_z @ P.C1, C2=y_scale @ P.C2,
+        D11=theta_z @ P.D11 @ theta_w, D22=y_scale @ P.D22 @ u_scale,
+        u_scale=u_scale, y_scale=y_scale)
+
+
+def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int
+                        ) -> tuple[ct.StateSpace, RiccatiSolution, RiccatiSolution, float]:
+    """Glover–Doyle central controller at level γ for a normalized plant, D₂₂ = 0."""
+    n, nw, nz = N.A.shape[0], N.B1.shape[1], N.C1.shape[0]
+    D11 = N.D11
+    D1111, D1112 = D11[:nz - nu, :nw - ny], D11[:nz - nu, nw - ny:]
+    D1121, D1122 = D11[nz - nu:, :nw - ny], D11[nz - nu:, nw - ny:]
+    bound = _feedthrough_bound(D11, nu, ny)
+    if not gamma > bound:
+        raise InfeasibleGammaError(
+            f"γ = {gamma:.6g} is not above the feedthrough bound {bound:.6g} "
+            "(max σ̄ of [D1111 D1112] and [D1111; D1121])")
+    D12 = np.vstack([np.zeros((nz - nu, nu)), np.eye(nu)])
+    D21 = np.hstack([np.zeros((ny, nw - ny)), np.eye(ny)])
+    D1dot = np.hstack([D11, D12])
+    Ddot1 = np.vstack([D11, D21])
+    B = np.hstack([N.B1, N.B2])
+    C = np.vstack([N.C1, N.C2])
+    R = D1dot.T @ D1dot - np.diag(np.r_[np.full(nw, gamma**2), np.zeros(nu)])
+    Rt = Ddot1 @ Ddot1.T - np.diag(np.r_[np.full(nz, gamma**2), np.zeros(ny)])
+    try:
+        X = solve_care(N.A, B, N.C1.T @ N.C1, R, S=N.C1.T @ D1dot)
+    except RiccatiError as exc:
+        raise InfeasibleGammaError(f"X (2.5.5.2-1) fails: {exc}") from exc
+    try:
+        Y = solve_care(N.A.T, C.T, N.B1 @ N.B1.T, Rt, S=N.B1 @ Ddot1.T)
+    except RiccatiError as exc:
+        raise InfeasibleGammaError(f"Y (2.5.5.2-2) fails: {exc}") from exc
+    radius = float(np.max(np.abs(np.linalg.eigvals(X.X @ Y.X))))
+    if not radius < gamma**2:
+        raise InfeasibleGammaError(f"ρ(XY) = {radius:.6g} is not below γ² = {gamma**2:.6g}")
+    F = -X.gain                                   # (nw + nu) × n
+    L = -Y.gain.T                                 # n × (nz + ny)
+    F12, F2 = F[nw - ny:nw], F[nw:]
+    L12, L2 = L[:, nz - nu:nz], L[:, nz:]
+    eye_nu, eye_ny = np.eye(nu), np.eye(ny)
+    if D1111.size:
+        inner_row = np.linalg.inv(gamma**2 * np.eye(nz - nu) - D1111 @ D1111.T)
+        inner_col = np.linalg.inv(gamma**2 * np.eye(nw - ny) - D1111.T @ D1111)
+        D11_hat = -D1121 @ D1111.T @ inner_row @ D1112 - D1122
+        D12_hat = np.linalg.cholesky(eye_nu - D1121 @ inner_col @ D1121.T)
+        D21_hat = np.linalg.cholesky(eye_ny - D1112.T @ inner_row @ D1112).T
+    else:
+        D11_hat = -D1122
+        D12_hat = np.linalg.cholesky(eye_nu - (D1121 @ D1121.T / gamma**2 if D1121.size
+                                               else 0 * eye_nu))
+        D21_hat = np.linalg.cholesky(eye_ny - (D1112.T @ D1112 / gamma**2 if D1112.size
+                                               else 0 * eye_ny)).T
+    Z = np.linalg.inv(np.eye(n) - Y.X @ X.X / gamma**2)
+    B2_hat = Z @ (N.B2 + L12) @ D12_hat
+    C2_hat = -D21_hat @ (N.C2 + F12)
+    B1_hat = -Z @ L2 + B2_hat @ np.linalg.solve(D12_hat, D11_hat)
+    C1_hat = F2 + D11_hat @ np.linalg.solve(D21_hat, C2_hat)
+    A_hat = N.A + B @ F + B1_hat @ np.linalg.solve(D21_hat, C2_hat)
+    return ct.ss(A_hat, B1_hat, C1_hat, D11_hat), X, Y, radius
+
+
+def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4
+              ) -> HinfDesign:
+    """Two-Riccati H∞ output feedback: the central controller, or the optimal γ by bisection.
+
+    Parameters
+    ----------
+    P
+        Generalized plant with a measured output; D₁₂ of full column rank and
+        D₂₁ of full row rank (not necessarily normalized).
+    gamma
+        The level γ; ``None`` searches the smallest feasible γ to relative
+        tolerance ``tol`` and records every trial.
+    tol
+        Relative tolerance of the γ search.
+
+    Raises
+    ------
+    PlantAssumptionError
+        If D₁₂ or D₂₁ is rank deficient.
+    StabilizabilityError
+        If (A, B₂) is not stabilizable or (A, C₂) not detectable.
+    InfeasibleGammaError
+        If an explicitly given γ fails an existence condition (the message says
+        which) or the controller does not achieve ‖T_zw‖∞ < γ.
+
+    Examples
+    --------
+    >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1.0, 0.0]], B2=[[1.0]], C1=[[1.0], [0.0]],
+    ...                      D12=[[0.0], [1.0]], C2=[[1.0]], D21=[[0.0, 1.0]])
+    >>> design = hinf_dgkf(P, tol=1e-6)
+    >>> bool(design.closed_loop_norm < design.gamma), round(design.gamma, 4)
+    (True, 0.7321)
+    """
+    P.require_measurement()
+    require_stabilizable(P.A, P.B2, names=("A", "B2"))
+    require_detectable(P.A, P.C2, names=("A", "C2"))
+    normalized = _normalize(P)
+
+    def attempt(level: float) -> HinfDesign:
+        controller, X, Y, radius = _central_controller(normalized, level, P.nu, P.ny)
+        if np.any(normalized.D22):
+            controller = ct.feedback(controller, ct.ss([], [], [], normalized.D22))
+        controller = ct.ss(controller.A, controller.B @ normalized.y_scale,
+                           normalized.u_scale @ controller.C,
+                           normalized.u_scale @ controller.D @ normalized.y_scale)
+        closed = P.closed_loop(controller)
+        if not is_stable(closed):
+            raise InfeasibleGammaError(f"γ = {level:.6g}: the closed loop is not stable")
+        norm = hinf_norm(closed).norm
+        if not norm < level:
+            raise InfeasibleGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not below γ")
+        return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
+                          closed_loop=closed, closed_loop_norm=norm, trials=())
+
+    if gamma is not None:
+        design = attempt(float(gamma))
+        return _with_trials(design, (GammaTrial(float(gamma), True, "feasible"),))
+    search = bisect_gamma(attempt, lower=_feedthrough_bound(normalized.D11, P.nu, P.ny),
+                          tol=tol)
+    return _with_trials(search.result, search.trials)
+
+
+def _feedthrough_bound(D11: NDArray, nu: int, ny: int) -> float:
+    """max(σ̄[D₁₁₁₁ D₁₁₁₂], σ̄[D₁₁₁₁; D₁₁₂₁]): no controller can push ‖T_zw‖∞ below it.
+
+    D₁₁ is that of the normalized plant, whose last nu rows meet u and last ny
+    columns meet y.
+    """
+    nz, nw = D11.shape
+    parts = [D11[:nz - nu, :], D11[:, :nw - ny]]
+    return max((float(np.linalg.norm(p, 2)) for p in parts if p.size), default=0.0)
+
+
+def _with_trials(design: HinfDesign, trials: tuple[GammaTrial, ...]) -> HinfDesign:
+    return HinfDesign(**{**design.__dict__, "trials": trials})

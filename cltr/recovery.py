@@ -1,0 +1,203 @@
+"""H∞ state feedback with closed-loop transfer recovery, H∞/CLTR (thesis sections 2.6.1, 2.6.3).
+
+Step 1 designs the H∞ state-feedback gain K_c (:func:`cltr.hinf_state_feedback`).
+Step 2 estimates the state with the full-order observer (2.6.1-3),
+x̂' = (A − K_fC₂)x̂ + K_f y + B₂u, u = −K_c x̂. With it the closed loop is
+
+    T_c(s) = T_cs(s) + α(s)(B₁ − K_fD₂₁),                          (2.6.3-10)
+
+so K_fD₂₁ = B₁ recovers T_cs exactly; for the mixed-sensitivity plants of
+section 2.5.5.1 (D₂₁ = I) that is **K_f = B₁**, admissible when A − B₁C₂ is
+stable, i.e. when the plant (and the weights) are stable. The controller is
+
+    K(s) = −K_c(sI − A + B₂K_c + K_fC₂)⁻¹K_f,
+
+used as u = K(s)y with y = e = r − y_p: the same negative-feedback convention
+as every other :mod:`cltr` controller. Two cases the thesis treats when
+A − B₁D₂₁⁻¹C₂ is not stable:
+
+- **poles at the origin** only: the design model's zero eigenvalues are moved
+  to a small λ < 0 (``origin_shift``), the design is done on that model, and
+  the loop is then closed on the true plant;
+- **other unstable poles**: approximate recovery with K_f = B₁D₂₁⁻¹ + ΔK,
+  where ΔK acts only on the unstable modes and ‖ΔK‖_F is minimized subject to
+  A − K_fC₂ being stable (appendix A), see :mod:`cltr.observer_design`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import control as ct
+import numpy as np
+from numpy.typing import NDArray
+
+from cltr.errors import PlantAssumptionError, UnstableSystemError
+from cltr.generalized import GeneralizedPlant
+from cltr.lti import hinf_norm, is_stable
+from cltr.observer_design import MinimumNormGain, minimum_norm_observer_gain
+from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
+from cltr.validation import require_detectable, unstable_region
+
+__all__ = ["HinfCLTRDesign", "hinf_cltr", "observer_compensator"]
+
+Recovery = Literal["perfect", "origin-shift", "approximate"]
+
+
+@dataclass(frozen=True)
+class HinfCLTRDesign:
+    """An H∞/CLTR design.
+
+    Attributes
+    ----------
+    gamma
+        The state-feedback level γ.
+    Kc
+        H∞ state-feedback gain (u = −K_c x̂).
+    Kf
+        Observer gain.
+    controller
+        K(s) = −K_c(sI − A + B₂K_c + K_fC₂)⁻¹K_f, used as u = K(s)y.
+    closed_loop
+        T_c: the true plant closed by ``controller``.
+    state_feedback_loop
+        T_cs of eq. (2.6.2-3) for the true plant and K_c.
+    recovery_error
+        ‖T_c − T_cs‖∞, exact.
+    closed_loop_norm
+        ‖T_c‖∞, exact.
+    recovery
+        ``"perfect"``, ``"origin-shift"`` or ``"approximate"``.
+    state_feedback
+        The step-1 design (on the design model).
+    observer_gain_design
+        For approximate recovery, the minimum-norm correction and its baseline.
+    """
+
+    gamma: float
+    Kc: NDArray[np.float64]
+    Kf: NDArray[np.float64]
+    controller: ct.StateSpace
+    closed_loop: ct.StateSpace
+    state_feedback_loop: ct.StateSpace
+    recovery_error: float
+    closed_loop_norm: float
+    recovery: Recovery
+    state_feedback: HinfStateFeedback
+    observer_gain_design: MinimumNormGain | None
+
+
+def observer_compensator(P: GeneralizedPlant, Kc: NDArray, Kf: NDArray) -> ct.StateSpace:
+    """K(s) = −K_c(sI − A + B₂K_c + K_fC₂ − K_fD₂₂K_c)⁻¹K_f from (2.6.1-2), (2.6.1-3).
+
+    The observer subtracts the feedthrough D₂₂u from y; with D₂₂ = 0 (the
+    thesis's assumption) this is the thesis's formula.
+
+    Examples
+    --------
+    >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0]],
+    ...                      C2=[[-1.0]], D21=[[1.0]])
+    >>> K = observer_compensator(P, np.array([[2.0]]), np.array([[1.0]]))
+    >>> float(K.dcgain())
+    -1.0
+    """
+    P.require_measurement()
+    A_K = P.A - P.B2 @ Kc - Kf @ P.C2 + Kf @ P.D22 @ Kc
+    return ct.ss(A_K, Kf, -Kc, np.zeros((P.nu, P.ny)))
+
+
+def _origin_projector(M: NDArray, tol: float) -> NDArray:
+    """Spectral projector of M onto the eigenvalues at the origin."""
+    values, right = np.linalg.eig(M)
+    at_origin = np.abs(values) <= tol
+    left = np.linalg.inv(right)
+    projector = right[:, at_origin] @ left[at_origin, :]
+    return np.real_if_close(projector, tol=1e6).real
+
+
+def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
+              origin_shift: float = -1e-3, observer_margin: float = 1.0) -> HinfCLTRDesign:
+    """Design an H∞/CLTR controller: H∞ state feedback, then closed-loop transfer recovery.
+
+    Parameters
+    ----------
+    P
+        Generalized plant with D₂₁ square and invertible (D₂₁ = I for
+        :func:`cltr.augment`).
+    gamma
+        State-feedback level γ; ``None`` searches the optimum to ``tol``.
+    tol
+        Relative tolerance of the γ search.
+    origin_shift
+        The λ < 0 to which eigenvalues of A − B₁D₂₁⁻¹C₂ at the origin are moved
+        in the design model (section 2.6.3).
+    observer_margin
+        For other unstable plants, the observer poles of the unstable part must
+        have real part ≤ −``observer_margin``. The infimum of ‖ΔK‖_F is not
+        attained (it is approached as those poles reach the imaginary axis,
+        see appendix A), and slow observer poles make the recovery error large
+        at low frequency, so the margin trades ‖ΔK‖_F against ‖T_c − T_cs‖∞.
+
+    Raises
+    ------
+    PlantAssumptionError
+        If D₂₁ is not square and invertible.
+    StabilizabilityError
+        If (A, B₂) is not stabilizable or (A, C₂) not detectable.
+    UnstableSystemError
+        If the loop closed on the true plant is not internally stable.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> from cltr.generalized import augment
+    >>> P = augment(ct.tf([1.0], [1.0, 1.0]), ws=ct.tf([1.0], [1.0, 0.01]), wt=0.5)
+    >>> design = hinf_cltr(P)
+    >>> design.recovery, bool(design.recovery_error < 1e-8 * design.closed_loop_norm)
+    ('perfect', True)
+    """
+    P.require_measurement()
+    if P.ny != P.nw or np.linalg.cond(P.D21) > 1e12:
+        raise PlantAssumptionError(
+            "H∞/CLTR needs D21 square and invertible (D21 = I for a mixed-sensitivity plant), "
+            f"so that K_f D21 = B1 can recover T_cs; D21 is {P.D21.shape[0]}×{P.D21.shape[1]}")
+    require_detectable(P.A, P.C2, names=("A", "C2"))
+    recovering_gain = P.B1 @ np.linalg.inv(P.D21)
+    error_dynamics = P.A - recovering_gain @ P.C2
+    eigenvalues = np.linalg.eigvals(error_dynamics)
+    unstable = unstable_region(eigenvalues, "continuous")
+    scale = max(1.0, float(np.abs(eigenvalues).max()))
+    design_plant, recovery, gain_design = P, "perfect", None
+    Kf = recovering_gain
+    if unstable.any():
+        at_origin = np.abs(eigenvalues) <= 1e-9 * scale
+        if np.all(at_origin[unstable]):
+            recovery = "origin-shift"
+            shift = origin_shift * _origin_projector(error_dynamics, 1e-9 * scale)
+            design_plant = GeneralizedPlant(**{**_matrices(P), "A": P.A + shift})
+        else:
+            recovery = "approximate"
+            gain_design = minimum_norm_observer_gain(error_dynamics, P.C2, observer_margin)
+            Kf = recovering_gain + gain_design.gain
+    state_feedback = hinf_state_feedback(design_plant, gamma, tol=tol)
+    Kc = state_feedback.Kc
+    controller = observer_compensator(design_plant, Kc, Kf)
+    closed = P.closed_loop(controller)       # its state matrix is the loop's: plant + observer
+    if not is_stable(closed):
+        raise UnstableSystemError(
+            f"the H∞/CLTR loop closed on the true plant is not internally stable "
+            f"({recovery} recovery); largest closed-loop eigenvalue real part "
+            f"{closed.poles().real.max():.3g}")
+    target = P.state_feedback_closed_loop(Kc)
+    error = hinf_norm(closed - target).norm
+    return HinfCLTRDesign(
+        gamma=state_feedback.gamma, Kc=Kc, Kf=Kf, controller=controller, closed_loop=closed,
+        state_feedback_loop=target, recovery_error=error,
+        closed_loop_norm=hinf_norm(closed).norm, recovery=recovery,
+        state_feedback=state_feedback, observer_gain_design=gain_design)
+
+
+def _matrices(P: GeneralizedPlant) -> dict[str, NDArray]:
+    return {key: getattr(P, key) for key in ("A", "B1", "B2", "C1", "D11", "D12", "C2", "D21",
+                                             "D22")}

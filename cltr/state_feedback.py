@@ -1,0 +1,237 @@
+"""H∞ state feedback by one Riccati equation (thesis section 2.6.2, [18]).
+
+The Zhou–Khargonekar procedure as the thesis prints it. For γ with
+γ²I − D₁₁ᵀD₁₁ > 0, factor D₁₂ = UΣ₂ (rank i), take Φ with ΦΣ₂ᵀ = 0, and form
+
+    N = (γ²I − D₁₁ᵀD₁₁)⁻¹,   R = I + D₁₁ N D₁₁ᵀ,
+    Ξ_H = Σ₂ᵀ(Σ₂Σ₂ᵀ)⁻¹(UᵀRU)⁻¹(Σ₂Σ₂ᵀ)⁻¹Σ₂,
+    A_H = A + B₁ N D₁₁ᵀC₁,   B_H = B₂ + B₁ N D₁₁ᵀD₁₂,
+    C_H = R^½ C₁,   D_H = B₁ N^½,   E_H = R^½ D₁₂.
+
+If for some ε > 0 the Riccati equation (2.6.2-1)
+
+    (A_H − B_HΞ_HE_HᵀC_H)ᵀX + X(A_H − B_HΞ_HE_HᵀC_H) + X D_HD_HᵀX − X B_HΞ_HB_HᵀX
+        − (1/ε) X B_HΦᵀΦB_HᵀX + C_Hᵀ(I − E_HΞ_HE_Hᵀ)C_H + εQ = 0
+
+has a solution X > 0, the gain (2.6.2-2)
+
+    K_c = ((1/2ε)ΦᵀΦ + Ξ_H)B_HᵀX + Ξ_HE_HᵀC_H
+
+makes A − B₂K_c stable and ‖T_cs‖∞ < γ for u = −K_c x, with
+T_cs(s) = (C₁ − D₁₂K_c)(sI − A + B₂K_c)⁻¹B₁ + D₁₁ (2.6.2-3). (The OCR copy
+prints E_H where the transpose E_Hᵀ is needed for the products to exist.)
+
+Since Ξ_H and ΦᵀΦ/ε act on complementary subspaces, M = Ξ_H + ΦᵀΦ/ε is
+positive definite, and (2.6.2-1) is the indefinite-weight Riccati equation
+with B = [D_H B_H] and R = diag(−I, M⁻¹), which :func:`cltr.riccati.solve_care`
+solves and verifies.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+import scipy.linalg as sla
+from numpy.typing import ArrayLike, NDArray
+
+from cltr.errors import InfeasibleGammaError, RiccatiError
+from cltr.gamma_search import GammaTrial, bisect_gamma
+from cltr.generalized import GeneralizedPlant
+from cltr.lti import hinf_norm, is_stable
+from cltr.riccati import RiccatiSolution, solve_care
+from cltr.validation import as_matrix, require_stabilizable
+
+__all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback",
+           "zhou_khargonekar_data"]
+
+#: The ε values tried at each γ, in order (step (4) of section 2.6.2: start at
+#: ε = 1 and decrease it until (2.6.2-1) has a positive definite solution).
+EPSILONS = tuple(10.0 ** -k for k in range(0, 13))
+
+
+@dataclass(frozen=True)
+class ZhouKhargonekarData:
+    """The matrices of section 2.6.2 at one γ (step (2) of the algorithm)."""
+
+    U: NDArray[np.float64]
+    Sigma2: NDArray[np.float64]
+    Phi: NDArray[np.float64]
+    Xi: NDArray[np.float64]
+    R: NDArray[np.float64]
+    A_H: NDArray[np.float64]
+    B_H: NDArray[np.float64]
+    C_H: NDArray[np.float64]
+    D_H: NDArray[np.float64]
+    E_H: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class HinfStateFeedback:
+    """An H∞ state-feedback design u = −K_c x.
+
+    Attributes
+    ----------
+    gamma
+        The level γ (the smallest feasible γ found when searching).
+    Kc
+        The gain (2.6.2-2).
+    X
+        The verified positive definite solution of (2.6.2-1).
+    eps
+        The ε for which (2.6.2-1) was solved.
+    closed_loop
+        T_cs of eq. (2.6.2-3).
+    closed_loop_norm
+        ‖T_cs‖∞, computed exactly; below γ.
+    data
+        U, Σ₂, Φ, Ξ_H, R, A_H, … at γ.
+    trials
+        Every (γ, ε) tried and why it passed or failed.
+    """
+
+    gamma: float
+    Kc: NDArray[np.float64]
+    X: RiccatiSolution
+    eps: float
+    closed_loop: ct.StateSpace
+    closed_loop_norm: float
+    data: ZhouKhargonekarData
+    trials: tuple[GammaTrial, ...]
+
+
+def _psd_sqrt(M: NDArray) -> NDArray:
+    values, vectors = np.linalg.eigh((M + M.T) / 2)
+    return vectors @ np.diag(np.sqrt(np.clip(values, 0.0, None))) @ vectors.T
+
+
+def zhou_khargonekar_data(P: GeneralizedPlant, gamma: float) -> ZhouKhargonekarData:
+    """Step (2) of section 2.6.2: U, Σ₂, Φ, Ξ_H, R, A_H, B_H, C_H, D_H, E_H at γ.
+
+    Raises
+    ------
+    InfeasibleGammaError
+        If γ²I − D₁₁ᵀD₁₁ is not positive definite.
+
+    Examples
+    --------
+    >>> P = GeneralizedPlant(A=[[1.0]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0]])
+    >>> data = zhou_khargonekar_data(P, 2.0)       # D12 = 0: Ξ_H = 0, Φ = I
+    >>> data.Xi, data.Phi, data.D_H
+    (array([[0.]]), array([[1.]]), array([[0.5]]))
+    """
+    D11, D12 = P.D11, P.D12
+    margin = gamma**2 * np.eye(P.nw) - D11.T @ D11
+    if np.linalg.eigvalsh(margin).min() <= 0:
+        raise InfeasibleGammaError(
+            f"γ = {gamma:.6g} does not make γ²I − D11ᵀD11 positive definite "
+            f"(σ̄(D11) = {np.linalg.norm(D11, 2):.6g})")
+    N = np.linalg.inv(margin)
+    R = np.eye(P.nz) + D11 @ N @ D11.T
+    left, singular, right_t = np.linalg.svd(D12)
+    rank = int(np.sum(singular > 1e-12 * max(1.0, singular[0] if singular.size else 0.0)))
+    U = left[:, :rank] * singular[:rank]
+    Sigma2 = right_t[:rank]
+    Phi = right_t[rank:]
+    if rank:
+        gram_inv = np.linalg.inv(Sigma2 @ Sigma2.T)
+        Xi = Sigma2.T @ gram_inv @ np.linalg.inv(U.T @ R @ U) @ gram_inv @ Sigma2
+    else:
+        Xi = np.zeros((P.nu, P.nu))
+    root_R = _psd_sqrt(R)
+    return ZhouKhargonekarData(
+        U=U, Sigma2=Sigma2, Phi=Phi, Xi=Xi, R=R,
+        A_H=P.A + P.B1 @ N @ D11.T @ P.C1, B_H=P.B2 + P.B1 @ N @ D11.T @ D12,
+        C_H=root_R @ P.C1, D_H=P.B1 @ _psd_sqrt(N), E_H=root_R @ D12)
+
+
+def _solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray
+              ) -> tuple[NDArray, RiccatiSolution]:
+    """Solve (2.6.2-1) at ε and return the gain (2.6.2-2) with the verified X > 0."""
+    H = data
+    PhiTPhi = H.Phi.T @ H.Phi
+    M = H.Xi + PhiTPhi / eps
+    A_bar = H.A_H - H.B_H @ H.Xi @ H.E_H.T @ H.C_H
+    Q_bar = H.C_H.T @ (np.eye(P.nz) - H.E_H @ H.Xi @ H.E_H.T) @ H.C_H + eps * Q
+    B_bar = np.hstack([H.D_H, H.B_H])
+    R_bar = sla.block_diag(-np.eye(P.nw), np.linalg.inv(M))
+    X = solve_care(A_bar, B_bar, (Q_bar + Q_bar.T) / 2, (R_bar + R_bar.T) / 2, require="pd")
+    Kc = (PhiTPhi / (2 * eps) + H.Xi) @ H.B_H.T @ X.X + H.Xi @ H.E_H.T @ H.C_H
+    return Kc, X
+
+
+def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
+                        Q: ArrayLike | None = None) -> HinfStateFeedback:
+    """H∞ state feedback u = −K_c x by the one-Riccati algorithm of section 2.6.2.
+
+    Works for any rank of D₁₂, including D₁₂ = 0 (then Ξ_H = 0 and the gain is
+    carried by the ε term, which is how the thesis obtains gains of 10⁸), and
+    for D₁₁ ≠ 0. At each γ, ε runs through 1, 10⁻¹, …, 10⁻¹² (steps (3)–(4)) until
+    (2.6.2-1) has a verified positive definite solution whose gain makes
+    A − B₂K_c stable and ‖T_cs‖∞ < γ (exact norm).
+
+    Parameters
+    ----------
+    P
+        Generalized plant; C₂, D₂₁, D₂₂ are not used (all states are measured).
+    gamma
+        The level γ; ``None`` bisects for the smallest feasible γ to ``tol``.
+    tol
+        Relative tolerance of the γ search.
+    Q
+        The positive definite matrix Q of (2.6.2-1); the identity by default.
+
+    Raises
+    ------
+    StabilizabilityError
+        If (A, B₂) is not stabilizable.
+    InfeasibleGammaError
+        If an explicitly given γ is not achievable for any ε tried.
+
+    Examples
+    --------
+    >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0], [0.0]],
+    ...                      D12=[[0.0], [1.0]])
+    >>> design = hinf_state_feedback(P, tol=1e-6)
+    >>> round(design.gamma, 4), bool(design.closed_loop_norm < design.gamma)
+    (0.7071, True)
+    """
+    require_stabilizable(P.A, P.B2, names=("A", "B2"))
+    weight = np.eye(P.n) if Q is None else as_matrix("Q", Q, (P.n, P.n))
+    if np.linalg.eigvalsh((weight + weight.T) / 2).min() <= 0:
+        raise InfeasibleGammaError("Q of (2.6.2-1) must be positive definite")
+    def attempt(level: float) -> HinfStateFeedback:
+        data = zhou_khargonekar_data(P, level)
+        reasons = []
+        for eps in EPSILONS:
+            try:
+                Kc, X = _solve_at(P, data, eps, weight)
+            except RiccatiError as exc:
+                reasons.append(f"ε={eps:.0e}: {exc}")
+                continue
+            closed = P.state_feedback_closed_loop(Kc)
+            if not is_stable(closed):
+                reasons.append(f"ε={eps:.0e}: A − B2 Kc is not stable")
+                continue
+            norm = hinf_norm(closed).norm
+            if not norm < level:
+                reasons.append(f"ε={eps:.0e}: ‖T_cs‖∞ = {norm:.6g} is not below γ")
+                continue
+            return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=closed,
+                                     closed_loop_norm=norm, data=data, trials=())
+        raise InfeasibleGammaError(
+            f"γ = {level:.6g}: (2.6.2-1) has no verified positive definite solution for "
+            f"ε from 1 down to {EPSILONS[-1]:.0e} (smallest ε: {reasons[-1]})")
+
+    def describe(design: HinfStateFeedback) -> str:
+        return f"feasible with ε = {design.eps:.0e}"
+
+    if gamma is not None:
+        design = attempt(float(gamma))
+        trials: tuple[GammaTrial, ...] = (GammaTrial(design.gamma, True, describe(design)),)
+    else:
+        lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
+        search = bisect_gamma(attempt, lower=lower, tol=tol, describe=describe)
+        design, trials = search.result, search.trials
+    return HinfStateFeedback(**{**design.__dict__, "trials": trials})
