@@ -417,8 +417,8 @@ def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 30
     Examples
     --------
     >>> A, B, C = balance_states(np.array([[-1.0]]), np.array([[1e8]]), np.array([[1e-8]]))
-    >>> float(B[0, 0]), float(C[0, 0])
-    (1.0, 1.0)
+    >>> round(float(B[0, 0]), 3), round(float(C[0, 0]), 3)      # scaled by 2⁻²⁷ and 2²⁷
+    (0.745, 1.342)
     """
     A, B, C = A.copy(), B.copy(), C.copy()
     n = A.shape[0]

@@ -178,7 +178,12 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
     stabilizing = not bool(unstable_region(eigenvalues, domain).any())
     if not np.isfinite(forward_error):
         forward_error = 0.0
-    kind = definiteness(X, absolute=forward_error)
+    # Round-off floor for "zero" eigenvalues, from the size X must have to balance the
+    # equation's terms (‖terms‖/‖A_cl‖): X can be exactly 0 (e.g. a filter that
+    # reconstructs the disturbance), when its own eigenvalues give no scale.
+    floor = 100 * X.shape[0] * np.finfo(float).eps * scale / max(
+        float(np.linalg.norm(current.closed_loop, "fro")), np.finfo(float).tiny)
+    kind = definiteness(X, absolute=max(forward_error, floor))
     solution = RiccatiSolution(
         X=X, gain=current.gain, closed_loop_eigenvalues=eigenvalues, residual=norm,
         relative_residual=relative, forward_error=forward_error, stabilizing=stabilizing,

@@ -78,7 +78,7 @@ class HinfStateFeedback:
     Kc
         The gain (2.6.2-2).
     X
-        The verified positive definite solution of (2.6.2-1).
+        The verified solution of (2.6.2-1), positive (semi)definite.
     eps
         The ε for which (2.6.2-1) was solved.
     closed_loop
@@ -156,7 +156,7 @@ def _solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDA
     Q_bar = H.C_H.T @ (np.eye(P.nz) - H.E_H @ H.Xi @ H.E_H.T) @ H.C_H + eps * Q
     B_bar = np.hstack([H.D_H, H.B_H])
     R_bar = sla.block_diag(-np.eye(P.nw), np.linalg.inv(M))
-    X = solve_care(A_bar, B_bar, (Q_bar + Q_bar.T) / 2, (R_bar + R_bar.T) / 2, require="pd")
+    X = solve_care(A_bar, B_bar, (Q_bar + Q_bar.T) / 2, (R_bar + R_bar.T) / 2, require="psd")
     Kc = (PhiTPhi / (2 * eps) + H.Xi) @ H.B_H.T @ X.X + H.Xi @ H.E_H.T @ H.C_H
     return Kc, X
 
@@ -168,8 +168,11 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     Works for any rank of D₁₂, including D₁₂ = 0 (then Ξ_H = 0 and the gain is
     carried by the ε term, which is how the thesis obtains gains of 10⁸), and
     for D₁₁ ≠ 0. At each γ, ε runs through 1, 10⁻¹, …, 10⁻¹² (steps (3)–(4)) until
-    (2.6.2-1) has a verified positive definite solution whose gain makes
-    A − B₂K_c stable and ‖T_cs‖∞ < γ (exact norm).
+    (2.6.2-1) has a verified stabilizing solution X that is positive definite to
+    working accuracy (near the optimum its smallest eigenvalue falls within the
+    round-off estimate, so X ≥ 0 is what can be verified) and whose gain makes
+    A − B₂K_c stable and ‖T_cs‖∞ < γ (exact norm) — the conclusions the
+    theorem draws from X > 0, checked directly.
 
     Parameters
     ----------
@@ -221,7 +224,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
             return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=closed,
                                      closed_loop_norm=norm, data=data, trials=())
         raise InfeasibleGammaError(
-            f"γ = {level:.6g}: (2.6.2-1) has no verified positive definite solution for "
+            f"γ = {level:.6g}: (2.6.2-1) has no verified positive (semi)definite solution for "
             f"ε from 1 down to {EPSILONS[-1]:.0e} (smallest ε: {reasons[-1]})")
 
     def describe(design: HinfStateFeedback) -> str:
