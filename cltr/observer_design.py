@@ -11,7 +11,8 @@ Appendix A parametrizes the observer by its poles λ_i: in the observable
 canonical form (Ā, c̄) the observer ż = Fz + K_f y has F = diag(λ_i), T with
 rows (1, λ_i, …, λ_i^{n−1}) and K_f = (TĀ − FT)[0; 1] (eqs. A-6 to A-9), and
 the gain in state coordinates is T⁻¹K_f. The norm is minimized over real
-poles λ_i ≤ −margin by a bounded quasi-Newton search; the baseline is the
+poles λ_i ≤ −margin by a bounded quasi-Newton search (for a single output the
+poles determine the gain, evaluated by Ackermann's formula); the baseline is the
 "minimal-energy" Riccati injection that mirrors the unstable poles, shifted
 by the same margin. Both are reported and the smaller is used.
 """
@@ -106,20 +107,6 @@ class MinimumNormGain:
     observer_poles: NDArray[np.complex128]
 
 
-def _canonical_transform(A: NDArray, c: NDArray) -> NDArray:
-    """Q with Q⁻¹AQ in observable canonical form and cQ = [0 … 0 1] (single output)."""
-    n = A.shape[0]
-    coefficients = np.poly(A)[1:][::-1]           # a₀ … a_{n−1}
-    A_bar = np.zeros((n, n))
-    A_bar[1:, :-1] = np.eye(n - 1)
-    A_bar[:, -1] = -coefficients
-    c_bar = np.zeros((1, n))
-    c_bar[0, -1] = 1.0
-    O = ct.obsv(A, c)
-    O_bar = ct.obsv(A_bar, c_bar)
-    return np.linalg.solve(O, O_bar)
-
-
 def minimum_norm_observer_gain(M: ArrayLike, C: ArrayLike, margin: float = 1e-2
                                ) -> MinimumNormGain:
     """Smallest ΔK (Frobenius norm) making M − ΔK C stable with margin (section 2.6.3).
@@ -162,27 +149,27 @@ def minimum_norm_observer_gain(M: ArrayLike, C: ArrayLike, margin: float = 1e-2
 
 def _appendix_a_optimum(A_u: NDArray, C_u: NDArray, margin: float, baseline: NDArray
                         ) -> NDArray:
-    """Minimize ‖T⁻¹K_f‖_F over distinct real poles ≤ −margin (appendix A, single output)."""
-    k = A_u.shape[0]
-    Q = _canonical_transform(A_u, C_u)
-    A_bar = np.linalg.solve(Q, A_u @ Q)
-    c_bar = np.zeros((1, k))
-    c_bar[0, -1] = 1.0
+    """Minimize ‖K_u‖_F over real observer poles λ_i ≤ −margin (appendix A, single output).
 
-    def poles_of(theta: NDArray) -> NDArray:
-        # λ_i = −margin − Σ_{j≤i} e^{θ_j}: ordered, distinct and below −margin.
-        return -margin - np.cumsum(np.exp(theta))
+    For a single output the poles fix the gain uniquely; it equals T⁻¹K_f of
+    :func:`appendix_a_observer` for distinct poles and is evaluated here by
+    Ackermann's formula, which stays finite as poles coalesce — the optimum
+    typically lies there, with every pole pushed to −margin.
+    """
+    k = A_u.shape[0]
 
     def gain(theta: NDArray) -> NDArray:
-        return Q @ appendix_a_observer(A_bar, c_bar, poles_of(theta)).state_gain
+        poles = -margin - np.exp(theta)              # λ_i = −margin − e^{θ_i} < −margin
+        return np.asarray(ct.acker(A_u.T, C_u.T, poles)).reshape(1, k).T
 
     def objective(theta: NDArray) -> float:
         return float(np.sum(gain(theta) ** 2))
 
     scale = max(1.0, float(np.abs(np.linalg.eigvals(A_u)).max()))
-    starts = [np.log(np.full(k, 1e-3 * scale)), np.log(np.full(k, 0.3 * scale))]
-    best = min((minimize(objective, start, method="L-BFGS-B",
-                         bounds=[(-30.0, np.log(1e3 * scale))] * k) for start in starts),
-               key=lambda result: result.fun)
+    low, high = np.log(1e-12 * (scale + margin)), np.log(1e3 * scale)
+    starts = [np.full(k, low), np.log(np.linspace(1e-3, 1e-2, k) * scale),
+              np.log(np.linspace(0.3, 1.0, k) * scale)]
+    best = min((minimize(objective, start, method="L-BFGS-B", bounds=[(low, high)] * k)
+                for start in starts), key=lambda result: result.fun)
     result = gain(best.x)
     return result if np.isfinite(result).all() else baseline
