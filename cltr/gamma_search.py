@@ -77,22 +77,24 @@ def bisect_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
 
     high = start if start is not None else max(1.0, 2.0 * lower)
     best = run(high)
-    while best is None:
-        if high > 1e12 * max(1.0, lower):
-            raise InfeasibleGammaError(
-                "no γ up to 1e12 is feasible; last reason: " + trials[-1].reason)
-        high *= 4.0
-        best = run(high)
     low = lower
-    probe = high / 4.0
-    while probe > lower * (1 + tol) and probe > 1e-12 * high:
-        candidate = run(probe)
-        if candidate is None:
-            low = probe
-            break
-        high, best, probe = probe, candidate, probe / 4.0
-    else:
-        low = max(lower, probe)
+    if best is None:                       # bracket upwards: high was infeasible
+        while best is None:
+            if high > 1e12 * max(1.0, lower):
+                raise InfeasibleGammaError(
+                    "no γ up to 1e12 is feasible; last reason: " + trials[-1].reason)
+            low, high = high, high * 4.0
+            best = run(high)
+    else:                                  # bracket downwards: high was feasible
+        probe = high / 4.0
+        while probe > lower * (1 + tol) and probe > 1e-12 * high:
+            candidate = run(probe)
+            if candidate is None:
+                low = probe
+                break
+            high, best, probe = probe, candidate, probe / 4.0
+        else:
+            low = max(lower, probe)
     while high > low * (1.0 + tol):
         middle = float(np.sqrt(low * high)) if low > 0 else high / 2.0
         candidate = run(middle)

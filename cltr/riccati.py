@@ -31,6 +31,9 @@ Requirement = Literal["psd", "pd"] | None
 
 #: Default bound on the relative residual of an accepted solution.
 RESIDUAL_RTOL = 1e-8
+#: Eigenvalues of X below this fraction of X's natural scale (‖terms‖/‖A_cl‖)
+#: count as zero when classifying definiteness.
+ZERO_RTOL = 1e-10
 
 
 @dataclass(frozen=True)
@@ -178,11 +181,12 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
     stabilizing = not bool(unstable_region(eigenvalues, domain).any())
     if not np.isfinite(forward_error):
         forward_error = 0.0
-    # Round-off floor for "zero" eigenvalues, from the size X must have to balance the
-    # equation's terms (‖terms‖/‖A_cl‖): X can be exactly 0 (e.g. a filter that
-    # reconstructs the disturbance), when its own eigenvalues give no scale.
-    floor = 100 * X.shape[0] * np.finfo(float).eps * scale / max(
-        float(np.linalg.norm(current.closed_loop, "fro")), np.finfo(float).tiny)
+    # Zero threshold for eigenvalues, relative to the natural scale of X, the size it
+    # must have to balance the equation's terms (‖terms‖/‖A_cl‖). X can be exactly 0
+    # (an H∞ filter Y when A − B1 D21⁻¹ C2 is stable), when its own eigenvalues give
+    # no scale; there scipy returned ±1.7e-13 against a Newton estimate of 6e-14.
+    floor = ZERO_RTOL * scale / max(float(np.linalg.norm(current.closed_loop, "fro")),
+                                    np.finfo(float).tiny)
     kind = definiteness(X, absolute=max(forward_error, floor))
     solution = RiccatiSolution(
         X=X, gain=current.gain, closed_loop_eigenvalues=eigenvalues, residual=norm,
