@@ -15,9 +15,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
+from cltr.generalized import augment
+from cltr.hinf import hinf_dgkf
 from cltr.lti import (
     bandwidth,
     crossing_frequencies,
@@ -28,21 +31,30 @@ from cltr.lti import (
     singular_values,
 )
 from cltr.ltr import crossover_estimate, kalman_equality, lqg_ltr, lqr_loop_shaping
+from cltr.observer_design import appendix_a_observer, minimum_norm_observer_gain
 from cltr.observers import (
     full_order_observer,
     minimal_order_observer,
     minimal_order_recovery_gain,
     recovery_error,
 )
-from cltr.plants import TWO_BY_TWO_H, two_by_two_example
+from cltr.plants import TWO_BY_TWO_H, hydraulic_actuator, two_by_two_example
+from cltr.recovery import hinf_cltr
+from cltr.state_feedback import hinf_state_feedback
 
 __all__ = [
     "FIGURES",
     "FigureData",
+    "appendix_a_example",
+    "cltr_plants",
     "doyle_stein_recovery",
+    "hinf_cltr_examples",
+    "hinf_state_feedback_examples",
+    "hinf_textbook",
     "lqr_loop_shapes",
     "observer_recovery",
     "sensitivity_functions",
+    "textbook_problem",
 ]
 
 #: The frequency grid (rad/s) of the chapter-2 figures.
@@ -54,12 +66,17 @@ CHAPTER2_Q = 1e4
 
 @dataclass(frozen=True)
 class FigureData:
-    """What a figure shows: reference-checked arrays and round-off diagnostics."""
+    """What a figure shows: reference-checked arrays and round-off diagnostics.
+
+    ``tolerances`` overrides the reference tolerance for arrays that come out of
+    a γ search, which is only determined to the search's relative tolerance.
+    """
 
     name: str
     title: str
     arrays: dict[str, NDArray[np.float64]]
     diagnostics: dict[str, float] = field(default_factory=dict)
+    tolerances: dict[str, float] = field(default_factory=dict)
 
 
 def _array(value: object) -> NDArray[np.float64]:
@@ -189,10 +206,158 @@ def observer_recovery() -> FigureData:
                       arrays=arrays, diagnostics=diagnostics)
 
 
+# ----------------------------------------------------------------------------- sections 2.5–2.6
+
+#: γ search tolerance of the chapter-2 H∞ pages; searched γ are compared with
+#: their reference to twice this, the width of the final bisection bracket.
+SEARCH_TOL = 1e-4
+#: The S/KS mixed-sensitivity textbook problem (Skogestad & Postlethwaite):
+#: G = 200/((10s + 1)(0.05s + 1)²), W_P = (s/M + ω_B)/(s + ω_B A), W_u = 1.
+TEXTBOOK_M, TEXTBOOK_WB, TEXTBOOK_A = 1.5, 10.0, 1e-4
+#: Fixed levels at which the H∞ figures are drawn, about 1–5 % above the optima
+#: the γ searches find, so that the curves do not depend on the last bisection step.
+TEXTBOOK_GAMMA = 1.38
+HYDRAULIC_GAMMA = 0.47
+CLTR_GAMMA = 0.1
+H_OMEGA = np.logspace(-4, 4, 321)
+
+
+def textbook_problem() -> tuple[ct.StateSpace, ct.TransferFunction, ct.TransferFunction]:
+    """The plant, performance weight and control weight of the S/KS textbook problem."""
+    G = ct.ss(ct.tf([200.0], [10.0, 1.0]) * ct.tf([1.0], [0.05, 1.0]) ** 2)
+    wp = ct.tf([1.0 / TEXTBOOK_M, TEXTBOOK_WB], [1.0, TEXTBOOK_WB * TEXTBOOK_A])
+    return G, wp, ct.tf([1.0], [1.0])
+
+
+def _trial_arrays(trials: tuple) -> dict[str, NDArray[np.float64]]:
+    return {"trial_gamma": _array([t.gamma for t in trials]),
+            "trial_feasible": _array([float(t.feasible) for t in trials])}
+
+
+def hinf_textbook() -> FigureData:
+    """Section 2.5.5: augmentation and DGKF on the S/KS problem, with its γ iteration."""
+    G, wp, wu = textbook_problem()
+    P = augment(G, ws=wp, wks=wu)
+    search = hinf_dgkf(P, tol=SEARCH_TOL)
+    design = hinf_dgkf(P, TEXTBOOK_GAMMA)
+    S, _ = loop_sensitivities(G, design.controller)
+    w = H_OMEGA
+    KS = design.controller * S
+    return FigureData(
+        name="ch2_hinf_textbook", title="DGKF H∞ design of the S/KS textbook problem",
+        arrays={"omega": w, "sigma_S": singular_values(S, w), "sigma_KS": singular_values(KS, w),
+                "inverse_wp": 1.0 / singular_values(wp, w),
+                "inverse_wu": 1.0 / singular_values(wu, w),
+                "closed_loop_norm": _array(design.closed_loop_norm),
+                "gamma_opt": _array(search.gamma), "closed_loop_norm_opt":
+                    _array(search.closed_loop_norm)},
+        diagnostics={"ρ(XY) (Y = 0 exactly here)": design.spectral_radius,
+                     "X relative residual": design.X.relative_residual,
+                     "Y relative residual": design.Y.relative_residual,
+                     "trials": float(len(search.trials))},
+        tolerances={"gamma_opt": 2 * SEARCH_TOL, "closed_loop_norm_opt": 2 * SEARCH_TOL})
+
+
+def hinf_state_feedback_examples() -> FigureData:
+    """Section 2.6.2: one-Riccati state feedback on the textbook and hydraulic problems."""
+    G, wp, wu = textbook_problem()
+    textbook = augment(G, ws=wp, wks=wu)
+    hydraulic = augment(hydraulic_actuator(), ws=ct.tf([5.0], [1.0, 0.001]),
+                        wt=ct.tf([9.5, 95.0], [1.0, 300.0]))
+    w = H_OMEGA
+    arrays: dict[str, NDArray[np.float64]] = {"omega": w}
+    tolerances: dict[str, float] = {}
+    for name, P, level in (("textbook", textbook, TEXTBOOK_GAMMA),
+                           ("hydraulic", hydraulic, HYDRAULIC_GAMMA)):
+        search = hinf_state_feedback(P, tol=SEARCH_TOL)
+        design = hinf_state_feedback(P, level)
+        arrays[f"{name}_gamma_opt"] = _array(search.gamma)
+        arrays[f"{name}_sigma_Tcs"] = singular_values(design.closed_loop, w)
+        arrays[f"{name}_norm"] = _array(design.closed_loop_norm)
+        arrays[f"{name}_eps"] = _array(design.eps)
+        arrays[f"{name}_max_abs_Kc"] = _array(np.abs(design.Kc).max())
+        tolerances[f"{name}_gamma_opt"] = 2 * SEARCH_TOL
+    arrays["textbook_dgkf_gamma_opt"] = _array(hinf_dgkf(textbook, tol=SEARCH_TOL).gamma)
+    tolerances["textbook_dgkf_gamma_opt"] = 2 * SEARCH_TOL
+    return FigureData(name="ch2_hinf_state_feedback",
+                      title="H∞ state feedback by one Riccati equation (section 2.6.2)",
+                      arrays=arrays, tolerances=tolerances)
+
+
+def cltr_plants() -> dict[str, ct.StateSpace]:
+    """A stable, an integrating and an unstable plant for the H∞/CLTR page."""
+    return {"stable": ct.ss(ct.tf([10.0], [1.0, 1.0]) * ct.tf([1.0], [0.1, 1.0])),
+            "integrating": ct.ss(ct.tf([1.0], [1.0, 1.0, 0.0])),
+            "unstable": ct.ss(ct.tf([10.0], [1.0, -1.0]) * ct.tf([1.0], [0.1, 1.0]))}
+
+
+#: Weights of the H∞/CLTR page: W_S = 1/(s + 0.01), W_T = (s + 1)/(s + 100).
+CLTR_WS = ct.tf([1.0], [1.0, 0.01])
+CLTR_WT = ct.tf([1.0, 1.0], [1.0, 100.0])
+
+
+def hinf_cltr_examples() -> FigureData:
+    """Sections 2.6.1–2.6.3: recovery on a stable, an integrating and an unstable plant."""
+    w = H_OMEGA
+    arrays: dict[str, NDArray[np.float64]] = {"omega": w}
+    diagnostics: dict[str, float] = {}
+    for name, G in cltr_plants().items():
+        P = augment(G, ws=CLTR_WS, wt=CLTR_WT)
+        design = hinf_cltr(P, CLTR_GAMMA)
+        arrays[f"{name}_sigma_Tc"] = singular_values(design.closed_loop, w)
+        arrays[f"{name}_sigma_Tcs"] = singular_values(design.state_feedback_loop, w)
+        arrays[f"{name}_norm_Tc"] = _array(design.closed_loop_norm)
+        arrays[f"{name}_norm_Tcs"] = _array(design.state_feedback.closed_loop_norm)
+        difference = design.closed_loop - design.state_feedback_loop
+        if design.recovery == "perfect":
+            diagnostics[f"{name}: ‖T_c − T_cs‖∞ / ‖T_cs‖∞"] = (
+                design.recovery_error / design.state_feedback.closed_loop_norm)
+        else:
+            arrays[f"{name}_sigma_error"] = singular_values(difference, w)
+            arrays[f"{name}_recovery_error"] = _array(design.recovery_error)
+        diagnostics[f"{name}: max |K_c|"] = float(np.abs(design.Kc).max())
+        if design.observer_gain_design is not None:
+            arrays[f"{name}_gain_norm"] = _array(design.observer_gain_design.norm)
+            arrays[f"{name}_baseline_norm"] = _array(design.observer_gain_design.baseline_norm)
+    return FigureData(name="ch2_hinf_cltr",
+                      title="H∞/CLTR on stable, integrating and unstable plants (section 2.6)",
+                      arrays=arrays, diagnostics=diagnostics)
+
+
+#: Appendix A.1: Ā = [[0, −6], [1, 5]], c̄ = [0 1] (eigenvalues 2 and 3).
+APPENDIX_A_BAR = np.array([[0.0, -6.0], [1.0, 5.0]])
+APPENDIX_C_BAR = np.array([[0.0, 1.0]])
+APPENDIX_MARGINS = (1e-3, 1e-2, 1e-1, 1.0)
+
+
+def appendix_a_example() -> FigureData:
+    """Appendix A.1: K_f(λ) of (A-7) and the minimum-norm gains for several margins."""
+    lam = -np.logspace(-3, 1, 81)
+    Kf_entry = -6 + 5 * lam - lam**2            # each entry of K_f, as a function of its λ
+    check = appendix_a_observer(APPENDIX_A_BAR, APPENDIX_C_BAR, [-1.0, -2.0])
+    arrays: dict[str, NDArray[np.float64]] = {
+        "lambda": lam, "Kf_entry": Kf_entry,
+        "Kf_at_minus1_minus2": check.Kf.ravel(), "state_gain_at_minus1_minus2":
+            check.state_gain.ravel(), "margins": _array(APPENDIX_MARGINS)}
+    optimum, baseline = [], []
+    for margin in APPENDIX_MARGINS:
+        result = minimum_norm_observer_gain(APPENDIX_A_BAR, APPENDIX_C_BAR, margin)
+        optimum.append(result.appendix_a_norm)
+        baseline.append(result.baseline_norm)
+    arrays["appendix_a_norm"] = _array(optimum)
+    arrays["baseline_norm"] = _array(baseline)
+    return FigureData(name="appendix_a", title="Appendix A.1: minimum-norm observer gain",
+                      arrays=arrays)
+
+
 #: Every figure of the book by reference name.
 FIGURES: dict[str, Callable[[], FigureData]] = {
     "ch2_sensitivity": sensitivity_functions,
     "ch2_lqr_loop_shapes": lqr_loop_shapes,
     "ch2_doyle_stein": doyle_stein_recovery,
     "ch2_observers": observer_recovery,
+    "ch2_hinf_textbook": hinf_textbook,
+    "ch2_hinf_state_feedback": hinf_state_feedback_examples,
+    "ch2_hinf_cltr": hinf_cltr_examples,
+    "appendix_a": appendix_a_example,
 }

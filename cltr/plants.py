@@ -1,7 +1,8 @@
 """Named plants used by the book.
 
-The thesis's own plants (double mass–spring, hydraulic actuator, large space
-structure) are added with the chapter-4 examples. The chapter-2 illustrations
+The thesis's own plants: the hydraulic actuator of section 4.3 (the double
+mass–spring and the large space structure come with their chapter-4
+pages). The chapter-2 illustrations
 use :func:`two_by_two_example`, which is *not* from the thesis: it is chosen to
 satisfy the assumptions of section 2.4 visibly (square, stable, minimum phase,
 det CB ≠ 0) while having lightly damped modes that make singular-value plots
@@ -13,7 +14,18 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 
-__all__ = ["TWO_BY_TWO_H", "two_by_two_example"]
+__all__ = ["TWO_BY_TWO_H", "hydraulic_actuator", "two_by_two_example"]
+
+
+def hydraulic_actuator() -> ct.StateSpace:
+    """The hydraulic actuator of section 4.3: G_o(s) = 9000/(s³ + 30s² + 700s + 1000).
+
+    Examples
+    --------
+    >>> round(float(hydraulic_actuator().dcgain()), 6)
+    9.0
+    """
+    return ct.ss(ct.tf([9000.0], [1.0, 30.0, 700.0, 1000.0]))
 
 
 def two_by_two_example() -> ct.StateSpace:

@@ -63,18 +63,24 @@ class ReferenceCheck:
     deviations: dict[str, float]
     missing: tuple[str, ...]
     rtol: float
+    tolerances: dict[str, float]
+
+    def tolerance(self, key: str) -> float:
+        """The tolerance of one array: its own (γ-search results) or ``rtol``."""
+        return self.tolerances.get(key, self.rtol)
 
     @property
     def passed(self) -> bool:
-        """True when no array is missing and every deviation is within ``rtol``."""
-        return not self.missing and all(d <= self.rtol for d in self.deviations.values())
+        """True when no array is missing and every deviation is within its tolerance."""
+        return not self.missing and all(d <= self.tolerance(k) for k, d in self.deviations.items())
 
     def report(self) -> str:
         """One line per array, worst first."""
         lines = [f"{self.name}: {'matches' if self.passed else 'DOES NOT MATCH'} its reference "
                  f"(rtol {self.rtol:g})"]
         for key, value in sorted(self.deviations.items(), key=lambda kv: -kv[1]):
-            lines.append(f"  {key:34s} {value:.2e}{'  <-- exceeds' if value > self.rtol else ''}")
+            flag = "  <-- exceeds" if value > self.tolerance(key) else ""
+            lines.append(f"  {key:34s} {value:.2e} (tol {self.tolerance(key):.0e}){flag}")
         lines.extend(f"  {key:34s} missing" for key in self.missing)
         return "\n".join(lines)
 
@@ -101,7 +107,7 @@ def check_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCh
     deviations = {key: _relative_deviation(np.asarray(value, dtype=float), stored[key])
                   for key, value in data.arrays.items() if key in stored}
     missing = tuple(sorted(set(stored) ^ set(data.arrays)))
-    return ReferenceCheck(data.name, deviations, missing, rtol)
+    return ReferenceCheck(data.name, deviations, missing, rtol, dict(data.tolerances))
 
 
 def assert_matches_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCheck:
