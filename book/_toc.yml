@@ -12,6 +12,12 @@ parts:
           - file: ch2/lqr_loop_shaping
           - file: ch2/doyle_stein
           - file: ch2/observers
+          - file: ch2/hinf_dgkf
+          - file: ch2/hinf_state_feedback
+          - file: ch2/hinf_cltr
+  - caption: Appendices
+    chapters:
+      - file: appendix_a
   - caption: Back matter
     chapters:
       - file: api

@@ -19,7 +19,7 @@ the target loop broken at the plant input is L(s) = K_c(sI − A)⁻¹B, which t
 recovered loop K(s)G(s) approaches. State feedback is u = −K_c x.
 
 The H∞ controllers close a generalized plant P as u = K(s)y (the lower LFT of
-eq. 2.5.1-4). For the mixed-sensitivity plants of :func:`augment` the
+eq. 2.5.1-4). For the mixed-sensitivity plants of :func:`~cltr.generalized.augment` the
 measurement is y = e = r − y_p, so this is the same convention; the H∞/CLTR
 compensator is K(s) = −K_c(sI − A + B₂K_c + K_fC₂)⁻¹K_f, the thesis's formula
 of section 2.6.3, with C₂ = −C_p carrying the sign of e.

@@ -1,6 +1,6 @@
 """H∞ state feedback with closed-loop transfer recovery, H∞/CLTR (thesis sections 2.6.1, 2.6.3).
 
-Step 1 designs the H∞ state-feedback gain K_c (:func:`cltr.hinf_state_feedback`).
+Step 1 designs the H∞ state-feedback gain K_c (:func:`cltr.state_feedback.hinf_state_feedback`).
 Step 2 estimates the state with the full-order observer (2.6.1-3),
 x̂' = (A − K_fC₂)x̂ + K_f y + B₂u, u = −K_c x̂. With it the closed loop is
 
@@ -124,7 +124,7 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     ----------
     P
         Generalized plant with D₂₁ square and invertible (D₂₁ = I for
-        :func:`cltr.augment`).
+        :func:`cltr.generalized.augment`).
     gamma
         State-feedback level γ; ``None`` searches the optimum to ``tol``.
     tol
