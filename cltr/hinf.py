@@ -18,7 +18,7 @@ loop shift. The controller is used as u = K(s)y.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import control as ct
 import numpy as np
@@ -222,10 +222,10 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
 
     if gamma is not None:
         design = attempt(float(gamma))
-        return _with_trials(design, (GammaTrial(float(gamma), True, "feasible"),))
+        return replace(design, trials=(GammaTrial(float(gamma), True, "feasible"),))
     search = bisect_gamma(attempt, lower=_feedthrough_bound(normalized.D11, P.nu, P.ny),
                           tol=tol)
-    return _with_trials(search.result, search.trials)
+    return replace(search.result, trials=search.trials)
 
 
 def _feedthrough_bound(D11: NDArray, nu: int, ny: int) -> float:
@@ -238,6 +238,3 @@ def _feedthrough_bound(D11: NDArray, nu: int, ny: int) -> float:
     parts = [D11[:nz - nu, :], D11[:, :nw - ny]]
     return max((float(np.linalg.norm(p, 2)) for p in parts if p.size), default=0.0)
 
-
-def _with_trials(design: HinfDesign, trials: tuple[GammaTrial, ...]) -> HinfDesign:
-    return HinfDesign(**{**design.__dict__, "trials": trials})

@@ -29,7 +29,7 @@ solves and verifies.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import control as ct
 import numpy as np
@@ -237,4 +237,4 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
         search = bisect_gamma(attempt, lower=lower, tol=tol, describe=describe)
         design, trials = search.result, search.trials
-    return HinfStateFeedback(**{**design.__dict__, "trials": trials})
+    return replace(design, trials=trials)
