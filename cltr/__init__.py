@@ -31,6 +31,15 @@ condition that failed (dimensions, NaN, time domain, stabilizability, Riccati
 verification, ...).
 """
 
+from cltr.bilinear import w_to_z, z_to_w
+from cltr.discrete import (
+    discrete_lqg_ltr,
+    discrete_lqr,
+    hinf_cltr_discrete,
+    multiplicative_uncertainty_bound,
+    simplified_siso_ltr,
+    zoh_family,
+)
 from cltr.errors import (
     CLTRError,
     ConvergenceError,
@@ -57,6 +66,7 @@ from cltr.lti import (
     hinf_norm,
     internal_stability,
     is_stable,
+    linf_norm,
     loop_sensitivities,
     minimal_realization,
     singular_values,
@@ -118,10 +128,13 @@ __all__ = [
     "compare_systems",
     "crossing_frequencies",
     "crossover_estimate",
+    "discrete_lqg_ltr",
+    "discrete_lqr",
     "frequency_grid",
     "frequency_response",
     "full_order_observer",
     "hinf_cltr",
+    "hinf_cltr_discrete",
     "hinf_dgkf",
     "hinf_norm",
     "hinf_state_feedback",
@@ -129,6 +142,7 @@ __all__ = [
     "is_stable",
     "kalman_bucy_filter",
     "kalman_equality",
+    "linf_norm",
     "loop_sensitivities",
     "lqg_compensator",
     "lqg_ltr",
@@ -137,9 +151,14 @@ __all__ = [
     "minimal_order_recovery_gain",
     "minimal_realization",
     "minimum_norm_observer_gain",
+    "multiplicative_uncertainty_bound",
     "recovery_error",
+    "simplified_siso_ltr",
     "singular_values",
     "solve_care",
     "solve_dare",
     "state_feedback_loop",
+    "w_to_z",
+    "z_to_w",
+    "zoh_family",
 ]

@@ -18,6 +18,7 @@ import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq, linear_sum_assignment, minimize_scalar
 
+from cltr.bilinear import z_to_w
 from cltr.errors import ConvergenceError, DimensionError, UnstableSystemError
 from cltr.validation import (
     SystemLike,
@@ -40,6 +41,7 @@ __all__ = [
     "hinf_norm",
     "internal_stability",
     "is_stable",
+    "linf_norm",
     "loop_sensitivities",
     "minimal_realization",
     "singular_values",
@@ -357,7 +359,8 @@ def hinf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
     stays accurate for the 10⁸–10¹⁰ gains of the thesis, after an exact
     power-of-two balancing of the states (:func:`balance_states`).
     A discrete system is mapped to continuous time by the bilinear
-    transformation z = (1 + s)/(1 − s), which preserves the norm.
+    transformation z = (1 + w)/(1 − w) (:func:`cltr.bilinear.z_to_w` with
+    α = 1), which preserves the norm.
 
     Parameters
     ----------
@@ -396,9 +399,39 @@ def hinf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
             "the H∞ norm is defined for stable systems only; this system has poles "
             f"{_format_roots(G.poles()[unstable_region(G.poles(), domain)])} outside the "
             "stability region")
-    if domain == "discrete":
-        A, B, C, D = _unit_bilinear_to_continuous(G)
-        norm, peak = _bruinsma_steinbuch(*balance_states(A, B, C), D, tol)
+    return linf_norm(G, tol)
+
+
+def linf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
+    """L∞ norm sup_ω σ̄(G(jω)) (or on the unit circle) of a system without boundary poles.
+
+    The same Hamiltonian iteration as :func:`hinf_norm`, which it serves; it
+    equals the H∞ norm for stable systems, and for a difference such as
+    L − KG whose unstable poles cancel it measures the (stable) difference
+    without a minimal realization.
+
+    Raises
+    ------
+    UnstableSystemError
+        If a pole lies on the imaginary axis (continuous) or the unit circle.
+
+    Examples
+    --------
+    >>> round(linf_norm(([[1.0]], [[1.0]], [[1.0]], [[0.0]])).norm, 9)    # 1/(s − 1)
+    1.0
+    """
+    G = as_statespace(sys, name="sys")
+    domain = domain_of(G)
+    poles = G.poles()
+    boundary = np.abs(poles.real) if domain == "continuous" else np.abs(np.abs(poles) - 1.0)
+    if np.any(boundary <= 1e-12 * np.maximum(1.0, np.abs(poles))):
+        raise UnstableSystemError(
+            "the norm over the boundary is infinite: poles "
+            f"{_format_roots(poles[boundary <= 1e-12 * np.maximum(1.0, np.abs(poles))])} "
+            "lie on it")
+    if domain == "discrete":                 # w = (z − 1)/(z + 1): α = 1
+        W = z_to_w(G, alpha=1.0)
+        norm, peak = _bruinsma_steinbuch(*balance_states(W.A, W.B, W.C), W.D, tol)
         return HinfNorm(norm, 2.0 * np.arctan(peak) / sample_period(G))
     return HinfNorm(*_bruinsma_steinbuch(*balance_states(G.A, G.B, G.C), G.D, tol))
 
@@ -443,17 +476,6 @@ def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 30
 
 def _format_roots(roots: NDArray[np.complex128]) -> str:
     return ", ".join(f"{r:.6g}" for r in roots)
-
-
-def _unit_bilinear_to_continuous(G: ct.StateSpace) -> tuple[NDArray, ...]:
-    """Continuous realization of G((1 + s)/(1 − s)); the unit circle maps to s = j tan(θ/2)."""
-    n = G.nstates
-    shifted = G.A + np.eye(n)
-    A = np.linalg.solve(shifted, G.A - np.eye(n))
-    B = np.sqrt(2.0) * np.linalg.solve(shifted, G.B)
-    C = np.sqrt(2.0) * np.linalg.solve(shifted.T, G.C.T).T
-    D = G.D - G.C @ np.linalg.solve(shifted, G.B)
-    return A, B, C, D
 
 
 def _hamiltonian_pencil(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float

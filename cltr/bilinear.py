@@ -1,0 +1,101 @@
+"""The bilinear (w-plane) transformation of thesis section 3.6.1.
+
+z = (1 + αw)/(1 − αw) and w = (1/α)(z − 1)/(z + 1), with α > 0 (α = T/2 for a
+sampled-data system, which makes the map python-control's Tustin
+transformation). In balanced state-space form, for G(z) = H(zI − Φ)⁻¹Γ + J and
+G(w) = C(wI − A)⁻¹B + D:
+
+    A = (1/α)(Φ + I)⁻¹(Φ − I)        Φ = (I − αA)⁻¹(I + αA)
+    B = √(2/α)(Φ + I)⁻¹Γ             Γ = √(2α)(I − αA)⁻¹B
+    C = √(2/α) H(Φ + I)⁻¹            H = √(2α) C(I − αA)⁻¹
+    D = J − H(Φ + I)⁻¹Γ              J = D + αC(I − αA)⁻¹B
+
+(the OCR copy prints C = √(2/α)H(Φ + I)⁻¹Γ and Γ = √2·α(I − αA)⁻¹B; the forms
+above are the ones for which the two maps are inverse and the transfer
+functions agree, as the tests check). The map sends the unit circle onto the
+imaginary axis, so H∞ norms are preserved.
+"""
+
+from __future__ import annotations
+
+import control as ct
+import numpy as np
+
+from cltr.errors import DimensionError, PlantAssumptionError
+from cltr.validation import SystemLike, as_statespace, sample_period
+
+__all__ = ["w_to_z", "z_to_w"]
+
+
+def _alpha(alpha: float | None, T: float) -> float:
+    value = T / 2.0 if alpha is None else float(alpha)
+    if not np.isfinite(value) or value <= 0:
+        raise DimensionError(f"α of the bilinear transformation must be positive, got {value}")
+    return value
+
+
+def z_to_w(Gz: SystemLike, alpha: float | None = None) -> ct.StateSpace:
+    """Map a discrete system to the w-plane (a continuous-time ``StateSpace``).
+
+    Parameters
+    ----------
+    Gz
+        A discrete-time system.
+    alpha
+        The constant α > 0; by default T/2 with T the sampling period.
+
+    Raises
+    ------
+    PlantAssumptionError
+        If Φ has an eigenvalue at z = −1, where the map is singular.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> Gz = ct.tf([0.5], [1.0, -0.5], 0.1)
+    >>> Gw = z_to_w(Gz)
+    >>> round(float(Gw.dcgain()), 12)          # z = 1 ↔ w = 0
+    1.0
+    """
+    G = as_statespace(Gz, name="Gz", domain="discrete")
+    a = _alpha(alpha, sample_period(G))
+    n = G.nstates
+    shifted = G.A + np.eye(n)
+    if n and np.linalg.cond(shifted) > 1e12:
+        raise PlantAssumptionError(
+            "the bilinear transformation is singular: Gz has a pole at z = −1")
+    A = np.linalg.solve(shifted, G.A - np.eye(n)) / a
+    B = np.sqrt(2.0 / a) * np.linalg.solve(shifted, G.B)
+    C = np.sqrt(2.0 / a) * np.linalg.solve(shifted.T, G.C.T).T
+    D = G.D - G.C @ np.linalg.solve(shifted, G.B)
+    return ct.ss(A, B, C, D)
+
+
+def w_to_z(Gw: SystemLike, alpha: float, dt: float | bool = True) -> ct.StateSpace:
+    """Map a w-plane (continuous) system back to the z-plane with sampling period ``dt``.
+
+    Raises
+    ------
+    PlantAssumptionError
+        If A has an eigenvalue at w = 1/α, where the map is singular.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> Gw = ct.tf([1.0], [1.0, 1.0])
+    >>> Gz = w_to_z(Gw, 0.05, 0.1)
+    >>> round(float(Gz.dcgain()), 12)
+    1.0
+    """
+    G = as_statespace(Gw, name="Gw", domain="continuous")
+    a = _alpha(alpha, 1.0)
+    n = G.nstates
+    shifted = np.eye(n) - a * G.A
+    if n and np.linalg.cond(shifted) > 1e12:
+        raise PlantAssumptionError(
+            f"the bilinear transformation is singular: Gw has a pole at w = 1/α = {1 / a:.6g}")
+    Phi = np.linalg.solve(shifted, np.eye(n) + a * G.A)
+    Gamma = np.sqrt(2.0 * a) * np.linalg.solve(shifted, G.B)
+    H = np.sqrt(2.0 * a) * np.linalg.solve(shifted.T, G.C.T).T
+    J = G.D + a * G.C @ np.linalg.solve(shifted, G.B)
+    return ct.ss(Phi, Gamma, H, J, dt)

@@ -1,0 +1,508 @@
+"""Discrete-time LQG/LTR and H∞/CLTR (thesis chapter 3).
+
+Everything here takes python-control discrete systems (``dt`` set) and refuses
+continuous ones. Sign convention as everywhere in :mod:`cltr`: u = K(z)e with
+e = r − y; state feedback u = −K_c x.
+
+- Negligible processing time (3.4.1): current estimator, compensator
+  K(z) = zK̄_c(zI − A + K_fᴾC)⁻¹K_fᴾ with K_c = K̄_cA, and for minimum-phase plants
+  with det CB ≠ 0 the filter gain K_fᶠ = B(CB)⁻¹ (R_v = 0, R_w = BBᵀ) gives
+  K(z)G(z) = L(z) = K_c(zI − A)⁻¹B exactly (3.4.1-8).
+- One-step processing delay (3.4.2): u_i = −K_c(Ax̂_{i−1} + Bu_{i−1}), loop
+  L(z) = K_c(zI + BK_c)⁻¹A(zI − A)⁻¹B, compensator
+  K(z) = K_c(zI − A + BK_c + K_fᴾC)⁻¹K_fᴾ with K_fᴾ = AB(CB)⁻¹.
+- The simplified SISO method (3.5), the w-plane H∞/CLTR (3.6.2) and the
+  sampled-data uncertainty bounds (3.7).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+import control as ct
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from cltr.bilinear import w_to_z, z_to_w
+from cltr.errors import DimensionError, PlantAssumptionError, UnstableSystemError
+from cltr.generalized import augment
+from cltr.lti import (
+    frequency_response,
+    hinf_norm,
+    linf_norm,
+    loop_sensitivities,
+    minimal_realization,
+)
+from cltr.ltr import KalmanEquality
+from cltr.recovery import HinfCLTRDesign, hinf_cltr
+from cltr.riccati import RiccatiSolution, solve_dare
+from cltr.validation import (
+    SystemLike,
+    as_matrix,
+    as_statespace,
+    require_detectable,
+    require_square,
+    require_stabilizable,
+    sample_period,
+    unstable_region,
+)
+
+__all__ = [
+    "DiscreteHinfCLTR",
+    "DiscreteLQGLTR",
+    "DiscreteLQR",
+    "SimplifiedSISOLTR",
+    "current_estimator_gain",
+    "discrete_kalman_equality",
+    "discrete_lqg_ltr",
+    "discrete_lqr",
+    "hinf_cltr_discrete",
+    "multiplicative_uncertainty_bound",
+    "negligible_delay_compensator",
+    "one_step_delay_compensator",
+    "one_step_delay_loop",
+    "perfect_recovery_gain",
+    "simplified_siso_ltr",
+    "zoh_family",
+]
+
+
+def _discrete(G: SystemLike, name: str = "Gz") -> ct.StateSpace:
+    plant = as_statespace(G, name=name, domain="discrete")
+    if np.any(plant.D != 0):
+        raise PlantAssumptionError(f"{name} must be strictly proper (D = 0, section 3.4)")
+    return plant
+
+
+@dataclass(frozen=True)
+class DiscreteLQR:
+    """Discrete LQR with Q = H_wᵀH_w, R = ρI: K_c = (R + BᵀP_cB)⁻¹BᵀP_cA (section 3.4.1)."""
+
+    Kc: NDArray[np.float64]
+    riccati: RiccatiSolution
+    H: NDArray[np.float64]
+    rho: float
+    target_loop: ct.StateSpace
+    design_loop: ct.StateSpace
+
+
+def discrete_lqr(Gz: SystemLike, H: ArrayLike, rho: float) -> DiscreteLQR:
+    """Discrete LQR of section 3.4.1, with L(z) = K_c(zI − A)⁻¹B and W(z) = H_w(zI − A)⁻¹B.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> design = discrete_lqr(ct.ss([[1.0]], [[1.0]], [[1.0]], [[0.0]], 1.0), [[1.0]], 1.0)
+    >>> round(float(design.Kc[0, 0]), 6)      # (√5 − 1)/2
+    0.618034
+    """
+    plant = _discrete(Gz)
+    n, m = plant.nstates, plant.ninputs
+    H = as_matrix("H", H, (None, n))
+    rho = float(rho)
+    if not np.isfinite(rho) or rho <= 0:
+        raise DimensionError(f"rho must be positive and finite, got {rho}")
+    require_stabilizable(plant.A, plant.B, domain="discrete")
+    require_detectable(plant.A, H, domain="discrete", names=("A", "H"))
+    riccati = solve_dare(plant.A, plant.B, H.T @ H, rho * np.eye(m))
+    zeros = np.zeros((m, m))
+    return DiscreteLQR(Kc=riccati.gain, riccati=riccati, H=H, rho=rho,
+                       target_loop=ct.ss(plant.A, plant.B, riccati.gain, zeros, plant.dt),
+                       design_loop=ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m)),
+                                         plant.dt))
+
+
+def discrete_kalman_equality(Gz: SystemLike, H: ArrayLike, rho: float, Kc: ArrayLike,
+                             Pc: ArrayLike, omega: ArrayLike) -> KalmanEquality:
+    """Both sides of the discrete Kalman equality (3.4.1-1) at z = e^{jωT}.
+
+    [I + L(z)]ᴴ(R + BᵀP_cB)[I + L(z)] = R + Wᴴ(z)W(z), R = ρI. The extra BᵀP_cB
+    is what the continuous equality (2.4-6) does not have.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> G = ct.ss([[1.0]], [[1.0]], [[1.0]], [[0.0]], 1.0)
+    >>> d = discrete_lqr(G, [[1.0]], 1.0)
+    >>> check = discrete_kalman_equality(G, [[1.0]], 1.0, d.Kc, d.riccati.X, [0.1, 1.0, 3.0])
+    >>> check.relative_error < 1e-12
+    True
+    """
+    plant = _discrete(Gz)
+    n, m = plant.nstates, plant.ninputs
+    H = as_matrix("H", H, (None, n))
+    Kc = as_matrix("Kc", Kc, (m, n))
+    Pc = as_matrix("Pc", Pc, (n, n))
+    omega = np.asarray(omega, dtype=float)
+    L = frequency_response(ct.ss(plant.A, plant.B, Kc, np.zeros((m, m)), plant.dt), omega)
+    W = frequency_response(ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m)), plant.dt),
+                           omega)
+    weight = rho * np.eye(m) + plant.B.T @ Pc @ plant.B
+    difference = np.eye(m) + L
+    lhs = np.conj(np.swapaxes(difference, 1, 2)) @ weight @ difference
+    rhs = rho * np.eye(m) + np.conj(np.swapaxes(W, 1, 2)) @ W
+    return KalmanEquality(omega=omega, lhs=lhs, rhs=rhs)
+
+
+def perfect_recovery_gain(Gz: SystemLike) -> NDArray[np.float64]:
+    """The current-estimator gain K_fᶠ = B(CB)⁻¹ of the limit R_v = 0, R_w = BBᵀ.
+
+    Raises
+    ------
+    PlantAssumptionError
+        If CB is singular.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> perfect_recovery_gain(ct.ss([[0.5]], [[2.0]], [[1.0]], [[0.0]], 1.0))
+    array([[1.]])
+    """
+    plant = _discrete(Gz)
+    require_square(plant)
+    CB = plant.C @ plant.B
+    if np.linalg.cond(CB) > 1e12:
+        raise PlantAssumptionError("the perfect-recovery gain B(CB)⁻¹ needs det CB ≠ 0")
+    return plant.B @ np.linalg.inv(CB)
+
+
+def current_estimator_gain(Gz: SystemLike, q: float) -> tuple[NDArray, RiccatiSolution]:
+    """K_fᶠ = P_fCᵀ(R_v + CP_fCᵀ)⁻¹ from (3.4.1-4) with R_w = q²BBᵀ, R_v = I.
+
+    The predictor gain is K_fᴾ = A K_fᶠ (measurement and time update, 3.4.2-2/3).
+    """
+    plant = _discrete(Gz)
+    q = float(q)
+    if not np.isfinite(q) or q <= 0:
+        raise DimensionError(f"q must be positive and finite, got {q}")
+    require_detectable(plant.A, plant.C, domain="discrete")
+    riccati = solve_dare(plant.A.T, plant.C.T, q**2 * plant.B @ plant.B.T,
+                         np.eye(plant.noutputs))
+    P = riccati.X
+    C = plant.C
+    return P @ C.T @ np.linalg.inv(np.eye(C.shape[0]) + C @ P @ C.T), riccati
+
+
+def negligible_delay_compensator(Gz: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -> ct.StateSpace:
+    """K(z) = zK̄_c(zI − A + K_fᴾC)⁻¹K_fᴾ with K̄_c = K_cA⁻¹ and K_fᴾ = AK_fᶠ (3.4.1-5).
+
+    (The OCR copy writes K_c = AK̄_c; only K_c = K̄_cA is dimensionally
+    possible, and it is what the thesis substitutes.) As a state space:
+    z F(z) with F = [A_o, K_fᴾ; K̄_c, 0] is [A_o, K_fᴾ; K̄_cA_o, K̄_cK_fᴾ].
+
+    Raises
+    ------
+    PlantAssumptionError
+        If A is singular (the thesis assumes a sampled continuous plant, A = e^{A_cT}).
+    """
+    plant = _discrete(Gz)
+    n, m = plant.nstates, plant.ninputs
+    Kc = as_matrix("Kc", Kc, (m, n))
+    Kf = as_matrix("Kf", Kf, (n, plant.noutputs))
+    if np.linalg.cond(plant.A) > 1e12:
+        raise PlantAssumptionError("K̄_c = K_c A⁻¹ needs A nonsingular (a sampled plant)")
+    Kc_bar = Kc @ np.linalg.inv(plant.A)
+    Kp = plant.A @ Kf
+    A_o = plant.A - Kp @ plant.C
+    return ct.ss(A_o, Kp, Kc_bar @ A_o, Kc_bar @ Kp, plant.dt)
+
+
+def one_step_delay_loop(Gz: SystemLike, Kc: ArrayLike) -> ct.StateSpace:
+    """L(z) = K_c(zI + BK_c)⁻¹A(zI − A)⁻¹B of the delayed control law (3.4.2-1)."""
+    plant = _discrete(Gz)
+    n, m = plant.nstates, plant.ninputs
+    Kc = as_matrix("Kc", Kc, (m, n))
+    delay = ct.ss(-plant.B @ Kc, plant.A, Kc, np.zeros((m, n)), plant.dt)
+    open_loop = ct.ss(plant.A, plant.B, np.eye(n), np.zeros((n, m)), plant.dt)
+    return delay * open_loop
+
+
+def one_step_delay_compensator(Gz: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -> ct.StateSpace:
+    """K(z) = K_c(zI − A + BK_c + K_fᴾC)⁻¹K_fᴾ with K_fᴾ = AK_fᶠ (section 3.4.2)."""
+    plant = _discrete(Gz)
+    n, m = plant.nstates, plant.ninputs
+    Kc = as_matrix("Kc", Kc, (m, n))
+    Kp = plant.A @ as_matrix("Kf", Kf, (n, plant.noutputs))
+    return ct.ss(plant.A - plant.B @ Kc - Kp @ plant.C, Kp, Kc,
+                 np.zeros((m, plant.noutputs)), plant.dt)
+
+
+@dataclass(frozen=True)
+class DiscreteLQGLTR:
+    """A discrete LQG/LTR design.
+
+    Attributes
+    ----------
+    Kc
+        LQR gain.
+    Kf
+        Current-estimator gain K_fᶠ.
+    Kf_predictor
+        K_fᴾ = A K_fᶠ.
+    controller
+        K(z), used as u = K(z)e.
+    target_loop
+        L(z) (K_c(zI − A)⁻¹B, or the delayed loop of 3.4.2).
+    recovered_loop
+        K(z)G(z).
+    recovery_error
+        sup over the unit circle of σ̄(L − KG), exact (``inf`` if an integrator
+        does not cancel).
+    recovery
+        ``"perfect"`` (K_fᶠ = B(CB)⁻¹ on a minimum-phase plant) or ``"partial"``.
+    minimum_phase
+        Whether every transmission zero is inside the unit circle.
+    delay
+        Whether the one-step processing delay of section 3.4.2 is modelled.
+    lqr
+        The LQR design.
+    """
+
+    Kc: NDArray[np.float64]
+    Kf: NDArray[np.float64]
+    Kf_predictor: NDArray[np.float64]
+    controller: ct.StateSpace
+    target_loop: ct.StateSpace
+    recovered_loop: ct.StateSpace
+    recovery_error: float
+    recovery: Literal["perfect", "partial"]
+    minimum_phase: bool
+    delay: bool
+    lqr: DiscreteLQR
+
+
+def _exact_difference_norm(first: ct.StateSpace, second: ct.StateSpace) -> float:
+    """Sup over the unit circle of σ̄(first − second), exact (:func:`cltr.lti.linf_norm`).
+
+    For an unstable plant L and KG share its unstable poles, which cancel in
+    the difference's transfer function; the L∞ norm measures it without
+    removing them. Poles on the unit circle (integrators) are first removed by
+    a minimal realization; ``inf`` if one remains.
+    """
+    difference = first - second
+    try:
+        return linf_norm(difference).norm
+    except UnstableSystemError:
+        reduced = minimal_realization(difference, rtol=1e-8)
+        if reduced.nstates == 0:
+            return float(np.linalg.norm(reduced.D, 2))
+        try:
+            return linf_norm(reduced).norm
+        except UnstableSystemError:
+            return float("inf")
+
+
+def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, delay: bool = False,
+                     q: float | None = None) -> DiscreteLQGLTR:
+    """Discrete LQG/LTR with a current estimator (section 3.4).
+
+    Parameters
+    ----------
+    Gz
+        Square, strictly proper discrete plant.
+    H, rho
+        LQR weights, Q = H_wᵀH_w and R = ρI.
+    delay
+        ``False``: negligible processing time (3.4.1); ``True``: one-step delay (3.4.2).
+    q
+        ``None`` uses the perfect-recovery gain K_fᶠ = B(CB)⁻¹ (needs det CB ≠ 0
+        and, for a stable compensator, a minimum-phase plant); a number uses the
+        Kalman filter with R_w = q²BBᵀ, R_v = I, as for non-minimum-phase plants,
+        whose recovery is then partial.
+
+    Raises
+    ------
+    PlantAssumptionError
+        If ``q`` is ``None`` and CB is singular or the plant is not minimum phase.
+    """
+    plant = _discrete(Gz)
+    require_square(plant)
+    lqr = discrete_lqr(plant, H, rho)
+    zeros = plant.zeros() if plant.nstates else np.array([])
+    zeros = zeros[np.isfinite(zeros)]
+    minimum_phase = not bool(unstable_region(zeros, "discrete").any())
+    if q is None:
+        if not minimum_phase:
+            raise PlantAssumptionError(
+                "the perfect-recovery gain B(CB)⁻¹ puts compensator poles on the plant's zeros "
+                "(" + ", ".join(f"{z:.4g}" for z in zeros[np.abs(zeros) >= 1]) + " are outside "
+                "the unit circle): give q for a Kalman filter and accept partial recovery")
+        Kf = perfect_recovery_gain(plant)
+    else:
+        Kf, _ = current_estimator_gain(plant, q)
+    if delay:
+        controller = one_step_delay_compensator(plant, lqr.Kc, Kf)
+        target = one_step_delay_loop(plant, lqr.Kc)
+    else:
+        controller = negligible_delay_compensator(plant, lqr.Kc, Kf)
+        target = lqr.target_loop
+    recovered = controller * plant
+    error = _exact_difference_norm(target, recovered)
+    recovery = "perfect" if q is None else "partial"
+    return DiscreteLQGLTR(Kc=lqr.Kc, Kf=Kf, Kf_predictor=plant.A @ Kf, controller=controller,
+                          target_loop=target, recovered_loop=recovered, recovery_error=error,
+                          recovery=recovery, minimum_phase=minimum_phase, delay=delay, lqr=lqr)
+
+
+@dataclass(frozen=True)
+class SimplifiedSISOLTR:
+    """The simplified SISO design of section 3.5: K(z) poles at the plant's n − 1 zeros."""
+
+    controller: ct.TransferFunction
+    loop: ct.TransferFunction
+    closed_loop: ct.TransferFunction
+    stable: bool
+    zeros: NDArray[np.complex128]
+
+
+def simplified_siso_ltr(Gz: SystemLike, zeros: ArrayLike, gain: float | None = None
+                        ) -> SimplifiedSISOLTR:
+    """K(z) = k Π(z − z_k)/Π(z − z_g): the chosen zeros z_k over the plant's zeros z_g (3.5).
+
+    Then L(z) = K(z)G(z) = k b Π(z − z_k)/Π(z − p_g) exactly; by default
+    k = 1/b (b the plant's leading coefficient), the thesis's monic L.
+
+    Raises
+    ------
+    PlantAssumptionError
+        If the plant does not have n − 1 finite zeros, all inside the unit circle.
+    DimensionError
+        If not n − 1 zeros are chosen, or the plant is not SISO.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> G = ct.tf([1.0, -0.5], [1.0, -1.5, 0.56], 1.0)
+    >>> design = simplified_siso_ltr(G, [0.2])
+    >>> design.stable
+    True
+    """
+    plant = as_statespace(Gz, name="Gz", domain="discrete")
+    if (plant.ninputs, plant.noutputs) != (1, 1):
+        raise DimensionError("the simplified method of section 3.5 is for SISO plants")
+    tf = ct.ss2tf(plant)
+    num = np.trim_zeros(np.asarray(tf.num[0][0], dtype=float), "f")
+    den = np.asarray(tf.den[0][0], dtype=float)
+    n = den.size - 1
+    plant_zeros = np.roots(num)
+    if plant_zeros.size != n - 1:
+        raise PlantAssumptionError(
+            f"the plant must have n − 1 = {n - 1} finite zeros (relative degree 1); it has "
+            f"{plant_zeros.size}")
+    outside = plant_zeros[np.abs(plant_zeros) >= 1]
+    if outside.size:
+        raise PlantAssumptionError(
+            "the simplified method needs minimum-phase zeros; "
+            + ", ".join(f"{z:.4g}" for z in outside) + " are not inside the unit circle")
+    chosen = np.atleast_1d(np.asarray(zeros, dtype=complex))
+    if chosen.size != n - 1:
+        raise DimensionError(f"choose n − 1 = {n - 1} controller zeros, got {chosen.size}")
+    leading = num[0] / den[0]
+    k = 1.0 / leading if gain is None else float(gain)
+    K = ct.tf(k * np.real(np.poly(chosen)), np.real(np.poly(plant_zeros)), plant.dt)
+    L = ct.tf(k * leading * np.real(np.poly(chosen)), den / den[0], plant.dt)
+    closed = ct.feedback(L, 1)
+    return SimplifiedSISOLTR(controller=K, loop=L, closed_loop=closed,
+                             stable=bool(np.all(np.abs(closed.poles()) < 1)), zeros=chosen)
+
+
+@dataclass(frozen=True)
+class DiscreteHinfCLTR:
+    """A discrete H∞/CLTR design through the w-plane (section 3.6.2)."""
+
+    controller: ct.StateSpace
+    w_plane: HinfCLTRDesign
+    alpha: float
+    closed_loop: ct.StateSpace
+    state_feedback_loop: ct.StateSpace
+    closed_loop_norm: float
+    state_feedback_norm: float
+    recovery_error: float
+
+
+def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = None,
+                       alpha: float | None = None, gamma: float | None = None,
+                       tol: float = 1e-4) -> DiscreteHinfCLTR:
+    """H∞/CLTR for a discrete plant by the bilinear transformation (section 3.6.2).
+
+    The plant is mapped to the w-plane (α = T/2 by default), the weights are
+    w-plane transfer functions (a continuous weight W(s) used here bounds the
+    loop at the warped frequency ν = (1/α)tan(ωT/2); equivalently it is the
+    Tustin discretization of W), :func:`cltr.recovery.hinf_cltr` designs there,
+    and the controller is mapped back. The closed loops T_c(z), T_cs(z) and
+    their norms are computed on discrete systems: T_c(z) from the discrete
+    loop with the discretized weights, T_cs(z) by mapping the w-plane one.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> Gz = ct.c2d(ct.ss(ct.tf([10.0], [1.0, 1.0])), 0.01)
+    >>> d = hinf_cltr_discrete(Gz, ws=ct.tf([1.0], [1.0, 0.01]), wt=ct.tf([1.0, 1.0], [1.0, 100.0]))
+    >>> bool(d.recovery_error <= 1e-8 * d.state_feedback_norm)
+    True
+    """
+    plant = as_statespace(Gz, name="Gz", domain="discrete")
+    T = sample_period(plant)
+    a = T / 2.0 if alpha is None else float(alpha)
+    Gw = z_to_w(plant, a)
+    design = hinf_cltr(augment(Gw, ws=ws, wks=wks, wt=wt), gamma, tol=tol)
+    Kz = w_to_z(design.controller, a, plant.dt)
+    S, Tz = loop_sensitivities(plant, Kz)
+    blocks = [w_to_z(as_statespace(ws, name="ws"), a, plant.dt) * S]
+    if wks is not None:
+        blocks.append(w_to_z(as_statespace(wks, name="wks"), a, plant.dt) * Kz * S)
+    blocks.append(w_to_z(as_statespace(wt, name="wt"), a, plant.dt) * Tz)
+    closed = _stack(blocks)
+    target = w_to_z(design.state_feedback_loop, a, plant.dt)
+    return DiscreteHinfCLTR(
+        controller=Kz, w_plane=design, alpha=a, closed_loop=closed, state_feedback_loop=target,
+        closed_loop_norm=hinf_norm(closed).norm, state_feedback_norm=hinf_norm(target).norm,
+        recovery_error=hinf_norm(closed - target).norm)
+
+
+def _stack(blocks: Sequence[ct.StateSpace]) -> ct.StateSpace:
+    """Systems with a common input stacked by output: [G₁; G₂; …]."""
+    A = np.zeros((0, 0))
+    B, C_rows, D_rows = np.zeros((0, blocks[0].ninputs)), [], []
+    offset = 0
+    total = sum(b.nstates for b in blocks)
+    for block in blocks:
+        A = np.block([[A, np.zeros((A.shape[0], block.nstates))],
+                      [np.zeros((block.nstates, A.shape[1])), block.A]])
+        B = np.vstack([B, block.B])
+        C = np.zeros((block.noutputs, total))
+        C[:, offset:offset + block.nstates] = block.C
+        C_rows.append(C)
+        D_rows.append(block.D)
+        offset += block.nstates
+    return ct.ss(A, B, np.vstack(C_rows), np.vstack(D_rows), blocks[0].dt)
+
+
+def zoh_family(G_of: object, parameters: Sequence[tuple[float, ...]], T: float
+               ) -> list[ct.StateSpace]:
+    """ZOH equivalents G(z, β) of a parametrized continuous family G(s, β) (section 3.7)."""
+    return [ct.c2d(as_statespace(G_of(*beta), name="G", domain="continuous"), T, "zoh")
+            for beta in parameters]
+
+
+def multiplicative_uncertainty_bound(family: Sequence[SystemLike], nominal: SystemLike,
+                                     omega: ArrayLike) -> NDArray[np.float64]:
+    """l_m = max over the family of |(G − G_o)/G_o| at each frequency (SISO, vectorized).
+
+    For discrete systems ω is rad/s with z = e^{jωT} (θ = ωT ∈ [0, π]); for
+    continuous ones s = jω — the Δ(ω) of section 4.2.2 and the l_m(θ) of 3.7
+    are the same computation.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> fam = [ct.tf([k], [1.0, 1.0]) for k in (0.9, 1.0, 1.2)]
+    >>> multiplicative_uncertainty_bound(fam, ct.tf([1.0], [1.0, 1.0]), [0.0, 1.0]).round(6)
+    array([0.2, 0.2])
+    """
+    omega = np.asarray(omega, dtype=float)
+    G0 = frequency_response(nominal, omega)[:, 0, 0]
+    members = np.stack([frequency_response(G, omega)[:, 0, 0] for G in family])
+    return np.max(np.abs((members - G0) / G0), axis=0)
