@@ -78,7 +78,7 @@ def frequency_grid(*systems: SystemLike, points: int = 400, decades_beyond: floa
     stop = np.ceil(np.log10(high) + decades_beyond)
     if np.isfinite(nyquist):
         stop = min(stop, np.log10(nyquist))
-    return np.logspace(start, stop, points)
+    return np.minimum(np.logspace(start, stop, points), nyquist)   # 10**log10(π/T) can round up
 
 
 def frequency_response(sys: SystemLike, omega: ArrayLike) -> NDArray[np.complex128]:
