@@ -15,6 +15,13 @@ parts:
           - file: ch2/hinf_dgkf
           - file: ch2/hinf_state_feedback
           - file: ch2/hinf_cltr
+  - caption: Chapter 3 — discrete time
+    chapters:
+      - file: ch3/index
+        sections:
+          - file: ch3/discrete_lqg_ltr
+          - file: ch3/simplified_siso_bilinear
+          - file: ch3/discrete_hinf_cltr
   - caption: Appendices
     chapters:
       - file: appendix_a

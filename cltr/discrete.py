@@ -489,7 +489,7 @@ def zoh_family(G_of: object, parameters: Sequence[tuple[float, ...]], T: float
 
 def multiplicative_uncertainty_bound(family: Sequence[SystemLike], nominal: SystemLike,
                                      omega: ArrayLike) -> NDArray[np.float64]:
-    """l_m = max over the family of |(G − G_o)/G_o| at each frequency (SISO, vectorized).
+    """l_m = max over the family of abs((G − G_o)/G_o) at each frequency (SISO, vectorized).
 
     For discrete systems ω is rad/s with z = e^{jωT} (θ = ωT ∈ [0, π]); for
     continuous ones s = jω — the Δ(ω) of section 4.2.2 and the l_m(θ) of 3.7

@@ -1,7 +1,8 @@
 """The project's reference data: reading, regenerating and checking it.
 
-``data/reference/<name>.json`` holds the arrays of :data:`cltr.figures.FIGURES`
-``[name]`` as this project last regenerated them. They are written only by
+``data/reference/<name>.json`` holds the arrays of the figure ``name`` of
+:data:`FIGURES` (chapter 2 in :mod:`cltr.figures`, chapter 3 in
+:mod:`cltr.figures_ch3`) as this project last regenerated them. They are written only by
 
     python -m cltr.reference regenerate [NAME ...]
 
@@ -20,10 +21,12 @@ from pathlib import Path
 
 import numpy as np
 
-from cltr.figures import FIGURES, FigureData
+from cltr import figures, figures_ch3
+from cltr.figures import FigureData
 
 __all__ = [
     "DEFAULT_RTOL",
+    "FIGURES",
     "ReferenceCheck",
     "assert_matches_reference",
     "check_reference",
@@ -31,6 +34,9 @@ __all__ = [
     "load_reference",
     "regenerate",
 ]
+
+#: Every figure of the book by reference name.
+FIGURES = {**figures.FIGURES, **figures_ch3.FIGURES}
 
 #: Relative tolerance of a reference comparison. On the development machine
 #: the arrays came out bit-identical with 1 and 2 BLAS threads; 1e-7 leaves
