@@ -35,7 +35,8 @@ from cltr.lti import (
     loop_sensitivities,
     minimal_realization,
 )
-from cltr.ltr import KalmanEquality
+from cltr.ltr import KalmanEquality, LQRDesign, kalman_equality, lqr_design
+from cltr.observers import strictly_proper_plant
 from cltr.recovery import HinfCLTRDesign, hinf_cltr
 from cltr.riccati import RiccatiSolution, solve_dare
 from cltr.validation import (
@@ -44,7 +45,6 @@ from cltr.validation import (
     as_statespace,
     require_detectable,
     require_square,
-    require_stabilizable,
     sample_period,
     unstable_region,
 )
@@ -52,7 +52,6 @@ from cltr.validation import (
 __all__ = [
     "DiscreteHinfCLTR",
     "DiscreteLQGLTR",
-    "DiscreteLQR",
     "SimplifiedSISOLTR",
     "current_estimator_gain",
     "discrete_kalman_equality",
@@ -70,26 +69,13 @@ __all__ = [
 
 
 def _discrete(G: SystemLike, name: str = "Gz") -> ct.StateSpace:
-    plant = as_statespace(G, name=name, domain="discrete")
-    if np.any(plant.D != 0):
-        raise PlantAssumptionError(f"{name} must be strictly proper (D = 0, section 3.4)")
-    return plant
+    return strictly_proper_plant(G, name, domain="discrete")
 
 
-@dataclass(frozen=True)
-class DiscreteLQR:
-    """Discrete LQR with Q = H_wᵀH_w, R = ρI: K_c = (R + BᵀP_cB)⁻¹BᵀP_cA (section 3.4.1)."""
+def discrete_lqr(Gz: SystemLike, H: ArrayLike, rho: float) -> LQRDesign:
+    """Discrete LQR of section 3.4.1: K_c = (R + BᵀP_cB)⁻¹BᵀP_cA, Q = H_wᵀH_w, R = ρI.
 
-    Kc: NDArray[np.float64]
-    riccati: RiccatiSolution
-    H: NDArray[np.float64]
-    rho: float
-    target_loop: ct.StateSpace
-    design_loop: ct.StateSpace
-
-
-def discrete_lqr(Gz: SystemLike, H: ArrayLike, rho: float) -> DiscreteLQR:
-    """Discrete LQR of section 3.4.1, with L(z) = K_c(zI − A)⁻¹B and W(z) = H_w(zI − A)⁻¹B.
+    The result's loops are L(z) = K_c(zI − A)⁻¹B and W(z) = H_w(zI − A)⁻¹B.
 
     Examples
     --------
@@ -98,20 +84,7 @@ def discrete_lqr(Gz: SystemLike, H: ArrayLike, rho: float) -> DiscreteLQR:
     >>> round(float(design.Kc[0, 0]), 6)      # (√5 − 1)/2
     0.618034
     """
-    plant = _discrete(Gz)
-    n, m = plant.nstates, plant.ninputs
-    H = as_matrix("H", H, (None, n))
-    rho = float(rho)
-    if not np.isfinite(rho) or rho <= 0:
-        raise DimensionError(f"rho must be positive and finite, got {rho}")
-    require_stabilizable(plant.A, plant.B, domain="discrete")
-    require_detectable(plant.A, H, domain="discrete", names=("A", "H"))
-    riccati = solve_dare(plant.A, plant.B, H.T @ H, rho * np.eye(m))
-    zeros = np.zeros((m, m))
-    return DiscreteLQR(Kc=riccati.gain, riccati=riccati, H=H, rho=rho,
-                       target_loop=ct.ss(plant.A, plant.B, riccati.gain, zeros, plant.dt),
-                       design_loop=ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m)),
-                                         plant.dt))
+    return lqr_design(_discrete(Gz), H, rho)
 
 
 def discrete_kalman_equality(Gz: SystemLike, H: ArrayLike, rho: float, Kc: ArrayLike,
@@ -119,7 +92,8 @@ def discrete_kalman_equality(Gz: SystemLike, H: ArrayLike, rho: float, Kc: Array
     """Both sides of the discrete Kalman equality (3.4.1-1) at z = e^{jωT}.
 
     [I + L(z)]ᴴ(R + BᵀP_cB)[I + L(z)] = R + Wᴴ(z)W(z), R = ρI. The extra BᵀP_cB
-    is what the continuous equality (2.4-6) does not have.
+    is what the continuous equality (2.4-6) does not have; this is
+    :func:`cltr.ltr.kalman_equality` with P_c required.
 
     Examples
     --------
@@ -130,20 +104,7 @@ def discrete_kalman_equality(Gz: SystemLike, H: ArrayLike, rho: float, Kc: Array
     >>> check.relative_error < 1e-12
     True
     """
-    plant = _discrete(Gz)
-    n, m = plant.nstates, plant.ninputs
-    H = as_matrix("H", H, (None, n))
-    Kc = as_matrix("Kc", Kc, (m, n))
-    Pc = as_matrix("Pc", Pc, (n, n))
-    omega = np.asarray(omega, dtype=float)
-    L = frequency_response(ct.ss(plant.A, plant.B, Kc, np.zeros((m, m)), plant.dt), omega)
-    W = frequency_response(ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m)), plant.dt),
-                           omega)
-    weight = rho * np.eye(m) + plant.B.T @ Pc @ plant.B
-    difference = np.eye(m) + L
-    lhs = np.conj(np.swapaxes(difference, 1, 2)) @ weight @ difference
-    rhs = rho * np.eye(m) + np.conj(np.swapaxes(W, 1, 2)) @ W
-    return KalmanEquality(omega=omega, lhs=lhs, rhs=rhs)
+    return kalman_equality(_discrete(Gz), H, rho, Kc, omega, Pc=Pc)
 
 
 def perfect_recovery_gain(Gz: SystemLike) -> NDArray[np.float64]:
@@ -270,7 +231,7 @@ class DiscreteLQGLTR:
     recovery: Literal["perfect", "partial"]
     minimum_phase: bool
     delay: bool
-    lqr: DiscreteLQR
+    lqr: LQRDesign
 
 
 def _exact_difference_norm(first: ct.StateSpace, second: ct.StateSpace) -> float:

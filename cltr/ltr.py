@@ -18,10 +18,12 @@ from numpy.typing import ArrayLike, NDArray
 from cltr.errors import DimensionError, NonFiniteError
 from cltr.lti import frequency_response
 from cltr.observers import full_order_observer, state_feedback_loop, strictly_proper_plant
-from cltr.riccati import RiccatiSolution, solve_care
+from cltr.riccati import RiccatiSolution, solve_care, solve_dare
 from cltr.validation import (
     SystemLike,
     as_matrix,
+    as_statespace,
+    domain_of,
     require_detectable,
     require_square,
     require_stabilizable,
@@ -37,6 +39,7 @@ __all__ = [
     "kalman_equality",
     "lqg_compensator",
     "lqg_ltr",
+    "lqr_design",
     "lqr_loop_shaping",
 ]
 
@@ -52,22 +55,24 @@ def _positive(name: str, value: float) -> float:
 
 @dataclass(frozen=True)
 class LQRDesign:
-    """An LQR loop-shaping design (eqs. 2.4-4, 2.4-5).
+    """An LQR loop-shaping design: continuous (eqs. 2.4-4, 2.4-5) or discrete (section 3.4.1).
 
     Attributes
     ----------
     Kc
-        The state-feedback gain K_c = R⁻¹BᵀP_c (u = −K_c x).
+        The state-feedback gain, K_c = R⁻¹BᵀP_c (continuous) or
+        K_c = (R + BᵀP_cB)⁻¹BᵀP_cA (discrete); u = −K_c x.
     riccati
-        The verified solution P_c of (2.4-4).
+        The verified solution P_c of (2.4-4) or of the discrete LQR equation.
     H
         The state weight, Q = HᵀH.
     rho
         The control weight ρ, R = ρI.
     target_loop
-        L(s) = K_c(sI − A)⁻¹B.
+        L(s) = K_c(sI − A)⁻¹B (or L(z)).
     design_loop
-        W(s) = H(sI − A)⁻¹B, which L(s) follows as σ_i(L) ≈ σ_i(W)/√ρ (2.4-7).
+        W(s) = H(sI − A)⁻¹B (or W(z)), which L(s) follows as σ_i(L) ≈ σ_i(W)/√ρ
+        (2.4-7).
     """
 
     Kc: NDArray[np.float64]
@@ -101,15 +106,21 @@ def lqr_loop_shaping(G: SystemLike, H: ArrayLike, rho: float) -> LQRDesign:
     >>> design.Kc
     array([[2.]])
     """
-    plant = strictly_proper_plant(G)
+    return lqr_design(strictly_proper_plant(G), H, rho)
+
+
+def lqr_design(plant: ct.StateSpace, H: ArrayLike, rho: float) -> LQRDesign:
+    """LQR with Q = HᵀH, R = ρI in the plant's own time domain (2.4-4 or section 3.4.1)."""
+    domain = domain_of(plant)
     n, m = plant.nstates, plant.ninputs
     H = as_matrix("H", H, (None, n))
     rho = _positive("rho", rho)
-    require_stabilizable(plant.A, plant.B)
-    require_detectable(plant.A, H, names=("A", "H"))
-    riccati = solve_care(plant.A, plant.B, H.T @ H, rho * np.eye(m))
+    require_stabilizable(plant.A, plant.B, domain=domain)
+    require_detectable(plant.A, H, domain=domain, names=("A", "H"))
+    solve = solve_care if domain == "continuous" else solve_dare
+    riccati = solve(plant.A, plant.B, H.T @ H, rho * np.eye(m))
     Kc = riccati.gain
-    design_loop = ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m)))
+    design_loop = ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m)), plant.dt)
     return LQRDesign(Kc=Kc, riccati=riccati, H=H, rho=rho,
                      target_loop=state_feedback_loop(plant, Kc), design_loop=design_loop)
 
@@ -132,12 +143,15 @@ class KalmanEquality:
         return float(np.max(difference / np.linalg.norm(self.rhs, 2, axis=(1, 2))))
 
 
-def kalman_equality(G: SystemLike, H: ArrayLike, rho: float, Kc: ArrayLike, omega: ArrayLike
-                    ) -> KalmanEquality:
-    """Evaluate both sides of the Kalman equality (2.4-6) for a given gain K_c.
+def kalman_equality(G: SystemLike, H: ArrayLike, rho: float, Kc: ArrayLike, omega: ArrayLike,
+                    Pc: ArrayLike | None = None) -> KalmanEquality:
+    """Evaluate both sides of the Kalman equality for a given gain K_c.
 
-    It holds for the LQR gain of (2.4-5) and fails for any other, so it checks a
-    gain independently of the Riccati solver.
+    Continuous (2.4-6): [I + L]ᴴρ[I + L] = ρI + WᴴW at s = jω. Discrete
+    (3.4.1-1), for a discrete G, which needs the Riccati solution ``Pc``:
+    [I + L]ᴴ(ρI + BᵀP_cB)[I + L] = ρI + WᴴW at z = e^{jωT}. It holds for the
+    LQR gain and fails for any other, so it checks a gain independently of the
+    Riccati solver.
 
     Examples
     --------
@@ -146,15 +160,22 @@ def kalman_equality(G: SystemLike, H: ArrayLike, rho: float, Kc: ArrayLike, omeg
     >>> check.relative_error < 1e-14
     True
     """
-    plant = strictly_proper_plant(G)
+    plant = as_statespace(G)
+    plant = strictly_proper_plant(plant, domain=domain_of(plant))
     n, m = plant.nstates, plant.ninputs
     H = as_matrix("H", H, (None, n))
     rho = _positive("rho", rho)
+    weight = rho * np.eye(m)
+    if domain_of(plant) == "discrete":
+        if Pc is None:
+            raise DimensionError("the discrete Kalman equality (3.4.1-1) needs P_c (Pc=...)")
+        weight = weight + plant.B.T @ as_matrix("Pc", Pc, (n, n)) @ plant.B
     omega = np.asarray(omega, dtype=float)
     L = frequency_response(state_feedback_loop(plant, Kc), omega)
-    W = frequency_response(ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m))), omega)
+    W = frequency_response(ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m)), plant.dt),
+                           omega)
     return_difference = np.eye(m) + L
-    lhs = rho * np.conj(np.swapaxes(return_difference, 1, 2)) @ return_difference
+    lhs = np.conj(np.swapaxes(return_difference, 1, 2)) @ weight @ return_difference
     rhs = rho * np.eye(m) + np.conj(np.swapaxes(W, 1, 2)) @ W
     return KalmanEquality(omega=omega, lhs=lhs, rhs=rhs)
 

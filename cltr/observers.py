@@ -26,7 +26,14 @@ import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
 from cltr.errors import DimensionError, PlantAssumptionError
-from cltr.validation import SystemLike, as_matrix, as_statespace, domain_of, unstable_region
+from cltr.validation import (
+    Domain,
+    SystemLike,
+    as_matrix,
+    as_statespace,
+    domain_of,
+    unstable_region,
+)
 
 __all__ = [
     "LuenbergerObserver",
@@ -41,8 +48,9 @@ __all__ = [
 ]
 
 
-def strictly_proper_plant(G: SystemLike, name: str = "G") -> ct.StateSpace:
-    """Return G as a continuous ``StateSpace`` after checking D = 0 (eq. 2.4-2).
+def strictly_proper_plant(G: SystemLike, name: str = "G", domain: Domain = "continuous"
+                          ) -> ct.StateSpace:
+    """Return G as a ``StateSpace`` of ``domain`` after checking D = 0 (eqs. 2.4-2, 3.4).
 
     Examples
     --------
@@ -51,7 +59,7 @@ def strictly_proper_plant(G: SystemLike, name: str = "G") -> ct.StateSpace:
     ...
     cltr.errors.PlantAssumptionError: G must be strictly proper (D = 0, eq. 2.4-2) ...
     """
-    plant = as_statespace(G, name=name, domain="continuous")
+    plant = as_statespace(G, name=name, domain=domain)
     if np.any(plant.D != 0):
         raise PlantAssumptionError(
             f"{name} must be strictly proper (D = 0, eq. 2.4-2) for an observer-based compensator")
