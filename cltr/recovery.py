@@ -26,7 +26,7 @@ A − B₁D₂₁⁻¹C₂ is not stable:
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import control as ct
@@ -175,7 +175,7 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         if np.all(at_origin[unstable]):
             recovery = "origin-shift"
             shift = origin_shift * _origin_projector(error_dynamics, 1e-9 * scale)
-            design_plant = GeneralizedPlant(**{**_matrices(P), "A": P.A + shift})
+            design_plant = replace(P, A=P.A + shift)
         else:
             recovery = "approximate"
             gain_design = minimum_norm_observer_gain(error_dynamics, P.C2, observer_margin)
@@ -197,7 +197,3 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         closed_loop_norm=hinf_norm(closed).norm, recovery=recovery,
         state_feedback=state_feedback, observer_gain_design=gain_design)
 
-
-def _matrices(P: GeneralizedPlant) -> dict[str, NDArray]:
-    return {key: getattr(P, key) for key in ("A", "B1", "B2", "C1", "D11", "D12", "C2", "D21",
-                                             "D22")}

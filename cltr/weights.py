@@ -89,7 +89,7 @@ def realize_weight(spec: object, size: int, name: str) -> Weight:
             f"{name} must be SISO or {size}×{size} (the size of the loop it weights); "
             f"got {rows}×{cols}")
     if entries is None:
-        proper = sys if rows == size else ct.append(*([sys] * size)) if size > 1 else sys
+        proper = sys if rows == size else ct.append(*([sys] * size))   # SISO: W·I
         return Weight(proper=proper, polynomial=())
     if rows == 1 and size > 1:
         entries = [[entries[0][0] if i == j else (np.array([0.0]), np.array([1.0]))
