@@ -39,6 +39,7 @@ sphinx:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
   config:
+    nb_render_markdown_format: myst    # Markdown outputs (the scorecard) may hold tables
     autodoc_typehints: none
     autodoc_member_order: bysource
     napoleon_numpy_docstring: true

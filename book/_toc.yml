@@ -4,6 +4,7 @@ parts:
   - caption: Reading guide
     chapters:
       - file: notation
+      - file: scorecard
   - caption: Chapter 2 — continuous-time LQG/LTR
     chapters:
       - file: ch2/index
