@@ -21,17 +21,14 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 
-from cltr.errors import DimensionError, PlantAssumptionError
-from cltr.validation import SystemLike, as_statespace, sample_period
+from cltr.errors import PlantAssumptionError
+from cltr.validation import SystemLike, as_positive, as_statespace, sample_period
 
 __all__ = ["w_to_z", "z_to_w"]
 
 
 def _alpha(alpha: float | None, T: float) -> float:
-    value = T / 2.0 if alpha is None else float(alpha)
-    if not np.isfinite(value) or value <= 0:
-        raise DimensionError(f"α of the bilinear transformation must be positive, got {value}")
-    return value
+    return as_positive("α of the bilinear transformation", T / 2.0 if alpha is None else alpha)
 
 
 def z_to_w(Gz: SystemLike, alpha: float | None = None) -> ct.StateSpace:

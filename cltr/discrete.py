@@ -42,6 +42,7 @@ from cltr.riccati import RiccatiSolution, solve_dare
 from cltr.validation import (
     SystemLike,
     as_matrix,
+    as_positive,
     as_statespace,
     require_detectable,
     require_square,
@@ -135,9 +136,7 @@ def current_estimator_gain(Gz: SystemLike, q: float) -> tuple[NDArray, RiccatiSo
     The predictor gain is K_fᴾ = A K_fᶠ (measurement and time update, 3.4.2-2/3).
     """
     plant = _discrete(Gz)
-    q = float(q)
-    if not np.isfinite(q) or q <= 0:
-        raise DimensionError(f"q must be positive and finite, got {q}")
+    q = as_positive("q", q)
     require_detectable(plant.A, plant.C, domain="discrete")
     riccati = solve_dare(plant.A.T, plant.C.T, q**2 * plant.B @ plant.B.T,
                          np.eye(plant.noutputs))

@@ -15,13 +15,14 @@ import control as ct
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.errors import DimensionError, NonFiniteError
+from cltr.errors import DimensionError
 from cltr.lti import frequency_response
 from cltr.observers import full_order_observer, state_feedback_loop, strictly_proper_plant
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
 from cltr.validation import (
     SystemLike,
     as_matrix,
+    as_positive,
     as_statespace,
     domain_of,
     require_detectable,
@@ -42,15 +43,6 @@ __all__ = [
     "lqr_design",
     "lqr_loop_shaping",
 ]
-
-
-def _positive(name: str, value: float) -> float:
-    value = float(value)
-    if not np.isfinite(value):
-        raise NonFiniteError(f"{name} must be finite, got {value}")
-    if value <= 0:
-        raise DimensionError(f"{name} must be positive, got {value}")
-    return value
 
 
 @dataclass(frozen=True)
@@ -114,7 +106,7 @@ def lqr_design(plant: ct.StateSpace, H: ArrayLike, rho: float) -> LQRDesign:
     domain = domain_of(plant)
     n, m = plant.nstates, plant.ninputs
     H = as_matrix("H", H, (None, n))
-    rho = _positive("rho", rho)
+    rho = as_positive("rho", rho)
     require_stabilizable(plant.A, plant.B, domain=domain)
     require_detectable(plant.A, H, domain=domain, names=("A", "H"))
     solve = solve_care if domain == "continuous" else solve_dare
@@ -164,7 +156,7 @@ def kalman_equality(G: SystemLike, H: ArrayLike, rho: float, Kc: ArrayLike, omeg
     plant = strictly_proper_plant(plant, domain=domain_of(plant))
     n, m = plant.nstates, plant.ninputs
     H = as_matrix("H", H, (None, n))
-    rho = _positive("rho", rho)
+    rho = as_positive("rho", rho)
     weight = rho * np.eye(m)
     if domain_of(plant) == "discrete":
         if Pc is None:
@@ -190,7 +182,7 @@ def crossover_estimate(G: SystemLike, H: ArrayLike, rho: float) -> float:
     """
     plant = strictly_proper_plant(G)
     H = as_matrix("H", H, (None, plant.nstates))
-    return float(np.linalg.norm(H @ plant.B, 2) / np.sqrt(_positive("rho", rho)))
+    return float(np.linalg.norm(H @ plant.B, 2) / np.sqrt(as_positive("rho", rho)))
 
 
 @dataclass(frozen=True)
@@ -222,7 +214,7 @@ def kalman_bucy_filter(G: SystemLike, q: float) -> KalmanBucyFilter:
     array([[3.]])
     """
     plant = strictly_proper_plant(G)
-    q = _positive("q", q)
+    q = as_positive("q", q)
     require_detectable(plant.A, plant.C)
     require_stabilizable(plant.A, plant.B)
     Rw = q**2 * plant.B @ plant.B.T

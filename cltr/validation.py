@@ -25,6 +25,7 @@ __all__ = [
     "Domain",
     "SystemLike",
     "as_matrix",
+    "as_positive",
     "as_statespace",
     "domain_of",
     "require_detectable",
@@ -72,6 +73,26 @@ def as_matrix(name: str, value: ArrayLike, shape: tuple[int | None, int | None] 
                 raise DimensionError(
                     f"{name} must have shape {_shape_text(shape)}, got {array.shape}")
     return array
+
+
+def as_positive(name: str, value: float) -> float:
+    """Return ``value`` as a float after checking it is finite and positive.
+
+    Examples
+    --------
+    >>> as_positive("rho", 0.5)
+    0.5
+    >>> as_positive("rho", -1.0)
+    Traceback (most recent call last):
+    ...
+    cltr.errors.DimensionError: rho must be positive, got -1.0
+    """
+    value = float(value)
+    if not np.isfinite(value):
+        raise NonFiniteError(f"{name} must be finite, got {value}")
+    if value <= 0:
+        raise DimensionError(f"{name} must be positive, got {value}")
+    return value
 
 
 def _shape_text(shape: tuple[int | None, int | None]) -> str:
