@@ -229,11 +229,6 @@ def textbook_problem() -> tuple[ct.StateSpace, ct.TransferFunction, ct.TransferF
     return G, wp, ct.tf([1.0], [1.0])
 
 
-def _trial_arrays(trials: tuple) -> dict[str, NDArray[np.float64]]:
-    return {"trial_gamma": _array([t.gamma for t in trials]),
-            "trial_feasible": _array([float(t.feasible) for t in trials])}
-
-
 def hinf_textbook() -> FigureData:
     """Section 2.5.5: augmentation and DGKF on the S/KS problem, with its γ iteration."""
     G, wp, wu = textbook_problem()
