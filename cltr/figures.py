@@ -48,6 +48,7 @@ __all__ = [
     "appendix_a_example",
     "cltr_plants",
     "doyle_stein_recovery",
+    "floats",
     "hinf_cltr_examples",
     "hinf_state_feedback_examples",
     "hinf_textbook",
@@ -79,7 +80,8 @@ class FigureData:
     tolerances: dict[str, float] = field(default_factory=dict)
 
 
-def _array(value: object) -> NDArray[np.float64]:
+def floats(value: object) -> NDArray[np.float64]:
+    """A value as a float array of at least one dimension (how figures store numbers)."""
     return np.atleast_1d(np.asarray(value, dtype=float))
 
 
@@ -98,10 +100,10 @@ def sensitivity_functions() -> FigureData:
             "sigma_S": singular_values(S, w),
             "sigma_T": singular_values(T, w),
             "sigma_GK": singular_values(G * design.controller, w),
-            "hinf_S": _array(hinf_norm(S).norm),
-            "hinf_T": _array(hinf_norm(T).norm),
-            "bandwidth_T": _array(bandwidth(T)),
-            "closed_loop_pole_real_max": _array(loop.poles.real.max()),
+            "hinf_S": floats(hinf_norm(S).norm),
+            "hinf_T": floats(hinf_norm(T).norm),
+            "bandwidth_T": floats(bandwidth(T)),
+            "closed_loop_pole_real_max": floats(loop.poles.real.max()),
         },
         diagnostics={"max |S + T - I|": float(identity_gap)})
 
@@ -113,7 +115,7 @@ def lqr_loop_shapes() -> FigureData:
     """Section 2.4.1: σ(L) against σ(W)/√ρ for several ρ, crossover against (2.4-8)."""
     G = two_by_two_example()
     w = CHAPTER2_OMEGA
-    arrays: dict[str, NDArray[np.float64]] = {"omega": w, "rho": _array(LQR_RHOS)}
+    arrays: dict[str, NDArray[np.float64]] = {"omega": w, "rho": floats(LQR_RHOS)}
     diagnostics: dict[str, float] = {}
     measured, estimated = [], []
     for i, rho in enumerate(LQR_RHOS):
@@ -125,8 +127,8 @@ def lqr_loop_shapes() -> FigureData:
         check = kalman_equality(G, TWO_BY_TWO_H, rho, design.Kc, w)
         diagnostics[f"Kalman equality (2.4-6) relative error, rho={rho:g}"] = check.relative_error
         diagnostics[f"Riccati relative residual, rho={rho:g}"] = design.riccati.relative_residual
-    arrays["crossover_measured"] = _array(measured)
-    arrays["crossover_estimate"] = _array(estimated)
+    arrays["crossover_measured"] = floats(measured)
+    arrays["crossover_estimate"] = floats(estimated)
     return FigureData(name="ch2_lqr_loop_shapes",
                       title="LQR loop shaping and the Kalman equality (section 2.4.1)",
                       arrays=arrays, diagnostics=diagnostics)
@@ -146,7 +148,7 @@ def doyle_stein_recovery() -> FigureData:
     """
     G = two_by_two_example()
     w = CHAPTER2_OMEGA
-    arrays: dict[str, NDArray[np.float64]] = {"omega": w, "q": _array(RECOVERY_QS)}
+    arrays: dict[str, NDArray[np.float64]] = {"omega": w, "q": floats(RECOVERY_QS)}
     direct_errors, formula_errors, filter_gains = [], [], []
     for i, q in enumerate(RECOVERY_QS):
         design = lqg_ltr(G, TWO_BY_TWO_H, CHAPTER2_RHO, q)
@@ -161,8 +163,8 @@ def doyle_stein_recovery() -> FigureData:
         filter_gains.append(np.abs(design.Kf).max())
         if i == 0:
             arrays["sigma_L"] = np.linalg.svd(L, compute_uv=False)
-    arrays["recovery_error_formula"] = _array(formula_errors)
-    arrays["max_abs_Kf"] = _array(filter_gains)
+    arrays["recovery_error_formula"] = floats(formula_errors)
+    arrays["max_abs_Kf"] = floats(filter_gains)
     return FigureData(
         name="ch2_doyle_stein", title="Doyle–Stein recovery as q grows (section 2.4.2.2)",
         arrays=arrays,
@@ -193,7 +195,7 @@ def observer_recovery() -> FigureData:
         KG = frequency_response(K * G, w)
         E = frequency_response(recovery_error(observer, G, design.Kc), w)
         arrays[f"sigma_KG_{kind}"] = np.linalg.svd(KG, compute_uv=False)
-        arrays[f"compensator_order_{kind}"] = _array(K.nstates)
+        arrays[f"compensator_order_{kind}"] = floats(K.nstates)
         conditions = observer.conditions(G, design.Kc)
         diagnostics[f"{kind}: max |E_formula - (L - KG)| / max |L|"] = float(
             np.abs(E - (L - KG)).max() / np.abs(L).max())
@@ -243,9 +245,9 @@ def hinf_textbook() -> FigureData:
         arrays={"omega": w, "sigma_S": singular_values(S, w), "sigma_KS": singular_values(KS, w),
                 "inverse_wp": 1.0 / singular_values(wp, w),
                 "inverse_wu": 1.0 / singular_values(wu, w),
-                "closed_loop_norm": _array(design.closed_loop_norm),
-                "gamma_opt": _array(search.gamma), "closed_loop_norm_opt":
-                    _array(search.closed_loop_norm)},
+                "closed_loop_norm": floats(design.closed_loop_norm),
+                "gamma_opt": floats(search.gamma), "closed_loop_norm_opt":
+                    floats(search.closed_loop_norm)},
         diagnostics={"ρ(XY) (Y = 0 exactly here)": design.spectral_radius,
                      "X relative residual": design.X.relative_residual,
                      "Y relative residual": design.Y.relative_residual,
@@ -266,13 +268,13 @@ def hinf_state_feedback_examples() -> FigureData:
                            ("hydraulic", hydraulic, HYDRAULIC_GAMMA)):
         search = hinf_state_feedback(P, tol=SEARCH_TOL)
         design = hinf_state_feedback(P, level)
-        arrays[f"{name}_gamma_opt"] = _array(search.gamma)
+        arrays[f"{name}_gamma_opt"] = floats(search.gamma)
         arrays[f"{name}_sigma_Tcs"] = singular_values(design.closed_loop, w)
-        arrays[f"{name}_norm"] = _array(design.closed_loop_norm)
-        arrays[f"{name}_eps"] = _array(design.eps)
-        arrays[f"{name}_max_abs_Kc"] = _array(np.abs(design.Kc).max())
+        arrays[f"{name}_norm"] = floats(design.closed_loop_norm)
+        arrays[f"{name}_eps"] = floats(design.eps)
+        arrays[f"{name}_max_abs_Kc"] = floats(np.abs(design.Kc).max())
         tolerances[f"{name}_gamma_opt"] = 2 * SEARCH_TOL
-    arrays["textbook_dgkf_gamma_opt"] = _array(hinf_dgkf(textbook, tol=SEARCH_TOL).gamma)
+    arrays["textbook_dgkf_gamma_opt"] = floats(hinf_dgkf(textbook, tol=SEARCH_TOL).gamma)
     tolerances["textbook_dgkf_gamma_opt"] = 2 * SEARCH_TOL
     return FigureData(name="ch2_hinf_state_feedback",
                       title="H∞ state feedback by one Riccati equation (section 2.6.2)",
@@ -301,19 +303,19 @@ def hinf_cltr_examples() -> FigureData:
         design = hinf_cltr(P, CLTR_GAMMA)
         arrays[f"{name}_sigma_Tc"] = singular_values(design.closed_loop, w)
         arrays[f"{name}_sigma_Tcs"] = singular_values(design.state_feedback_loop, w)
-        arrays[f"{name}_norm_Tc"] = _array(design.closed_loop_norm)
-        arrays[f"{name}_norm_Tcs"] = _array(design.state_feedback.closed_loop_norm)
+        arrays[f"{name}_norm_Tc"] = floats(design.closed_loop_norm)
+        arrays[f"{name}_norm_Tcs"] = floats(design.state_feedback.closed_loop_norm)
         difference = design.closed_loop - design.state_feedback_loop
         if design.recovery == "perfect":
             diagnostics[f"{name}: ‖T_c − T_cs‖∞ / ‖T_cs‖∞"] = (
                 design.recovery_error / design.state_feedback.closed_loop_norm)
         else:
             arrays[f"{name}_sigma_error"] = singular_values(difference, w)
-            arrays[f"{name}_recovery_error"] = _array(design.recovery_error)
+            arrays[f"{name}_recovery_error"] = floats(design.recovery_error)
         diagnostics[f"{name}: max |K_c|"] = float(np.abs(design.Kc).max())
         if design.observer_gain_design is not None:
-            arrays[f"{name}_gain_norm"] = _array(design.observer_gain_design.norm)
-            arrays[f"{name}_baseline_norm"] = _array(design.observer_gain_design.baseline_norm)
+            arrays[f"{name}_gain_norm"] = floats(design.observer_gain_design.norm)
+            arrays[f"{name}_baseline_norm"] = floats(design.observer_gain_design.baseline_norm)
     return FigureData(name="ch2_hinf_cltr",
                       title="H∞/CLTR on stable, integrating and unstable plants (section 2.6)",
                       arrays=arrays, diagnostics=diagnostics)
@@ -333,14 +335,14 @@ def appendix_a_example() -> FigureData:
     arrays: dict[str, NDArray[np.float64]] = {
         "lambda": lam, "Kf_entry": Kf_entry,
         "Kf_at_minus1_minus2": check.Kf.ravel(), "state_gain_at_minus1_minus2":
-            check.state_gain.ravel(), "margins": _array(APPENDIX_MARGINS)}
+            check.state_gain.ravel(), "margins": floats(APPENDIX_MARGINS)}
     optimum, baseline = [], []
     for margin in APPENDIX_MARGINS:
         result = minimum_norm_observer_gain(APPENDIX_A_BAR, APPENDIX_C_BAR, margin)
         optimum.append(result.appendix_a_norm)
         baseline.append(result.baseline_norm)
-    arrays["appendix_a_norm"] = _array(optimum)
-    arrays["baseline_norm"] = _array(baseline)
+    arrays["appendix_a_norm"] = floats(optimum)
+    arrays["baseline_norm"] = floats(baseline)
     return FigureData(name="appendix_a", title="Appendix A.1: minimum-norm observer gain",
                       arrays=arrays)
 

@@ -22,7 +22,7 @@ from cltr.discrete import (
     hinf_cltr_discrete,
     simplified_siso_ltr,
 )
-from cltr.figures import FigureData
+from cltr.figures import FigureData, floats
 from cltr.lti import (
     compare_systems,
     frequency_response,
@@ -40,10 +40,6 @@ T_CH3 = 0.1
 #: Frequencies up to just below the Nyquist frequency π/T.
 OMEGA_CH3 = np.logspace(-2, np.log10(0.999 * np.pi / T_CH3), 241)
 CH3_RHO = 0.01
-
-
-def _array(value: object) -> NDArray[np.float64]:
-    return np.atleast_1d(np.asarray(value, dtype=float))
 
 
 def discrete_lqg_ltr_figure() -> FigureData:
@@ -93,7 +89,7 @@ def simplified_siso() -> FigureData:
         arrays={"omega": w, "abs_L": np.abs(L), "abs_G": np.abs(frequency_response(G, w)[:, 0, 0]),
                 "plant_zeros": np.sort(np.real(G.zeros())),
                 "controller_poles": np.sort(np.real(design.controller.poles())),
-                "step_time": _array(step.time), "step_output": _array(step.outputs)},
+                "step_time": floats(step.time), "step_output": floats(step.outputs)},
         diagnostics={"max |KG − L| / max |L|": float(np.abs(KG - L).max() / np.abs(L).max()),
                      "closed loop stable": float(design.stable)})
 
@@ -110,7 +106,7 @@ def bilinear_properties() -> FigureData:
         arrays={"omega": w, "warped": warped, "sigma_z": singular_values(Gz, w),
                 "sigma_w_at_warped": singular_values(Gw, warped),
                 "sigma_w_at_omega": singular_values(Gw, w),
-                "hinf_z": _array(hinf_norm(Gz).norm), "hinf_w": _array(hinf_norm(Gw).norm)},
+                "hinf_z": floats(hinf_norm(Gz).norm), "hinf_w": floats(hinf_norm(Gw).norm)},
         diagnostics={
             "round trip: relative response error": compare_systems(
                 w_to_z(Gw, alpha, Gz.dt), Gz).response_error,
@@ -135,9 +131,9 @@ def discrete_hinf_cltr() -> FigureData:
         arrays={"omega": w, "sigma_Tc": singular_values(design.closed_loop, w),
                 "sigma_Tcs": singular_values(design.state_feedback_loop, w),
                 "sigma_S": singular_values(S, w), "sigma_T": singular_values(T, w),
-                "norm_Tc": _array(design.closed_loop_norm),
-                "norm_Tcs": _array(design.state_feedback_norm),
-                "w_plane_norm": _array(design.w_plane.closed_loop_norm)},
+                "norm_Tc": floats(design.closed_loop_norm),
+                "norm_Tcs": floats(design.state_feedback_norm),
+                "w_plane_norm": floats(design.w_plane.closed_loop_norm)},
         diagnostics={"‖T_c − T_cs‖∞ / ‖T_cs‖∞ (discrete)":
                      design.recovery_error / design.state_feedback_norm,
                      "max |K_c| (w-plane)": float(np.abs(design.w_plane.Kc).max())})

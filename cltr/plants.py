@@ -1,8 +1,9 @@
 """Named plants used by the book.
 
-The thesis's own plants: the hydraulic actuator of section 4.3 (the double
-mass–spring and the large space structure come with their chapter-4
-pages). The chapter-2 illustrations
+The thesis's own plants: the double mass–spring of section 4.2 and the
+hydraulic actuator of section 4.3 with the realizations the thesis's printed
+gains are expressed in (the large space structure comes with its chapter-4
+page). The chapter-2 illustrations
 use :func:`two_by_two_example`, which is *not* from the thesis: it is chosen to
 satisfy the assumptions of section 2.4 visibly (square, stable, minimum phase,
 det CB ≠ 0) while having lightly damped modes that make singular-value plots
@@ -11,10 +12,79 @@ informative.
 
 from __future__ import annotations
 
+from typing import Literal
+
 import control as ct
 import numpy as np
+import scipy.signal as sig
 
-__all__ = ["TWO_BY_TWO_H", "hydraulic_actuator", "two_by_two_example"]
+from cltr.validation import as_positive
+
+__all__ = ["MASS_SPRING_NOMINAL", "TWO_BY_TWO_H", "companion_realization", "double_mass_spring",
+           "hydraulic_actuator", "hydraulic_actuator_with_integrator", "hydraulic_weights",
+           "two_by_two_example"]
+
+#: The nominal (k₀, b₀) of section 4.2.2.
+MASS_SPRING_NOMINAL = (1.5, 0.25)
+
+MassSpringModel = Literal["computed", "equations"]
+
+
+def companion_realization(num: object, den: object) -> ct.StateSpace:
+    """Controller-canonical realization with the states ordered s^(n−1), …, s, 1.
+
+    This is MATLAB's (and scipy's) ``tf2ss`` ordering: B = e₁ and the first row
+    of A holds the negated denominator coefficients. The thesis's printed gains
+    are expressed in it, so it is fixed here rather than left to
+    python-control (whose ``ss(tf)`` realization depends on whether slycot is
+    installed).
+
+    Examples
+    --------
+    >>> companion_realization([1.0], [1.0, 3.0, 2.0]).A
+    array([[-3., -2.],
+           [ 1.,  0.]])
+    """
+    A, B, C, D = sig.tf2ss(np.atleast_1d(np.asarray(num, dtype=float)),
+                           np.atleast_1d(np.asarray(den, dtype=float)))
+    return ct.ss(A, B, C, D)
+
+
+def double_mass_spring(k: float = MASS_SPRING_NOMINAL[0], b: float = MASS_SPRING_NOMINAL[1], *,
+                       model: MassSpringModel = "computed") -> ct.StateSpace:
+    """The double mass–spring of section 4.2: position of mass 2 per force on mass 1.
+
+    ``model="equations"`` is the transfer function the thesis derives from its
+    equations of motion (section 4.2.1),
+
+        G(s, k, b) = (bs + k) / (s²(s² + 2bs + 2k)),
+
+    and ``model="computed"`` is the one its printed numbers were computed with,
+
+        G(s, k, b) = (bs + k) / (s²(s² + bs + k)),
+
+    which reproduces the printed LQR gain, KBF gain and discrete denominator
+    (z − 1)²(z² − 0.6093z + 0.7788) to every printed digit (the book's
+    double mass–spring page gives the evidence). Both are realized in
+    :func:`companion_realization` ordering, the ordering of the printed gains.
+
+    Parameters
+    ----------
+    k, b
+        Spring constant (1 ≤ k ≤ 2) and damping coefficient (0.1 ≤ b ≤ 0.5).
+    model
+        ``"computed"`` (default) or ``"equations"``.
+
+    Examples
+    --------
+    >>> G = double_mass_spring()
+    >>> np.round(np.poly(G.A), 4)
+    array([1.  , 0.25, 1.5 , 0.  , 0.  ])
+    """
+    k = as_positive("k", k)
+    b = as_positive("b", b)
+    scale = {"computed": 1.0, "equations": 2.0}[model]
+    return companion_realization([b, k], [1.0, scale * b, scale * k, 0.0, 0.0])
 
 
 def hydraulic_actuator() -> ct.StateSpace:
@@ -26,6 +96,43 @@ def hydraulic_actuator() -> ct.StateSpace:
     9.0
     """
     return ct.ss(ct.tf([9000.0], [1.0, 30.0, 700.0, 1000.0]))
+
+
+def hydraulic_actuator_with_integrator() -> ct.StateSpace:
+    """G_a(s) = G_o(s)/s of section 4.3.2 in the realization of Table 4.1.
+
+    The integrator sits at the plant input and its state comes first:
+    x = [x_i; x_p] with ẋ_i = u, ẋ_p = A_p x_p + B_p x_i, y = C_p x_p, and
+    (A_p, B_p, C_p) the companion realization of G_o, so C = [0 0 0 9000] as
+    Table 4.1 prints it. This is the realization in which the printed KBF gain
+    K_f = [1.0·10⁷ 4.4325·10⁴ 109.0398 .1557]ᵀ comes out (the companion
+    realization of G_a gives the same last three entries but 8.59·10⁶ first).
+
+    Examples
+    --------
+    >>> Ga = hydraulic_actuator_with_integrator()
+    >>> Ga.C
+    array([[   0.,    0.,    0., 9000.]])
+    """
+    plant = companion_realization([9000.0], [1.0, 30.0, 700.0, 1000.0])
+    A = np.zeros((4, 4))
+    A[1:, 1:] = plant.A
+    A[1:, :1] = plant.B
+    C = np.hstack([np.zeros((1, 1)), plant.C])
+    return ct.ss(A, np.eye(4)[:, :1], C, np.zeros((1, 1)))
+
+
+def hydraulic_weights(gamma: float = 1.0) -> tuple[ct.TransferFunction, ct.TransferFunction]:
+    """The weights of section 4.3.3: W₁(s) = γ·5/(s + 0.001) on S, W₂(s) = 9.5(s + 10)/(s + 300) on T.
+
+    Examples
+    --------
+    >>> W1, W2 = hydraulic_weights(2.0)
+    >>> round(float(W1.dcgain()), 1), round(float(W2.dcgain()), 4)
+    (10000.0, 0.3167)
+    """
+    gamma = as_positive("gamma", gamma)
+    return ct.tf([5.0 * gamma], [1.0, 0.001]), ct.tf([9.5, 95.0], [1.0, 300.0])
 
 
 def two_by_two_example() -> ct.StateSpace:

@@ -1,0 +1,138 @@
+"""The thesis's printed numbers (``data/thesis/``) and whether a computation reproduces them.
+
+Each file of ``data/thesis/`` transcribes one example section: every value is
+kept as the printed string (after any recorded OCR correction), so its printed
+precision is known. A computed number *reproduces* a printed one when it
+rounds to it — when the two differ by at most half a unit in the last printed
+digit (DESIGN.md: "within the printed precision").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+import yaml
+from numpy.typing import ArrayLike, NDArray
+
+from cltr.errors import CLTRError, DimensionError
+from cltr.reference import data_dir
+
+__all__ = ["PrintedAgreement", "PrintedValue", "compare_printed", "half_unit", "printed",
+           "printed_file"]
+
+_NUMBER = re.compile(r"^[+-]?(\d*)\.?(\d*)(?:[eE]([+-]?\d+))?$")
+
+
+@dataclass(frozen=True)
+class PrintedValue:
+    """A printed number or array with its precision and provenance."""
+
+    key: str
+    values: NDArray[np.float64]
+    half_units: NDArray[np.float64]
+    text: object
+    where: str
+    line: int
+    raw: str
+    correction: str | None = None
+    note: str | None = None
+
+
+@dataclass(frozen=True)
+class PrintedAgreement:
+    """How a computed array compares with a printed one.
+
+    ``excess`` is max |computed − printed| / (half a unit of the last printed
+    digit): at most 1 means every entry rounds to what the thesis printed.
+    """
+
+    excess: float
+    max_abs_difference: float
+    max_relative_difference: float
+
+    @property
+    def reproduced(self) -> bool:
+        """Whether every entry rounds to the printed value."""
+        return self.excess <= 1.0
+
+
+def half_unit(text: str) -> float:
+    """Half a unit in the last printed digit of a number written as ``text``.
+
+    Examples
+    --------
+    >>> half_unit(".2659"), half_unit("9.9920e8"), half_unit("9000")
+    (5e-05, 5000.0, 0.5)
+    """
+    match = _NUMBER.match(text.strip())
+    if match is None or not (match.group(1) or match.group(2)):
+        raise CLTRError(f"{text!r} is not a printed number")
+    decimals = len(match.group(2))
+    exponent = int(match.group(3) or 0)
+    return 0.5 * 10.0 ** (exponent - decimals)
+
+
+@cache
+def printed_file(name: str) -> dict:
+    """The parsed transcription ``data/thesis/<name>.yaml``."""
+    path = data_dir() / "thesis" / f"{name}.yaml"
+    if not path.exists():
+        raise CLTRError(f"no transcription {path}")
+    return yaml.safe_load(path.read_text())
+
+
+def printed(name: str, key: str) -> PrintedValue:
+    """The printed value ``key`` of transcription ``name``, as numbers with their precision.
+
+    Examples
+    --------
+    >>> Kc = printed("section_4_2_double_mass_spring", "Kc")
+    >>> Kc.values, float(Kc.half_units[0])
+    (array([0.2659, 0.1018, 0.4077, 0.053 ]), 5e-05)
+    """
+    entries = printed_file(name)["values"]
+    if key not in entries:
+        raise CLTRError(f"{name} transcribes no value {key!r} (it has {', '.join(entries)})")
+    entry = entries[key]
+    text = entry["printed"]
+    strings = np.array(text, dtype=object)
+    try:
+        values = np.vectorize(float, otypes=[float])(strings)
+        halves = np.vectorize(half_unit, otypes=[float])(strings)
+    except ValueError as exc:
+        raise CLTRError(f"{name}:{key} is not numeric ({text!r})") from exc
+    return PrintedValue(key=key, values=np.atleast_1d(values), half_units=np.atleast_1d(halves),
+                        text=text, where=entry["where"], line=entry["line"], raw=entry["raw"],
+                        correction=entry.get("correction"), note=entry.get("note"))
+
+
+def compare_printed(computed: ArrayLike, value: PrintedValue) -> PrintedAgreement:
+    """Compare a computed array with a printed value, entry by entry.
+
+    Only for numbers whose realization the thesis fixes (gains in a stated
+    state ordering, scalars); realization-dependent matrices are compared by
+    invariants instead.
+
+    Raises
+    ------
+    DimensionError
+        If the shapes differ.
+
+    Examples
+    --------
+    >>> Kc = printed("section_4_2_double_mass_spring", "Kc")
+    >>> compare_printed([0.26588, 0.10181, 0.40772, 0.05302], Kc).reproduced
+    True
+    """
+    computed = np.atleast_1d(np.asarray(computed, dtype=float))
+    if computed.shape != value.values.shape:
+        raise DimensionError(f"{value.key}: computed shape {computed.shape} differs from the "
+                             f"printed {value.values.shape}")
+    difference = np.abs(computed - value.values)
+    scale = np.maximum(np.abs(value.values), value.half_units)
+    return PrintedAgreement(excess=float((difference / value.half_units).max()),
+                            max_abs_difference=float(difference.max()),
+                            max_relative_difference=float((difference / scale).max()))
