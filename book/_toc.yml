@@ -23,6 +23,12 @@ parts:
           - file: ch3/discrete_lqg_ltr
           - file: ch3/simplified_siso_bilinear
           - file: ch3/discrete_hinf_cltr
+  - caption: Chapter 4 — the worked examples
+    chapters:
+      - file: ch4/index
+        sections:
+          - file: ch4/double_mass_spring
+          - file: ch4/hydraulic_actuator
   - caption: Appendices
     chapters:
       - file: appendix_a

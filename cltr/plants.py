@@ -123,7 +123,9 @@ def hydraulic_actuator_with_integrator() -> ct.StateSpace:
 
 
 def hydraulic_weights(gamma: float = 1.0) -> tuple[ct.TransferFunction, ct.TransferFunction]:
-    """The weights of section 4.3.3: W₁(s) = γ·5/(s + 0.001) on S, W₂(s) = 9.5(s + 10)/(s + 300) on T.
+    """The weights of section 4.3.3, W₁ on S and W₂ on T.
+
+    W₁(s) = γ·5/(s + 0.001) and W₂(s) = 9.5(s + 10)/(s + 300).
 
     Examples
     --------

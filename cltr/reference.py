@@ -2,7 +2,8 @@
 
 ``data/reference/<name>.json`` holds the arrays of the figure ``name`` of
 :data:`FIGURES` (chapter 2 in :mod:`cltr.figures`, chapter 3 in
-:mod:`cltr.figures_ch3`) as this project last regenerated them. They are written only by
+:mod:`cltr.figures_ch3`, chapter 4 in :mod:`cltr.figures_mass_spring` and
+:mod:`cltr.figures_hydraulic`) as this project last regenerated them. They are written only by
 
     python -m cltr.reference regenerate [NAME ...]
 
@@ -14,14 +15,14 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from cltr import figures, figures_ch3
+from cltr import figures, figures_ch3, figures_hydraulic, figures_mass_spring
+from cltr.data_paths import data_dir
 from cltr.figures import FigureData
 
 __all__ = [
@@ -36,18 +37,14 @@ __all__ = [
 ]
 
 #: Every figure of the book by reference name.
-FIGURES = {**figures.FIGURES, **figures_ch3.FIGURES}
+FIGURES = {**figures.FIGURES, **figures_ch3.FIGURES, **figures_mass_spring.FIGURES,
+           **figures_hydraulic.FIGURES}
 
 #: Relative tolerance of a reference comparison. On the development machine
 #: the arrays came out bit-identical with 1 and 2 BLAS threads; 1e-7 leaves
 #: room for other BLAS builds and CPUs while staying far below the printed
 #: precision (3–5 digits) of any thesis number.
 DEFAULT_RTOL = 1e-7
-
-
-def data_dir() -> Path:
-    """The repository's ``data/`` folder (override with the ``CLTR_DATA`` variable)."""
-    return Path(os.environ.get("CLTR_DATA", Path(__file__).resolve().parents[1] / "data"))
 
 
 def _reference_path(name: str) -> Path:

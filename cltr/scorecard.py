@@ -4,8 +4,10 @@
 (*reproduced*, *reproduced in shape*, *deviates*, *not yet*), the measured
 difference and a one-line reason. An entry marked reproduced names, in
 ``check``, the ``cltr.reference.FIGURES`` entry whose reference check must
-keep passing; :func:`verify` runs those checks, so a number that stops
-reproducing fails the tests.
+keep passing. An entry for a printed number also names, in ``printed``, the
+transcription (``file:key`` of ``data/thesis/``) and, in ``computed``, the array
+of that figure that must round to it; :func:`verify` runs both checks, so a
+number that stops reproducing fails the tests.
 """
 
 from __future__ import annotations
@@ -15,8 +17,10 @@ from dataclasses import dataclass
 
 import yaml
 
+from cltr.data_paths import data_dir
 from cltr.errors import CLTRError
-from cltr.reference import FIGURES, check_reference, data_dir
+from cltr.reference import FIGURES, check_reference
+from cltr.thesis import PrintedAgreement, compare_printed, printed
 
 __all__ = ["STATUSES", "ScorecardEntry", "counts", "load_scorecard", "markdown_table", "verify"]
 
@@ -37,7 +41,16 @@ class ScorecardEntry:
     measured: str | None
     reason: str
     check: str | None = None
+    printed: str | None = None
+    computed: str | None = None
     note: str | None = None
+
+    def printed_agreement(self) -> PrintedAgreement | None:
+        """How the computed array compares with the printed value (None if no printed value)."""
+        if self.printed is None or self.check is None or self.computed is None:
+            return None
+        name, key = self.printed.split(":")
+        return compare_printed(FIGURES[self.check]().arrays[self.computed], printed(name, key))
 
 
 def load_scorecard() -> list[ScorecardEntry]:
@@ -53,7 +66,7 @@ def load_scorecard() -> list[ScorecardEntry]:
     --------
     >>> entries = load_scorecard()
     >>> sorted({e.kind for e in entries})
-    ['figure', 'table']
+    ['figure', 'number', 'table']
     """
     raw = yaml.safe_load((data_dir() / "scorecard.yaml").read_text())
     entries = [ScorecardEntry(**item) for item in raw]
@@ -68,6 +81,8 @@ def load_scorecard() -> list[ScorecardEntry]:
             raise CLTRError(f"{entry.id}: marked {entry.status} without a check that proves it")
         if entry.check is not None and entry.check not in FIGURES:
             raise CLTRError(f"{entry.id}: check {entry.check!r} is not a known figure")
+        if (entry.printed is None) != (entry.computed is None):
+            raise CLTRError(f"{entry.id}: printed and computed must be given together")
         if entry.status == "deviates" and not entry.measured:
             raise CLTRError(f"{entry.id}: marked deviates without the measured difference")
     return entries
@@ -80,11 +95,17 @@ def counts(entries: list[ScorecardEntry]) -> dict[str, int]:
 
 
 def verify(entries: list[ScorecardEntry]) -> dict[str, bool]:
-    """Run the reference check of every reproduced entry; True where it still passes."""
+    """Run the checks of every reproduced entry; True where it still passes.
+
+    The reference check of the named figure must pass and, for a printed
+    number, the computed array must round to the printed value.
+    """
     results = {}
     for entry in entries:
         if entry.status.startswith("reproduced"):
-            results[entry.id] = check_reference(FIGURES[entry.check]()).passed
+            agreement = entry.printed_agreement()
+            results[entry.id] = (check_reference(FIGURES[entry.check]()).passed
+                                 and (agreement is None or agreement.reproduced))
     return results
 
 

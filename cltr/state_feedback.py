@@ -43,7 +43,7 @@ from cltr.lti import hinf_norm, is_stable
 from cltr.riccati import RiccatiSolution, solve_care
 from cltr.validation import as_matrix, require_stabilizable
 
-__all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback",
+__all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "solve_at",
            "zhou_khargonekar_data"]
 
 #: The ε values tried at each γ, in order (step (4) of section 2.6.2: start at
@@ -146,8 +146,8 @@ def zhou_khargonekar_data(P: GeneralizedPlant, gamma: float) -> ZhouKhargonekarD
         C_H=root_R @ P.C1, D_H=P.B1 @ _psd_sqrt(N), E_H=root_R @ D12)
 
 
-def _solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray
-              ) -> tuple[NDArray, RiccatiSolution]:
+def solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray
+             ) -> tuple[NDArray, RiccatiSolution]:
     """Solve (2.6.2-1) at ε and return the gain (2.6.2-2) with the verified X > 0."""
     H = data
     PhiTPhi = H.Phi.T @ H.Phi
@@ -209,7 +209,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         reasons = []
         for eps in EPSILONS:
             try:
-                Kc, X = _solve_at(P, data, eps, weight)
+                Kc, X = solve_at(P, data, eps, weight)
             except RiccatiError as exc:
                 reasons.append(f"ε={eps:.0e}: {exc}")
                 continue

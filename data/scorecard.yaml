@@ -15,36 +15,44 @@
   page: 90
   example: double mass–spring, continuous LQG/LTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: Δ(ω) over an 11 × 9 grid of (k, b); the thesis states only the definition
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the bound is recomputed
+    from its definition (section 4.2.2) on the model that reproduces the printed gains
+  check: fig_4_2
 - id: Fig. 4.3
   kind: figure
   title: LQR Loop Transfer Function and the Uncertainty Bound
   page: 92
   example: double mass–spring, continuous LQG/LTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: min over ω of |1 + L⁻¹(jω)| / Δ(ω) = 1.063 > 1
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the stated property
+    (the LQR loop is robustly stable for all admissible k, b) holds, with a 6 % margin
+  check: fig_4_3
 - id: Fig. 4.4
   kind: figure
   title: Designed and Recovered Loop Transfer Functions
   page: 94
   example: double mass–spring, continuous LQG/LTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: '|KG − L|/|L| ≤ 0.0031 for ω ≤ 1 rad/s (0.32 at most, above crossover)'
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the stated property
+    (recovery perfect at low frequencies) holds
+  check: fig_4_4
 - id: Fig. 4.5
   kind: figure
   title: Step Response
   page: 95
   example: double mass–spring, continuous LQG/LTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: all five loops stable; peaks 1.21–1.28, y(40 s) within 0.7 % of 1
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the thesis states no
+    numbers for the responses
+  check: fig_4_5
 - id: Fig. 4.6
   kind: figure
   title: Uncertainty Bound
@@ -105,99 +113,121 @@
   page: 107
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: L(s) ≈ 28.28/s, 0 dB crossover 28.28 rad/s
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the design is the one
+    that reproduces the printed K_f and K_c's loop (H = [1 0 0 0], ρ = 1/800)
+  check: fig_4_12
 - id: Fig. 4.13
   kind: figure
   title: Designed and Recovered Loop Transfer Functions
   page: 108
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: '|KG_a − L|/|L| ≤ 0.119 for ω ≤ 10 rad/s (q = 10⁷ as printed); faster roll-off above crossover'
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the thesis states only
+    that K G_a approaches L for the frequencies of interest
+  check: fig_4_13
 - id: Fig. 4.14
   kind: figure
   title: Sensitivity Function
   page: 109
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: ‖S‖∞ = 1.108
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the thesis states that
+    S is minimized; no number
+  check: fig_4_14
 - id: Fig. 4.15
   kind: figure
   title: Complementary Sensitivity Function
   page: 110
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: T bandwidth 28.28 rad/s, ‖T‖∞ = 1.000
+  reason: the text says the bandwidth is close to the desired 30 rad/s, which holds; section 4.3.5's 10
+    rad/s does not (see the bandwidth row)
+  check: fig_4_15
 - id: Fig. 4.16
   kind: figure
   title: Weighting Functions
   page: 112
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: W₂⁻¹ crosses 0 dB at 30.12 rad/s; W₁(0) = 1e4 for γ = 2
+  reason: weights as printed; The OCR copy has no plot images, so the curve itself cannot be compared
+  check: fig_4_16
 - id: Fig. 4.17
   kind: figure
   title: Closed-Loop Function
   page: 114
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: '|T(jω)| between 0.890 and 1.000 for ω ≤ 10 rad/s (DGKF level 0.6158 with W_KS = 10⁻³)'
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the stated property
+    (closed loop almost one at the frequencies of interest) holds; DGKF needs the added control weight
+    because D₁₂ = 0
+  check: fig_4_17
 - id: Fig. 4.18
   kind: figure
   title: Sensitivity Function
   page: 115
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: ‖W₁S‖∞ = 0.528 at level 0.616
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; S lies below W₁⁻¹ as
+    stated
+  check: fig_4_18
 - id: Fig. 4.19
   kind: figure
   title: Complementary Sensitivity Function
   page: 116
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: ‖W₂T‖∞ = 0.610 at level 0.616 (T close to W₂⁻¹ near 30 rad/s)
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; T lies below W₂⁻¹ as
+    stated
+  check: fig_4_19
 - id: Fig. 4.20
   kind: figure
   title: Designed and Recovered Closed-Loop Transfer Functions
   page: 120
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: ‖T_c − T_cs‖∞ / ‖T_cs‖∞ = 3.0e-6 at the optimal level 0.5949
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the stated property
+    (designed and recovered closed loops identical) holds
+  check: fig_4_20
 - id: Fig. 4.21
   kind: figure
   title: Sensitivity Function
   page: 121
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: ‖W₁S‖∞ = 0.504 at level 0.595
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; S lies below W₁⁻¹ as
+    stated
+  check: fig_4_21
 - id: Fig. 4.22
   kind: figure
   title: Complementary Sensitivity Function
   page: 122
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: '‖W₂T‖∞ = 0.595 = the level: T pushed against W₂⁻¹'
+  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the stated property
+    holds
+  check: fig_4_22
 - id: Fig. 4.23
   kind: figure
   title: Designed and Recovered Closed-Loop Transfer Functions
@@ -334,27 +364,217 @@
   page: 106
   example: hydraulic actuator, continuous LQG/LTR
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced
+  measured: C = [0 0 0 9000] exactly; A, B lost in the OCR, reconstructed as the printed K_f requires
+  reason: integrator-first realization of G_a; reproduces the printed K_f to every digit
+  check: table_4_1
+  printed: section_4_3_hydraulic:table_4_1_C
+  computed: C
 - id: Table 4.2
   kind: table
   title: State Space Matrices of the Augmented System
   page: 113
   example: hydraulic actuator, H∞
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: deviates
+  measured: W₁ block = 240/(s + 0.001), i.e. γ = 48 in γ·5/(s + .001), not the γ = 2.0 of the text; W₂
+    implied 9.4933(s+10)/(s+300), 0.069 % from 9.5(s+10)/(s+300); plant block equal to −G_o within 2.7e-5
+  reason: compared by invariants (B and D blocks lost in the OCR, taken from the table's structure); the
+    printed matrices were generated with a different γ than the text states
+  check: null
 - id: Table 4.3
   kind: table
   title: State Space Matrices for K(s)
   page: 118
+  example: hydraulic actuator, H∞/CLTR (printed under H∞)
+  issue: 5
+  status: deviates
+  measured: the printed K(s) closes the Table 4.2 plant at ‖T_zw‖∞ = 9.49 (rebuilt from C_K; 1.2e5 with
+    A_K as rounded); our H∞/CLTR on the same plant reaches 2.4416; compensator poles −1.2e4, −312, −124±j…,
+    −0.001 vs ours −1.7e5, −3.1e3, …
+  reason: the table is the H∞/CLTR compensator of 4.3.4 (B_K = K_f = e₃), not the toolbox's H∞ controller
+    the text announces; its gain is not near the optimum
+  check: null
+- id: 4.2 K_c
+  kind: number
+  title: LQR gain K_c = [.2659 .1018 .4077 .0530]
+  page: null
+  example: double mass–spring, continuous LQG/LTR
+  issue: 5
+  status: reproduced
+  measured: every digit, with ρ = 800 and G = (bs+k)/(s²(s²+bs+k)) in companion ordering
+  reason: the printed ρ and model do not give it (see the ρ and model rows)
+  check: ch4_mass_spring_puzzle
+  printed: section_4_2_double_mass_spring:Kc
+  computed: Kc
+- id: 4.2 K_f
+  kind: number
+  title: KBF gain K_f = [9.9920e8 3.1735e6 5.0386e3 4.000]ᵀ
+  page: null
+  example: double mass–spring, continuous LQG/LTR
+  issue: 5
+  status: reproduced
+  measured: every digit with q = 10⁹ (R_w = q²BBᵀ); the equations-of-motion model is 8.0e-4 off
+  reason: K_f fixes the model's output row and denominator
+  check: ch4_mass_spring_puzzle
+  printed: section_4_2_double_mass_spring:Kf
+  computed: Kf
+- id: 4.2 H
+  kind: number
+  title: H = [0 1.0 .25 1.5]
+  page: null
+  example: double mass–spring, continuous LQG/LTR
+  issue: 5
+  status: reproduced
+  measured: used as printed; with it K_c reproduces
+  reason: H·adj(sI − A)B = s² + .25s + 1.5 cancels the computed model's flexible mode (the discrete H
+    does the same)
+  check: ch4_mass_spring_puzzle
+- id: 4.2 ρ
+  kind: number
+  title: ρ = 1.0
+  page: null
+  example: double mass–spring, continuous LQG/LTR
+  issue: 5
+  status: deviates
+  measured: ρ = 1 gives K_c = [1.414 1.354 2.371 1.5] (27× too large); ρ = 800 reproduces every digit
+    (fitted 800.19)
+  reason: 'the same ρ = 800 also reproduces the discrete example''s K_c, printed with ρ = 10: the printed
+    ρ values are not the ones used'
+- id: 4.2 model
+  kind: number
+  title: G(s) = (bs + k)/(s²(s² + 2bs + 2k)) with k₀ = 1.5, b₀ = .25
+  page: null
+  example: double mass–spring, continuous LQG/LTR
+  issue: 5
+  status: deviates
+  measured: with it no ρ gives K_c (best fit 44 % off) and K_f is 8.0e-4 off; (bs+k)/(s²(s²+bs+k)) reproduces
+    both and the discrete (z−1)²(z² − .6093z + .7788)
+  reason: the printed gains were computed without the factor 2 the equations of motion give (two unit
+    masses)
+- id: 4.3 LQG K_c
+  kind: number
+  title: LQR gain K_c = [28.2905 .1750 −3.8196 −6.1719]
+  page: null
+  example: hydraulic actuator, LQG/LTR
+  issue: 5
+  status: deviates
+  measured: 'H = [1 0 0 0], ρ = 1/800 gives [28.2843 0 0 0]: first entry 2.2e-4 off, loop |L| within 0.047
+    % of the printed gain''s'
+  reason: spectral factorization of the printed gain's return difference gives h(s) with roots within
+    0.01 of the plant poles, i.e. H ≈ √800·[1 0 0 0]/√ρ; the small entries are below what the printed
+    design can determine
+  check: ch4_hydraulic_puzzle
+- id: 4.3 LQG K_f
+  kind: number
+  title: KBF gain K_f = [1.0e7 4.4325e4 109.0398 .1557]ᵀ
+  page: null
+  example: hydraulic actuator, LQG/LTR
+  issue: 5
+  status: reproduced
+  measured: every digit with q = 10⁷ in the Table 4.1 realization (OCR '.4325e4' corrected to 4.4325e4)
+  reason: 'the companion realization gives 8.59e6 first: K_f fixes the realization'
+  check: ch4_hydraulic_puzzle
+  printed: section_4_3_hydraulic:lqg_Kf
+  computed: Kf
+- id: 4.3 G_o
+  kind: number
+  title: G_o(s) = 9000/(s³ + 30s² + 700s + 1000)
+  page: null
+  example: hydraulic actuator
+  issue: 5
+  status: reproduced
+  measured: used as printed; Table 4.2's plant block equals it within 2.7e-5
+  reason: as measured
+  check: table_4_2
+- id: 4.3 W₁, W₂
+  kind: number
+  title: W₁ = γ·5/(s + .001), W₂ = 9.5(s + 10)/(s + 300)
+  page: null
   example: hydraulic actuator, H∞
   issue: 5
-  status: not yet
-  measured: null
-  reason: regenerated with issue 5
+  status: reproduced in shape
+  measured: used as printed (Fig. 4.16); Table 4.2 implies W₂ within 0.069 % but W₁ with γ = 48
+  reason: see Table 4.2
+  check: fig_4_16
+- id: 4.3 γ
+  kind: number
+  title: γ = 2.0, the largest γ with a solution
+  page: null
+  example: hydraulic actuator, H∞
+  issue: 5
+  status: deviates
+  measured: at γ = 2 DGKF (W_KS = 10⁻³) reaches level 0.616 < 1 and H∞/CLTR 0.595, so larger γ are feasible;
+    Table 4.2 itself is built with γ = 48
+  reason: the toolbox's γ iteration cannot be rerun; its stopping point is not reproduced
+- id: 4.3 H∞/CLTR K_c
+  kind: number
+  title: K_c = 10⁸[.0001 .0350 −.0134 −.1520 4.5005]
+  page: null
+  example: hydraulic actuator, H∞/CLTR
+  issue: 5
+  status: deviates
+  measured: 'on Table 4.2''s plant it gives ‖T_cs‖∞ = 9.478 (Table 4.3''s gain 9.491; optimum 2.4416);
+    best (γ, ε) of (2.6.2-1) with Q = I: 67 % largest entry mismatch (γ = 12.2, ε = 10⁻⁸·⁵)'
+  reason: the printed gain is 1.10× Table 4.3's (two runs); its direction is not in the Q = I family of
+    (2.6.2-1), so the thesis used another Q or solver
+- id: 4.3 H∞/CLTR K_f
+  kind: number
+  title: K_f = B₁ = [0 0 1 0 0]ᵀ
+  page: null
+  example: hydraulic actuator, H∞/CLTR
+  issue: 5
+  status: reproduced
+  measured: 'K_f = B₁ exactly on Table 4.2''s plant (perfect recovery: G_o stable)'
+  reason: as measured
+  check: table_4_3
+  printed: section_4_3_hydraulic:cltr_Kf
+  computed: ours_Kf
+- id: 4.3 bandwidth spec
+  kind: number
+  title: closed-loop bandwidth 30 rad/s
+  page: null
+  example: hydraulic actuator
+  issue: 5
+  status: reproduced
+  measured: W₂⁻¹ crosses 0 dB at 30.12 rad/s
+  reason: the specification is where the T weight allows unit gain
+  check: fig_4_16
+  printed: section_4_3_hydraulic:bandwidth_specification
+  computed: W2_unity_crossing
+- id: 4.3.5 LQG/LTR bandwidth
+  kind: number
+  title: best LQG/LTR bandwidth 10 rad/s
+  page: null
+  example: hydraulic actuator, comparison
+  issue: 5
+  status: deviates
+  measured: the design that reproduces the printed gains has a −3 dB bandwidth of 28.28 rad/s (|T(j30)|
+    = 0.686)
+  reason: the printed gains imply L ≈ 28.3/s; 10 rad/s is not consistent with them
+  check: ch4_hydraulic_comparison
+- id: 4.3.5 H∞ bandwidths
+  kind: number
+  title: 'both H∞ designs: bandwidth 30 rad/s'
+  page: null
+  example: hydraulic actuator, comparison
+  issue: 5
+  status: deviates
+  measured: −3 dB bandwidths 19.5 (H∞) and 18.9 rad/s (H∞/CLTR); |T(j30)| = 0.547 and 0.533
+  reason: 30 rad/s is where W₂⁻¹ crosses 0 dB, the specification, not the −3 dB point of T
+  check: ch4_hydraulic_comparison
+- id: 4.3.5 compensator order
+  kind: number
+  title: five states in every design
+  page: null
+  example: hydraulic actuator, comparison
+  issue: 5
+  status: reproduced
+  measured: 5, 5 and 5 states (LQG/LTR with its integrator, DGKF, H∞/CLTR)
+  reason: as measured
+  check: ch4_hydraulic_comparison
+  printed: section_4_3_hydraulic:compensator_order
+  computed: common_order
 - id: Table 4.4
   kind: table
   title: State Space Matrices of the Augmented System

@@ -33,11 +33,26 @@ def test_malformed_entries_are_refused(tmp_path, monkeypatch):
     raw = yaml.safe_load((data_dir() / "scorecard.yaml").read_text())
     (tmp_path / "reference").symlink_to(data_dir() / "reference")
     for change, message in ((dict(status="perfect"), "unknown status"),
-                            (dict(status="reproduced"), "without a check"),
-                            (dict(status="deviates"), "without the measured difference"),
+                            (dict(status="reproduced", check=None), "without a check"),
+                            (dict(status="deviates", measured=None),
+                             "without the measured difference"),
+                            (dict(printed="section_4_3_hydraulic:lqg_Kf"), "together"),
                             (dict(check="no such figure"), "not a known figure")):
         broken = [dict(raw[0], **change), *raw[1:]]
         (tmp_path / "scorecard.yaml").write_text(yaml.safe_dump(broken, allow_unicode=True))
         monkeypatch.setenv("CLTR_DATA", str(tmp_path))
         with pytest.raises(CLTRError, match=message):
             load_scorecard()
+
+
+def test_issue_5_sections_have_no_not_yet_entries():
+    for entry in load_scorecard():
+        if entry.issue == 5:
+            assert entry.status != "not yet", entry.id
+
+
+def test_printed_numbers_marked_reproduced_round_to_the_printed_value():
+    for entry in load_scorecard():
+        agreement = entry.printed_agreement()
+        if agreement is not None and entry.status == "reproduced":
+            assert agreement.reproduced, (entry.id, agreement)

@@ -1,0 +1,403 @@
+"""Data behind section 4.3 (hydraulic actuator): Figs 4.12–4.22, Tables 4.1–4.3, section 4.3.5.
+
+Three designs for G_o(s) = 9000/(s³ + 30s² + 700s + 1000):
+
+- LQG/LTR on G_a = G_o/s in the realization of Table 4.1, with the H, ρ and q
+  that reproduce the printed gains (H = [1 0 0 0], ρ = 1/800, q = 10⁷; H and
+  ρ are not printed and were recovered by spectral factorization of the
+  printed K_c's return difference — :func:`hydraulic_lqg_puzzle`);
+- H∞ (DGKF, :func:`cltr.hinf.hinf_dgkf`) with W₁ at the thesis's γ = 2 and W₂;
+  D₁₂ = 0 for that problem, which DGKF cannot solve, so the smallest control
+  weight used elsewhere in this book, W_KS = 10⁻³, is added;
+- H∞/CLTR (:func:`cltr.recovery.hinf_cltr`) with the same W₁, W₂ and no
+  control weight, at its optimal level.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import cache
+
+import control as ct
+import numpy as np
+
+from cltr.errors import RiccatiError
+from cltr.figures import FigureData, floats
+from cltr.generalized import GeneralizedPlant, augment
+from cltr.hinf import HinfDesign, hinf_dgkf
+from cltr.lti import (
+    bandwidth,
+    compare_systems,
+    crossing_frequencies,
+    frequency_response,
+    hinf_norm,
+    loop_sensitivities,
+    singular_values,
+)
+from cltr.ltr import LQGLTRDesign, lqg_ltr
+from cltr.plants import hydraulic_actuator, hydraulic_actuator_with_integrator, hydraulic_weights
+from cltr.recovery import HinfCLTRDesign, hinf_cltr, observer_compensator
+from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
+from cltr.thesis import printed
+
+__all__ = ["FIGURES", "HYDRAULIC_GAMMA", "HYDRAULIC_H", "HYDRAULIC_Q", "HYDRAULIC_RHO",
+           "HYDRAULIC_WKS", "HydraulicDesigns", "hydraulic_designs", "thesis_table_4_2_plant",
+           "thesis_table_4_3_controller"]
+
+SOURCE = "section_4_3_hydraulic"
+#: The LQR weight on the integrator state that reproduces the printed K_c.
+HYDRAULIC_H = np.array([[1.0, 0.0, 0.0, 0.0]])
+HYDRAULIC_RHO = 1.0 / 800.0
+#: R_w = q²BBᵀ with q = 10⁷ reproduces the printed K_f.
+HYDRAULIC_Q = 1e7
+#: The W₁ scaling γ the thesis settled on (section 4.3.3).
+HYDRAULIC_GAMMA = 2.0
+#: Control weight added for DGKF, which needs D₁₂ of full column rank.
+HYDRAULIC_WKS = 1e-3
+OMEGA_4_3 = np.logspace(-3, 4, 351)
+GAMMA_TOL = 1e-4
+
+
+@dataclass(frozen=True)
+class HydraulicDesigns:
+    """The three section-4.3 designs and the loops they close with G_o."""
+
+    lqg: LQGLTRDesign
+    lqg_controller: ct.StateSpace
+    hinf: HinfDesign
+    cltr: HinfCLTRDesign
+    plant: ct.StateSpace
+
+    def sensitivities(self, name: str) -> tuple[ct.StateSpace, ct.StateSpace]:
+        """(S, T) of the loop closed by design ``name`` ("lqg", "hinf" or "cltr") with G_o."""
+        controller = {"lqg": self.lqg_controller, "hinf": self.hinf.controller,
+                      "cltr": self.cltr.controller}[name]
+        return loop_sensitivities(self.plant, controller)
+
+
+@cache
+def hydraulic_designs() -> HydraulicDesigns:
+    """Compute the LQG/LTR, H∞ and H∞/CLTR designs of section 4.3 (once per process)."""
+    Go = hydraulic_actuator()
+    lqg = lqg_ltr(hydraulic_actuator_with_integrator(), HYDRAULIC_H, HYDRAULIC_RHO, HYDRAULIC_Q)
+    integrator = ct.ss(ct.tf([1.0], [1.0, 0.0]))
+    W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
+    hinf = hinf_dgkf(augment(Go, ws=W1, wks=HYDRAULIC_WKS, wt=W2), tol=GAMMA_TOL)
+    cltr = hinf_cltr(augment(Go, ws=W1, wt=W2), tol=GAMMA_TOL)
+    return HydraulicDesigns(lqg=lqg, lqg_controller=integrator * lqg.controller, hinf=hinf,
+                            cltr=cltr, plant=Go)
+
+
+def _magnitude(sys: ct.StateSpace) -> np.ndarray:
+    return np.abs(frequency_response(sys, OMEGA_4_3)[:, 0, 0])
+
+
+def _figure(name: str, title: str, arrays: dict[str, np.ndarray], **extra: dict
+            ) -> FigureData:
+    return FigureData(name=name, title=title, arrays={"omega": OMEGA_4_3, **arrays}, **extra)
+
+
+def lqg_target_loop() -> FigureData:
+    """Fig. 4.12: the state-feedback loop L(s) = K_c(sI − A)⁻¹B of G_a."""
+    design = hydraulic_designs().lqg
+    return _figure("fig_4_12", "Fig. 4.12 LQR loop transfer function",
+                   {"L": _magnitude(design.target_loop),
+                    "crossover": crossing_frequencies(design.target_loop, 1.0)})
+
+
+def lqg_loops() -> FigureData:
+    """Fig. 4.13: L(s) and the recovered loop K(s)G_a(s)."""
+    design = hydraulic_designs().lqg
+    L, KG = _magnitude(design.target_loop), _magnitude(design.recovered_loop)
+    return _figure("fig_4_13", "Fig. 4.13 Designed and recovered loop transfer functions",
+                   {"L": L, "KG": KG, "relative_error": np.abs(KG - L) / L},
+                   tolerances={"relative_error": 1e-5})
+
+
+def _sensitivity_figure(name: str, design: str, which: int, title: str) -> FigureData:
+    loops = hydraulic_designs().sensitivities(design)
+    W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
+    weight = (W1, W2)[which]
+    arrays = {"value": _magnitude(loops[which]), "peak": floats(hinf_norm(loops[which]).norm)}
+    if design != "lqg":
+        arrays["inverse_weight"] = 1.0 / _magnitude(ct.ss(weight))
+        arrays["weighted_peak"] = floats(hinf_norm(ct.ss(weight) * loops[which]).norm)
+    if which == 1:
+        arrays["bandwidth"] = floats(bandwidth(loops[1]))
+    return _figure(name, title, arrays, tolerances=_search_tolerances(design, arrays))
+
+
+def _search_tolerances(design: str, arrays: dict[str, np.ndarray]) -> dict[str, float]:
+    """Arrays of a γ-searched design are fixed only to the search's tolerance."""
+    return {} if design == "lqg" else dict.fromkeys(arrays, GAMMA_TOL)
+
+
+def weights_figure() -> FigureData:
+    """Fig. 4.16: W₁ (γ = 2) and W₂."""
+    W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
+    return _figure("fig_4_16", "Fig. 4.16 Weighting functions W₁ (γ = 2) and W₂",
+                   {"W1": _magnitude(ct.ss(W1)), "W2": _magnitude(ct.ss(W2)),
+                    "W2_unity_crossing": crossing_frequencies(ct.ss(W2), 1.0)})
+
+
+def hinf_closed_loop() -> FigureData:
+    """Fig. 4.17: the H∞ design's closed loop T(jω)."""
+    _, T = hydraulic_designs().sensitivities("hinf")
+    arrays = {"T": _magnitude(T), "level": floats(hydraulic_designs().hinf.gamma)}
+    return _figure("fig_4_17", "Fig. 4.17 Closed-loop transfer function (H∞)", arrays,
+                   tolerances=_search_tolerances("hinf", arrays))
+
+
+def cltr_closed_loops() -> FigureData:
+    """Fig. 4.20: σ̄ of the designed T_cs and the recovered T_c (w → z) with ‖T_c − T_cs‖∞."""
+    design = hydraulic_designs().cltr
+    arrays = {"T_cs": singular_values(design.state_feedback_loop, OMEGA_4_3)[:, 0],
+              "T_c": singular_values(design.closed_loop, OMEGA_4_3)[:, 0],
+              "level": floats(design.gamma)}
+    return _figure("fig_4_20", "Fig. 4.20 Designed and recovered closed-loop transfer "
+                   "functions", arrays, tolerances=_search_tolerances("cltr", arrays),
+                   diagnostics={"recovery error ‖T_c − T_cs‖∞ / ‖T_cs‖∞":
+                                design.recovery_error / design.closed_loop_norm})
+
+
+def table_4_1() -> FigureData:
+    """Table 4.1: the realization of G_a(s) (C as printed; A, B as the printed gains imply)."""
+    Ga = hydraulic_actuator_with_integrator()
+    comparison = compare_systems(Ga, ct.ss(ct.tf([9000.0], [1.0, 30.0, 700.0, 1000.0, 0.0])))
+    return FigureData(name="table_4_1", title="Table 4.1 State-space matrices for G_a(s)",
+                      arrays={"A": Ga.A.ravel(), "B": Ga.B.ravel(), "C": Ga.C.ravel()},
+                      diagnostics={"relative response error against 9000/(s⁴+30s³+700s²+1000s)":
+                                   comparison.response_error})
+
+
+def thesis_table_4_2_plant() -> GeneralizedPlant:
+    """Table 4.2's augmented plant as transcribed (with the corrections recorded).
+
+    B₁, B₂ and the D blocks are lost in the OCR copy and are taken as the
+    table's structure implies: B₁ = e₃ (the thesis's K_f = B₁ = [0 0 1 0 0]ᵀ),
+    B₂ = e₁ (the companion row of G_o, as A_K = A − B₂K_c − K_fC₂ in Table 4.3
+    confirms), D₁₁ = 0, D₁₂ = 0 (the zero middle row), D₂₁ = 1, D₂₂ = 0.
+    """
+    A = printed(SOURCE, "table_4_2_A").values
+    C1 = printed(SOURCE, "table_4_2_C1").values
+    C2 = printed(SOURCE, "table_4_2_C2").values.reshape(1, -1)
+    return GeneralizedPlant(A=A, B1=np.eye(5)[:, [2]], B2=np.eye(5)[:, [0]], C1=C1, C2=C2,
+                            D21=[[1.0]])
+
+
+def thesis_table_4_3_controller() -> ct.StateSpace:
+    """Table 4.3's compensator K(s) = C_K(sI − A_K)⁻¹B_K as transcribed."""
+    return ct.ss(printed(SOURCE, "table_4_3_AK").values,
+                 printed(SOURCE, "table_4_3_BK").values.reshape(-1, 1),
+                 printed(SOURCE, "table_4_3_CK").values.reshape(1, -1), [[0.0]])
+
+
+def _block(P: GeneralizedPlant, output: int, inputs: str) -> ct.StateSpace:
+    B = P.B1 if inputs == "w" else P.B2
+    D = (P.D11 if inputs == "w" else P.D12)[output:output + 1] if output < P.nz else (
+        P.D21 if inputs == "w" else P.D22)
+    C = P.C1[output:output + 1] if output < P.nz else P.C2
+    return ct.ss(P.A, B, C, D)
+
+
+def table_4_2() -> FigureData:
+    """Table 4.2 by invariants: each block of the thesis's plant against augment(G_o, W₁, W₂).
+
+    The thesis's W₁ block turns out to be 240/(s + 0.001), which is γ·5/(s + 0.001)
+    with γ = 48, not 2; the blocks are compared with that γ and the W₁ gain is
+    reported.
+    """
+    thesis = thesis_table_4_2_plant()
+    W1_thesis = _block(thesis, 0, "w")
+    W1_gain = float(W1_thesis.dcgain()) * 0.001
+    W1, W2 = hydraulic_weights(W1_gain / 5.0)
+    ours = augment(hydraulic_actuator(), ws=W1, wks=0.0, wt=W2)
+    arrays: dict[str, np.ndarray] = {"W1_numerator": floats(W1_gain),
+                                     "augmented_poles": np.sort(np.linalg.eigvals(thesis.A).real)}
+    diagnostics = {}
+    for label, output, inputs in (("z1 ← w (W1)", 0, "w"), ("z1 ← u (−W1 G)", 0, "u"),
+                                  ("z3 ← u (W2 G)", 2, "u"), ("y ← u (−G)", 3, "u"),
+                                  ("y ← w", 3, "w")):
+        comparison = compare_systems(_block(thesis, output, inputs), _block(ours, output, inputs),
+                                     omega=OMEGA_4_3)
+        diagnostics[f"{label}: relative response difference"] = comparison.response_error
+    implied_W2 = (frequency_response(_block(thesis, 2, "u"), OMEGA_4_3)[:, 0, 0]
+                  / frequency_response(hydraulic_actuator(), OMEGA_4_3)[:, 0, 0])
+    arrays["W2_implied"] = np.abs(implied_W2)
+    arrays["W2_relative_difference"] = floats(
+        np.max(np.abs(implied_W2 / frequency_response(W2, OMEGA_4_3)[:, 0, 0] - 1.0)))
+    return FigureData(name="table_4_2", title="Table 4.2 State-space matrices of the augmented "
+                      "system, compared by invariants", arrays=arrays, diagnostics=diagnostics)
+
+
+def table_4_3() -> FigureData:
+    """Table 4.3 by invariants: the thesis's compensator on the thesis's plant, and ours.
+
+    The thesis's K(s) is closed with the Table 4.2 plant, giving its level
+    ‖T_zw‖∞; our H∞/CLTR design on the same (transcribed) plant gives the
+    optimal level, and its compensator's poles, DC gain and norm are listed
+    beside the thesis's.
+    """
+    thesis_plant = thesis_table_4_2_plant()
+    K_thesis = thesis_table_4_3_controller()
+    ours = hinf_cltr(thesis_plant, tol=GAMMA_TOL)
+    arrays = {}
+    for label, K in (("thesis", K_thesis), ("ours", ours.controller)):
+        closed = thesis_plant.closed_loop(K)
+        arrays[f"{label}_level"] = floats(hinf_norm(closed).norm)
+        arrays[f"{label}_poles"] = np.sort(np.asarray(K.poles()).real)
+        arrays[f"{label}_closed_loop_poles"] = np.sort(np.asarray(closed.poles()).real)
+        arrays[f"{label}_Kc_norm"] = floats(np.abs(K.C).max())
+    arrays["ours_Kf"] = ours.Kf.ravel()
+    Kc_thesis = -K_thesis.C.ravel()
+    rebuilt = observer_compensator(thesis_plant, Kc_thesis[None, :], thesis_plant.B1)
+    arrays["thesis_rebuilt_level"] = floats(hinf_norm(thesis_plant.closed_loop(rebuilt)).norm)
+    fixed = hinf_state_feedback(thesis_plant, gamma=float(arrays["thesis_level"][0]) * 1.001)
+    arrays["Kc_at_thesis_level"] = fixed.Kc.ravel()
+    rows = thesis_plant.A[0] - thesis_plant.B2[0, 0] * Kc_thesis
+    diagnostics = {"max rel. difference of A_K row 1 and A row 1 − K_c (printed)":
+                   float(np.max(np.abs(rows - K_thesis.A[0]) / np.abs(K_thesis.A[0])))}
+    tolerances = dict.fromkeys([key for key in arrays if key.startswith("ours")], GAMMA_TOL)
+    tolerances["Kc_at_thesis_level"] = 1e-4
+    return FigureData(name="table_4_3", title="Table 4.3 State-space matrices for K(s), "
+                      "compared by invariants", arrays=arrays, diagnostics=diagnostics,
+                      tolerances=tolerances)
+
+
+def comparison_4_3_5() -> FigureData:
+    """Section 4.3.5: closed-loop bandwidths and compensator orders of the three designs."""
+    designs = hydraulic_designs()
+    arrays = {}
+    for name in ("lqg", "hinf", "cltr"):
+        _, T = designs.sensitivities(name)
+        arrays[f"{name}_bandwidth"] = floats(bandwidth(T))
+        arrays[f"{name}_T_at_30"] = floats(np.abs(frequency_response(T, [30.0])[0, 0, 0]))
+    orders = [designs.lqg_controller.nstates, designs.hinf.controller.nstates,
+              designs.cltr.controller.nstates]
+    arrays["orders"] = floats(orders)
+    arrays["common_order"] = floats(orders[0] if len(set(orders)) == 1 else np.nan)
+    return FigureData(name="ch4_hydraulic_comparison", title="Section 4.3.5 Comparison between "
+                      "the designs", arrays=arrays,
+                      tolerances={"hinf_bandwidth": GAMMA_TOL, "cltr_bandwidth": GAMMA_TOL,
+                                  "hinf_T_at_30": GAMMA_TOL, "cltr_T_at_30": GAMMA_TOL})
+
+
+def hydraulic_lqg_puzzle() -> FigureData:
+    """The H and ρ behind the printed LQG/LTR K_c, by spectral factorization.
+
+    For an LQR gain, the Kalman equality makes
+    det(sI − A + BK_c)·det(−sI − A + BK_c) − d(s)d(−s) = h(s)h(−s)/ρ with
+    h(s) = H adj(sI − A)B; its stable factor gives H/√ρ in the realization's
+    coordinates.
+    """
+    Ga = hydraulic_actuator_with_integrator()
+    Kc = printed(SOURCE, "lqg_Kc").values
+    closed = np.poly(Ga.A - Ga.B @ Kc[None, :])
+    open_loop = np.poly(Ga.A)
+    difference = np.polysub(_times_mirror(closed), _times_mirror(open_loop))
+    difference[np.abs(difference) < 1e-9 * np.abs(difference).max()] = 0.0
+    roots = np.roots(np.trim_zeros(difference, "f"))
+    stable = np.sort_complex(roots[roots.real < 0])
+    h = np.sqrt(abs(np.trim_zeros(difference, "f")[0])) * np.real(np.poly(stable))
+    coordinates = np.eye(4)
+    coordinates[0] = np.poly(Ga.A[1:, 1:])     # x_i = [s³ + 30s² + 700s + 1000]·u/(s·den)
+    H_over_sqrt_rho = h @ np.linalg.inv(coordinates)
+    return FigureData(name="ch4_hydraulic_puzzle", title="Section 4.3.2: the H and ρ behind the "
+                      "printed LQG/LTR gains",
+                      arrays={"h_roots_real": stable.real, "h_roots_imag": stable.imag,
+                              "H_over_sqrt_rho": H_over_sqrt_rho,
+                              "Kc": hydraulic_designs().lqg.Kc.ravel(),
+                              "printed_loop_relative_difference": floats(np.max(
+                                  np.abs(_magnitude(ct.ss(Ga.A, Ga.B, Kc[None, :], 0.0))
+                                         / _magnitude(hydraulic_designs().lqg.target_loop)
+                                         - 1.0))),
+                              "Kf": hydraulic_designs().lqg.Kf.ravel()},
+                      tolerances={"Kc": 1e-6})
+
+
+def hydraulic_cltr_puzzle() -> FigureData:
+    """Search the (γ, ε) family of (2.6.2-1) for the printed H∞/CLTR gain, on Table 4.2's plant.
+
+    The realization is fixed by the transcribed Table 4.2, so the gains are
+    compared entry by entry: for γ on a log grid from the optimum to 50 and
+    ε = 10⁰ … 10⁻¹⁴, the largest relative entry difference (entries 2–5; the
+    first is printed with one digit) to the printed K_c and to Table 4.3's.
+    """
+    plant = thesis_table_4_2_plant()
+    targets = {"printed": printed(SOURCE, "cltr_Kc").values,
+               "table_4_3": -printed(SOURCE, "table_4_3_CK").values}
+    best = {name: (np.inf, 0.0, 0.0) for name in targets}
+    for gamma in np.geomspace(2.45, 50.0, 31):
+        data = zhou_khargonekar_data(plant, float(gamma))
+        for log_eps in np.arange(-14.0, 0.01, 0.5):
+            try:
+                Kc, _ = solve_at(plant, data, 10.0**log_eps, np.eye(plant.n))
+            except RiccatiError:
+                continue
+            for name, target in targets.items():
+                mismatch = float(np.max(np.abs(Kc.ravel()[1:] / target[1:] - 1.0)))
+                if mismatch < best[name][0]:
+                    best[name] = (mismatch, float(gamma), float(log_eps))
+    arrays = {f"{name}_best": floats(value) for name, value in best.items()}
+    for name, target in targets.items():
+        T = plant.state_feedback_closed_loop(target[None, :])
+        arrays[f"{name}_state_feedback_level"] = floats(hinf_norm(T).norm)
+    return FigureData(name="ch4_hydraulic_cltr_puzzle", title="Section 4.3.4: the printed H∞/CLTR "
+                      "gain against the (γ, ε) family", arrays=arrays,
+                      tolerances={"printed_best": 1e-6, "table_4_3_best": 1e-6})
+
+
+def _times_mirror(p: np.ndarray) -> np.ndarray:
+    """Coefficients of p(s)p(−s)."""
+    degree = len(p) - 1
+    return np.polymul(p, p * (-1.0) ** (degree - np.arange(degree + 1)))
+
+
+def _lqg_s() -> FigureData:
+    return _sensitivity_figure("fig_4_14", "lqg", 0, "Fig. 4.14 Sensitivity function (LQG/LTR)")
+
+
+def _lqg_t() -> FigureData:
+    return _sensitivity_figure("fig_4_15", "lqg", 1,
+                               "Fig. 4.15 Complementary sensitivity function (LQG/LTR)")
+
+
+def _hinf_s() -> FigureData:
+    return _sensitivity_figure("fig_4_18", "hinf", 0, "Fig. 4.18 Sensitivity function and W₁⁻¹")
+
+
+def _hinf_t() -> FigureData:
+    return _sensitivity_figure("fig_4_19", "hinf", 1,
+                               "Fig. 4.19 Complementary sensitivity function and W₂⁻¹")
+
+
+def _cltr_s() -> FigureData:
+    return _sensitivity_figure("fig_4_21", "cltr", 0,
+                               "Fig. 4.21 Sensitivity function and W₁⁻¹ (H∞/CLTR)")
+
+
+def _cltr_t() -> FigureData:
+    return _sensitivity_figure("fig_4_22", "cltr", 1,
+                               "Fig. 4.22 Complementary sensitivity function and W₂⁻¹ (H∞/CLTR)")
+
+
+FIGURES: dict[str, Callable[[], FigureData]] = {
+    "ch4_hydraulic_comparison": comparison_4_3_5,
+    "ch4_hydraulic_cltr_puzzle": hydraulic_cltr_puzzle,
+    "ch4_hydraulic_puzzle": hydraulic_lqg_puzzle,
+    "fig_4_12": lqg_target_loop,
+    "fig_4_13": lqg_loops,
+    "fig_4_14": _lqg_s,
+    "fig_4_15": _lqg_t,
+    "fig_4_16": weights_figure,
+    "fig_4_17": hinf_closed_loop,
+    "fig_4_18": _hinf_s,
+    "fig_4_19": _hinf_t,
+    "fig_4_20": cltr_closed_loops,
+    "fig_4_21": _cltr_s,
+    "fig_4_22": _cltr_t,
+    "table_4_1": table_4_1,
+    "table_4_2": table_4_2,
+    "table_4_3": table_4_3,
+}
