@@ -5,7 +5,8 @@ Three designs for G_o(s) = 9000/(s³ + 30s² + 700s + 1000):
 - LQG/LTR on G_a = G_o/s in the realization of Table 4.1, with the H, ρ and q
   that reproduce the printed gains (H = [1 0 0 0], ρ = 1/800, q = 10⁷; H and
   ρ are not printed and were recovered by spectral factorization of the
-  printed K_c's return difference — :func:`hydraulic_lqg_puzzle`);
+  printed K_c's return difference —
+  :func:`cltr.figures_hydraulic.hydraulic_lqg_puzzle`);
 - H∞ (DGKF, :func:`cltr.hinf.hinf_dgkf`) with W₁ at the thesis's γ = 2 and W₂;
   D₁₂ = 0 for that problem, which DGKF cannot solve, so the smallest control
   weight used elsewhere in this book, W_KS = 10⁻³, is added;
@@ -42,8 +43,11 @@ from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_
 from cltr.thesis import printed
 
 __all__ = ["FIGURES", "HYDRAULIC_GAMMA", "HYDRAULIC_H", "HYDRAULIC_Q", "HYDRAULIC_RHO",
-           "HYDRAULIC_WKS", "HydraulicDesigns", "hydraulic_designs", "thesis_table_4_2_plant",
-           "thesis_table_4_3_controller"]
+           "HYDRAULIC_WKS", "HydraulicDesigns", "cltr_closed_loops", "comparison_4_3_5",
+           "hinf_closed_loop", "hydraulic_cltr_puzzle", "hydraulic_designs",
+           "hydraulic_lqg_puzzle", "lqg_loops", "lqg_target_loop", "table_4_1", "table_4_2",
+           "table_4_3", "thesis_table_4_2_plant", "thesis_table_4_3_controller",
+           "weights_figure"]
 
 SOURCE = "section_4_3_hydraulic"
 #: The LQR weight on the integrator state that reproduces the printed K_c.

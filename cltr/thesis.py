@@ -45,8 +45,8 @@ class PrintedValue:
 class PrintedAgreement:
     """How a computed array compares with a printed one.
 
-    ``excess`` is max |computed − printed| / (half a unit of the last printed
-    digit): at most 1 means every entry rounds to what the thesis printed.
+    ``excess`` is max abs(computed − printed) / (half a unit of the last
+    printed digit): at most 1 means every entry rounds to what the thesis printed.
     """
 
     excess: float
