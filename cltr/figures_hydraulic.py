@@ -198,11 +198,8 @@ def thesis_table_4_3_controller() -> ct.StateSpace:
 
 
 def _block(P: GeneralizedPlant, output: int, inputs: str) -> ct.StateSpace:
-    B = P.B1 if inputs == "w" else P.B2
-    D = (P.D11 if inputs == "w" else P.D12)[output:output + 1] if output < P.nz else (
-        P.D21 if inputs == "w" else P.D22)
-    C = P.C1[output:output + 1] if output < P.nz else P.C2
-    return ct.ss(P.A, B, C, D)
+    """The SISO block of P.ss from w (first input) or u to output ``output`` of [z; y]."""
+    return P.ss[output, 0 if inputs == "w" else P.nw]
 
 
 def table_4_2() -> FigureData:

@@ -19,6 +19,7 @@ import yaml
 
 from cltr.data_paths import data_dir
 from cltr.errors import CLTRError
+from cltr.figures import FigureData
 from cltr.reference import FIGURES, check_reference
 from cltr.thesis import PrintedAgreement, compare_printed, printed
 
@@ -45,12 +46,16 @@ class ScorecardEntry:
     computed: str | None = None
     note: str | None = None
 
-    def printed_agreement(self) -> PrintedAgreement | None:
-        """How the computed array compares with the printed value (None if no printed value)."""
+    def printed_agreement(self, data: FigureData | None = None) -> PrintedAgreement | None:
+        """How the computed array compares with the printed value (None if no printed value).
+
+        ``data`` is the already computed check figure, if the caller has it.
+        """
         if self.printed is None or self.check is None or self.computed is None:
             return None
         name, key = self.printed.split(":")
-        return compare_printed(FIGURES[self.check]().arrays[self.computed], printed(name, key))
+        data = FIGURES[self.check]() if data is None else data
+        return compare_printed(data.arrays[self.computed], printed(name, key))
 
 
 def load_scorecard() -> list[ScorecardEntry]:
@@ -103,8 +108,9 @@ def verify(entries: list[ScorecardEntry]) -> dict[str, bool]:
     results = {}
     for entry in entries:
         if entry.status.startswith("reproduced"):
-            agreement = entry.printed_agreement()
-            results[entry.id] = (check_reference(FIGURES[entry.check]()).passed
+            data = FIGURES[entry.check]()
+            agreement = entry.printed_agreement(data)
+            results[entry.id] = (check_reference(data).passed
                                  and (agreement is None or agreement.reproduced))
     return results
 
