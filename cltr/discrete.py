@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cltr.bilinear import w_to_z, z_to_w
-from cltr.errors import DimensionError, PlantAssumptionError, UnstableSystemError
+from cltr.errors import DimensionError, PlantAssumptionError
 from cltr.generalized import augment
 from cltr.lti import (
     frequency_response,
@@ -233,25 +233,35 @@ class DiscreteLQGLTR:
     lqr: LQRDesign
 
 
+#: A pole closer than this to the unit circle (relative) is treated as on it: the
+#: double integrator of the thesis's plants is a Jordan block, whose computed
+#: eigenvalues scatter by about √ε ≈ 1e-8 around z = 1.
+BOUNDARY_TOLERANCE = 1e-6
+
+
 def _exact_difference_norm(first: ct.StateSpace, second: ct.StateSpace) -> float:
     """Sup over the unit circle of σ̄(first − second), exact (:func:`cltr.lti.linf_norm`).
 
     For an unstable plant L and KG share its unstable poles, which cancel in
     the difference's transfer function; the L∞ norm measures it without
-    removing them. Poles on the unit circle (integrators) are first removed by
-    a minimal realization; ``inf`` if one remains.
+    removing them. Poles on the unit circle (integrators) must cancel: they
+    are removed by a minimal realization, at the tightest rank tolerance that
+    removes them all. ``inf`` if one remains, never the huge finite value a
+    Jordan block's scattered eigenvalues would give.
     """
+    def off_boundary(system: ct.StateSpace) -> bool:
+        return not np.any(np.abs(np.abs(system.poles()) - 1.0) <= BOUNDARY_TOLERANCE)
+
     difference = first - second
-    try:
+    if off_boundary(difference):
         return linf_norm(difference).norm
-    except UnstableSystemError:
-        reduced = minimal_realization(difference, rtol=1e-8)
+    for rtol in (1e-10, 1e-8, 1e-6):
+        reduced = minimal_realization(difference, rtol=rtol)
         if reduced.nstates == 0:
             return float(np.linalg.norm(reduced.D, 2))
-        try:
+        if off_boundary(reduced):
             return linf_norm(reduced).norm
-        except UnstableSystemError:
-            return float("inf")
+    return float("inf")
 
 
 def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, delay: bool = False,

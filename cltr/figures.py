@@ -54,6 +54,7 @@ __all__ = [
     "hinf_textbook",
     "lqr_loop_shapes",
     "observer_recovery",
+    "root_arrays",
     "sensitivity_functions",
     "textbook_problem",
 ]
@@ -83,6 +84,23 @@ class FigureData:
 def floats(value: object) -> NDArray[np.float64]:
     """A value as a float array of at least one dimension (how figures store numbers)."""
     return np.atleast_1d(np.asarray(value, dtype=float))
+
+
+def root_arrays(name: str, roots: object) -> dict[str, NDArray[np.float64]]:
+    """Roots stored as ``<name>_real`` and ``<name>_imag``, in a machine-independent order.
+
+    Sorted by real part rounded to 8 significant digits, then imaginary part,
+    so that a conjugate pair whose real parts differ in the last bit keeps its order.
+
+    Examples
+    --------
+    >>> root_arrays("p", [-1 + 2j, -1 - 2j, -3.0])["p_imag"]
+    array([ 0., -2.,  2.])
+    """
+    values = np.atleast_1d(np.asarray(roots, dtype=complex))
+    rounded = np.array([float(f"{x:.8g}") for x in values.real])
+    order = np.lexsort((values.imag, rounded))
+    return {f"{name}_real": values.real[order], f"{name}_imag": values.imag[order]}
 
 
 def sensitivity_functions() -> FigureData:

@@ -15,7 +15,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from cltr.discrete import multiplicative_uncertainty_bound
-from cltr.figures import FigureData, floats
+from cltr.figures import FigureData, floats, root_arrays
 from cltr.lti import frequency_response, is_stable
 from cltr.ltr import LQGLTRDesign, kalman_bucy_filter, lqg_ltr, lqr_loop_shaping
 from cltr.plants import MASS_SPRING_NOMINAL, double_mass_spring
@@ -42,11 +42,12 @@ STEP_CASES = ((1.0, 0.1), (1.0, 0.5), (2.0, 0.1), (2.0, 0.5), MASS_SPRING_NOMINA
 STEP_TIME = np.linspace(0.0, 40.0, 801)
 
 
-def fit_rho(G: ct.StateSpace, H: np.ndarray, Kc: np.ndarray) -> float:
+def fit_rho(G: ct.StateSpace, H: np.ndarray, Kc: np.ndarray,
+            log10_bounds: tuple[float, float] = (-3.0, 5.0)) -> float:
     """The ρ whose LQR gain for (G, H, ρ) is closest to ``Kc`` (log-spaced bounded search)."""
     def mismatch(log_rho: float) -> float:
-        return float(np.linalg.norm(lqr_loop_shaping(G, H, 10.0**log_rho).Kc.ravel() - Kc))
-    return float(10.0 ** minimize_scalar(mismatch, bounds=(-3.0, 5.0), method="bounded",
+        return float(np.linalg.norm(lqr_loop_shaping(G, H, 10.0**log_rho).Kc - Kc))
+    return float(10.0 ** minimize_scalar(mismatch, bounds=log10_bounds, method="bounded",
                                          options={"xatol": 1e-10}).x)
 
 
@@ -123,11 +124,6 @@ def mass_spring_stability_margin() -> FigureData:
                               "min_margin": floats(margin.min())})
 
 
-def _roots(name: str, roots: np.ndarray) -> dict[str, np.ndarray]:
-    ordered = np.sort_complex(np.asarray(roots, dtype=complex))
-    return {f"{name}_real": ordered.real, f"{name}_imag": ordered.imag}
-
-
 def mass_spring_loops() -> FigureData:
     """Fig. 4.4: the designed loop L(s) and the recovered loop K(s)G(s)."""
     design = mass_spring_design()
@@ -138,8 +134,8 @@ def mass_spring_loops() -> FigureData:
                       "functions",
                       arrays={"omega": OMEGA_4_2, "L": np.abs(L), "KG": np.abs(KG),
                               "relative_error": relative,
-                              **_roots("compensator_poles", design.controller.poles()),
-                              **_roots("compensator_zeros", design.controller.zeros())},
+                              **root_arrays("compensator_poles", design.controller.poles()),
+                              **root_arrays("compensator_zeros", design.controller.zeros())},
                       tolerances={"relative_error": 1e-5})
 
 

@@ -1,9 +1,9 @@
 """Named plants used by the book.
 
-The thesis's own plants: the double mass–spring of section 4.2 and the
-hydraulic actuator of section 4.3 with the realizations the thesis's printed
-gains are expressed in (the large space structure comes with its chapter-4
-page). The chapter-2 illustrations
+The thesis's own plants: the double mass–spring of section 4.2, the
+hydraulic actuator of section 4.3 and the large space structure of section
+4.5, with the realizations the thesis's printed gains are expressed in, and
+their ZOH equivalents (:func:`zoh_companion`). The chapter-2 illustrations
 use :func:`two_by_two_example`, which is *not* from the thesis: it is chosen to
 satisfy the assumptions of section 2.4 visibly (square, stable, minimum phase,
 det CB ≠ 0) while having lightly damped modes that make singular-value plots
@@ -18,11 +18,16 @@ import control as ct
 import numpy as np
 import scipy.signal as sig
 
-from cltr.validation import as_positive
+from cltr.thesis import printed
+from cltr.validation import as_positive, as_statespace
 
-__all__ = ["MASS_SPRING_NOMINAL", "TWO_BY_TWO_H", "companion_realization", "double_mass_spring",
-           "hydraulic_actuator", "hydraulic_actuator_with_integrator", "hydraulic_weights",
-           "two_by_two_example"]
+__all__ = ["LSS_SOURCE", "MASS_SPRING_NOMINAL", "TWO_BY_TWO_H", "companion_realization",
+           "double_mass_spring", "hydraulic_actuator", "hydraulic_actuator_with_integrator",
+           "hydraulic_weights", "large_space_structure", "lss_weights",
+           "lss_with_integrators", "two_by_two_example", "zoh_companion"]
+
+#: The transcription the large-space-structure model is read from.
+LSS_SOURCE = "section_4_5_large_space_structure"
 
 #: The nominal (k₀, b₀) of section 4.2.2.
 MASS_SPRING_NOMINAL = (1.5, 0.25)
@@ -30,14 +35,14 @@ MASS_SPRING_NOMINAL = (1.5, 0.25)
 MassSpringModel = Literal["computed", "equations"]
 
 
-def companion_realization(num: object, den: object) -> ct.StateSpace:
+def companion_realization(num: object, den: object, dt: float = 0.0) -> ct.StateSpace:
     """Controller-canonical realization with the states ordered s^(n−1), …, s, 1.
 
     This is MATLAB's (and scipy's) ``tf2ss`` ordering: B = e₁ and the first row
     of A holds the negated denominator coefficients. The thesis's printed gains
     are expressed in it, so it is fixed here rather than left to
     python-control (whose ``ss(tf)`` realization depends on whether slycot is
-    installed).
+    installed). ``dt`` > 0 makes it a discrete system with that period.
 
     Examples
     --------
@@ -47,7 +52,25 @@ def companion_realization(num: object, den: object) -> ct.StateSpace:
     """
     A, B, C, D = sig.tf2ss(np.atleast_1d(np.asarray(num, dtype=float)),
                            np.atleast_1d(np.asarray(den, dtype=float)))
-    return ct.ss(A, B, C, D)
+    return ct.ss(A, B, C, D, dt)
+
+
+def zoh_companion(G: object, T: float) -> ct.StateSpace:
+    """The ZOH equivalent G(z) of a SISO G(s), in :func:`companion_realization` ordering.
+
+    The thesis's discrete gains (sections 4.2 and 4.4) are expressed in the
+    controller-canonical realization of G(z) — MATLAB's ``tf2ss`` of ``c2d`` —
+    not in the sampled continuous realization.
+
+    Examples
+    --------
+    >>> Gz = zoh_companion(ct.tf([1.0], [1.0, 1.0]), 0.1)
+    >>> round(float(Gz.A[0, 0]), 6), Gz.dt
+    (0.904837, 0.1)
+    """
+    T = as_positive("T", T)
+    Gz = ct.tf(ct.c2d(as_statespace(G, name="G", domain="continuous"), T, "zoh"))
+    return companion_realization(np.trim_zeros(Gz.num[0][0], "f"), Gz.den[0][0], T)
 
 
 def double_mass_spring(k: float = MASS_SPRING_NOMINAL[0], b: float = MASS_SPRING_NOMINAL[1], *,
@@ -135,6 +158,50 @@ def hydraulic_weights(gamma: float = 1.0) -> tuple[ct.TransferFunction, ct.Trans
     """
     gamma = as_positive("gamma", gamma)
     return ct.tf([5.0 * gamma], [1.0, 0.001]), ct.tf([9.5, 95.0], [1.0, 300.0])
+
+
+def large_space_structure() -> ct.StateSpace:
+    """The 4-state reduced model (A_g, B_g, C_g) of the large space structure (section 4.5).
+
+    Read from the transcription, where two OCR-damaged entries of A_g are
+    restored with the evidence recorded: (2,2) = −.9876 (the printed ".9876"
+    would make the plant, which the thesis calls stable, unstable) and
+    (3,3) = −511.7030 (printed ".511.7030"). Poles −0.990, −1.005, −398.6,
+    −511.4.
+
+    Examples
+    --------
+    >>> np.round(np.sort(large_space_structure().poles().real), 2)
+    array([-511.35, -398.64,   -1.01,   -0.99])
+    """
+    return ct.ss(*(printed(LSS_SOURCE, key).values for key in ("Ag", "Bg", "Cg")),
+                 np.zeros((2, 2)))
+
+
+def lss_with_integrators() -> ct.StateSpace:
+    """G_α(s) = G(s)·I/s of section 4.5.2: an integrator in each input channel, states first.
+
+    The printed gains put the two integrator states first, x = (x_i, x_g):
+
+        A_α = [[0, 0], [B_g, A_g]],  B_α = [I; 0],  C_α = [0  C_g]
+
+    (the thesis writes the same system with x_g first).
+    """
+    G = large_space_structure()
+    A = np.block([[np.zeros((2, 2)), np.zeros((2, 4))], [G.B, G.A]])
+    return ct.ss(A, np.vstack([np.eye(2), np.zeros((4, 2))]),
+                 np.hstack([np.zeros((2, 2)), G.C]), np.zeros((2, 2)))
+
+
+def lss_weights(gamma: float = 1.5) -> tuple[ct.TransferFunction, ct.TransferFunction]:
+    """The weights of section 4.5.1, applied to each of the two channels.
+
+    W₁(s) = γ(1 + s/5000)²/(0.01(1 + s/100)²) on S and W₂(s) = s/2000 on T.
+    """
+    gamma = as_positive("gamma", gamma)
+    lead = np.polymul([1.0 / 5000.0, 1.0], [1.0 / 5000.0, 1.0])
+    lag = np.polymul([1.0 / 100.0, 1.0], [1.0 / 100.0, 1.0])
+    return ct.tf(gamma * lead, 0.01 * lag), ct.tf([1.0 / 2000.0, 0.0], [1.0])
 
 
 def two_by_two_example() -> ct.StateSpace:

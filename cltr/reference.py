@@ -2,8 +2,10 @@
 
 ``data/reference/<name>.json`` holds the arrays of the figure ``name`` of
 :data:`FIGURES` (chapter 2 in :mod:`cltr.figures`, chapter 3 in
-:mod:`cltr.figures_ch3`, chapter 4 in :mod:`cltr.figures_mass_spring` and
-:mod:`cltr.figures_hydraulic`) as this project last regenerated them. They are written only by
+:mod:`cltr.figures_ch3`, chapter 4 in :mod:`cltr.figures_mass_spring`,
+:mod:`cltr.figures_hydraulic`, :mod:`cltr.figures_discrete_mass_spring`,
+:mod:`cltr.figures_discrete_hydraulic` and :mod:`cltr.figures_lss`) as this project
+last regenerated them. They are written only by
 
     python -m cltr.reference regenerate [NAME ...]
 
@@ -21,7 +23,15 @@ from pathlib import Path
 
 import numpy as np
 
-from cltr import figures, figures_ch3, figures_hydraulic, figures_mass_spring
+from cltr import (
+    figures,
+    figures_ch3,
+    figures_discrete_hydraulic,
+    figures_discrete_mass_spring,
+    figures_hydraulic,
+    figures_lss,
+    figures_mass_spring,
+)
 from cltr.data_paths import data_dir
 from cltr.figures import FigureData
 
@@ -38,7 +48,8 @@ __all__ = [
 
 #: Every figure of the book by reference name.
 FIGURES = {**figures.FIGURES, **figures_ch3.FIGURES, **figures_mass_spring.FIGURES,
-           **figures_hydraulic.FIGURES}
+           **figures_hydraulic.FIGURES, **figures_discrete_mass_spring.FIGURES,
+           **figures_discrete_hydraulic.FIGURES, **figures_lss.FIGURES}
 
 #: Relative tolerance of a reference comparison. On the development machine
 #: the arrays came out bit-identical with 1 and 2 BLAS threads; 1e-7 leaves

@@ -10,7 +10,7 @@ digit (DESIGN.md: "within the printed precision").
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cache
 
 import numpy as np
@@ -39,6 +39,17 @@ class PrintedValue:
     raw: str
     correction: str | None = None
     note: str | None = None
+
+    def part(self, index: object) -> PrintedValue:
+        """The entries ``values[index]`` (raveled) with their precision, e.g. one block of a table.
+
+        Examples
+        --------
+        >>> printed("section_4_2_double_mass_spring", "Kc").part(slice(1, 3)).values
+        array([0.1018, 0.4077])
+        """
+        return replace(self, key=f"{self.key}[{index}]", values=self.values[index].ravel(),
+                       half_units=self.half_units[index].ravel())
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,342 @@
+"""Data behind section 4.5 (large space structure) and Appendix B: Figs 4.26–4.36.
+
+Three designs for the 4-state reduced model G(s) = C_g(sI − A_g)⁻¹B_g
+(:func:`cltr.plants.large_space_structure`, A_g reconstructed from the OCR
+damage as recorded in the transcription):
+
+- LQG/LTR on G_α = G·I/s (:func:`cltr.plants.lss_with_integrators`, the
+  integrator states first, which is the ordering of the printed gains) with
+  the balancing weight of section 4.5.2 (:func:`balancing_weight`), ρ fitted
+  to the printed K_c and q fitted to the printed K_f's scale;
+- H∞ (DGKF) with W₁ at γ = 1.5 and W₂ = s/2000 (the improper W₂ gives the
+  D₁₂ = C_gB_g/2000 that DGKF needs, so no control weight is added);
+- H∞/CLTR with the same weights, K_f = B₁.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import cache
+
+import control as ct
+import numpy as np
+from scipy.optimize import brentq, minimize_scalar
+
+from cltr.figures import FigureData, floats
+from cltr.figures_mass_spring import fit_rho
+from cltr.generalized import GeneralizedPlant, augment
+from cltr.hinf import HinfDesign, hinf_dgkf
+from cltr.lti import balance_states, bandwidth, hinf_norm, loop_sensitivities, singular_values
+from cltr.ltr import LQGLTRDesign, lqg_ltr
+from cltr.plants import LSS_SOURCE, large_space_structure, lss_weights, lss_with_integrators
+from cltr.recovery import HinfCLTRDesign, hinf_cltr
+from cltr.riccati import RiccatiSolution
+from cltr.thesis import printed
+
+__all__ = ["FIGURES", "LSS_GAMMA", "LSSDesigns", "balancing_weight", "conditioning_report",
+           "evaluation_agreement", "lss_designs", "lss_plant", "optimal_weight_scale"]
+
+#: The W₁ scaling of the figures (section 4.5.1: "for γ = 1.5").
+LSS_GAMMA = 1.5
+OMEGA_LSS = np.logspace(-2, 6, 321)
+GAMMA_TOL = 1e-4
+
+
+def balancing_weight(G: ct.StateSpace) -> np.ndarray:
+    """H = [H_l  H_k] of section 4.5.2 for G·I/s with the integrator states first.
+
+    H_l = −[C_gA_g⁻¹B_g]⁻¹ and H_k = C_gᵀ(C_gC_gᵀ)⁻¹, printed as the stacked
+    [H_l; H_k]; as a weight on x = (x_i, x_g) it is [H_lᵀ  H_kᵀ] (2 × 6).
+    """
+    low = -np.linalg.inv(G.C @ np.linalg.solve(G.A, G.B))
+    high = G.C.T @ np.linalg.inv(G.C @ G.C.T)
+    return np.hstack([low.T, high.T])
+
+
+def lss_plant(gamma: float = LSS_GAMMA) -> GeneralizedPlant:
+    """The mixed-sensitivity plant [W₁S; W₂T] of section 4.5.3 (compare Appendix B)."""
+    W1, W2 = lss_weights(gamma)
+    return augment(large_space_structure(), ws=W1, wt=W2)
+
+
+def _fit_q(G: ct.StateSpace, H: np.ndarray, rho: float) -> float:
+    """The q whose K_f has the printed largest singular value (the printed K_f is ≈ qI)."""
+    target = np.linalg.norm(printed(LSS_SOURCE, "lqg_Kf").values, 2)
+
+    def mismatch(log_q: float) -> float:
+        return abs(np.log(np.linalg.norm(lqg_ltr(G, H, rho, 10.0**log_q).Kf, 2) / target))
+    return float(10.0 ** minimize_scalar(mismatch, bounds=(8.0, 12.0), method="bounded",
+                                         options={"xatol": 1e-9}).x)
+
+
+@dataclass(frozen=True)
+class LSSDesigns:
+    """The three section-4.5 designs and the loops they close with G."""
+
+    lqg: LQGLTRDesign
+    lqg_controller: ct.StateSpace
+    hinf: HinfDesign
+    cltr: HinfCLTRDesign
+    plant: ct.StateSpace
+    rho: float
+    q: float
+
+    def sensitivities(self, name: str) -> tuple[ct.StateSpace, ct.StateSpace]:
+        """(S, T) of the loop closed by design ``name`` ("lqg", "hinf" or "cltr")."""
+        controller = {"lqg": self.lqg_controller, "hinf": self.hinf.controller,
+                      "cltr": self.cltr.controller}[name]
+        return loop_sensitivities(self.plant, controller)
+
+
+@cache
+def lss_designs() -> LSSDesigns:
+    """Compute the section-4.5 designs (once per process)."""
+    G = large_space_structure()
+    Ga = lss_with_integrators()
+    H = balancing_weight(G)
+    rho = fit_rho(Ga, H, printed(LSS_SOURCE, "lqg_Kc").values, log10_bounds=(-10.0, -4.0))
+    q = _fit_q(Ga, H, rho)
+    lqg = lqg_ltr(Ga, H, rho, q)
+    integrators = ct.ss(np.zeros((2, 2)), np.eye(2), np.eye(2), np.zeros((2, 2)))
+    P = lss_plant()
+    return LSSDesigns(lqg=lqg, lqg_controller=integrators * lqg.controller,
+                      hinf=hinf_dgkf(P, tol=GAMMA_TOL), cltr=hinf_cltr(P, tol=GAMMA_TOL),
+                      plant=G, rho=rho, q=q)
+
+
+def optimal_weight_scale(method: str) -> float:
+    """The W₁ scaling γ at which the optimal level reaches 1 (the thesis's "optimal γ").
+
+    The thesis raises γ "until the computer program responds that no solution
+    exists", i.e. until the optimal ‖[W₁S; W₂T]‖∞ reaches one.
+    """
+    design = {"hinf": hinf_dgkf, "cltr": hinf_cltr}[method]
+    return float(brentq(lambda g: design(lss_plant(g), tol=GAMMA_TOL).gamma - 1.0, 1.0, 4.0,
+                        xtol=1e-4))
+
+
+def _sigma(sys: ct.StateSpace) -> np.ndarray:
+    return singular_values(sys, OMEGA_LSS)
+
+
+def _figure(name: str, title: str, arrays: dict[str, np.ndarray], searched: bool = True,
+            **extra: object) -> FigureData:
+    tolerances = dict.fromkeys(arrays, GAMMA_TOL) if searched else {}
+    return FigureData(name=name, title=title, arrays={"omega": OMEGA_LSS, **arrays},
+                      tolerances=tolerances, **extra)
+
+
+def weights_figure() -> FigureData:
+    """Fig. 4.26: W₁ (γ = 1.5) and W₂ (the same in both channels)."""
+    W1, W2 = lss_weights(LSS_GAMMA)
+    return _figure("fig_4_26", "Fig. 4.26 Weighting functions", {
+        "W1": _sigma(ct.ss(W1))[:, 0], "W2": np.abs(W2(1j * OMEGA_LSS))}, searched=False)
+
+
+def _balance(sigma: np.ndarray) -> np.ndarray:
+    return sigma[:, 0] / sigma[:, -1]
+
+
+def lqg_target_loop() -> FigureData:
+    """Fig. 4.27: σ(L), L = K_c(sI − A_α)⁻¹B_α, with W₂⁻¹; σ̄/σ_ at the ends of the grid."""
+    L = _sigma(lss_designs().lqg.target_loop)
+    _, W2 = lss_weights(LSS_GAMMA)
+    return _figure("fig_4_27", "Fig. 4.27 State-feedback loop transfer function", {
+        "L": L, "inverse_W2": 1.0 / np.abs(W2(1j * OMEGA_LSS)),
+        "balance_low_high": floats(_balance(L)[[0, -1]])}, searched=False)
+
+
+def lqg_loops() -> FigureData:
+    """Fig. 4.28: σ(L) and σ(KG_α); the recovery gap max σ̄(L − KG)/σ̄(L) below 10³ rad/s."""
+    design = lss_designs().lqg
+    L, KG = _sigma(design.target_loop), _sigma(design.recovered_loop)
+    gap = _sigma(design.target_loop - design.recovered_loop)[:, 0] / L[:, 0]
+    return _figure("fig_4_28", "Fig. 4.28 Designed and recovered loop transfer function",
+                   {"L": L, "KG": KG, "relative_gap_below_1e3":
+                    floats(gap[OMEGA_LSS <= 1e3].max())}, searched=False,
+                   diagnostics={"relative gap at 10⁴ rad/s": float(
+                       np.interp(4.0, np.log10(OMEGA_LSS), gap))})
+
+
+def _sensitivity(name: str, design: str, which: int, title: str) -> FigureData:
+    loop = lss_designs().sensitivities(design)[which]
+    weight = ct.ss(lss_weights(LSS_GAMMA)[which]) if which == 0 else None
+    _, W2 = lss_weights(LSS_GAMMA)
+    inverse_weight = (1.0 / _sigma(weight)[:, 0] if weight is not None
+                      else 1.0 / np.abs(W2(1j * OMEGA_LSS)))
+    arrays = {"value": _sigma(loop), "inverse_weight": inverse_weight,
+              "peak": floats(hinf_norm(loop).norm)}
+    if which == 0:
+        arrays["weighted_peak"] = floats(hinf_norm(weight * loop).norm)
+    else:
+        arrays["bandwidth"] = floats(bandwidth(loop, omega=OMEGA_LSS))
+    return _figure(name, title, arrays, searched=design != "lqg")
+
+
+def hinf_closed_loop() -> FigureData:
+    """Fig. 4.31: σ of the H∞ closed loop T_zw = [W₁S; W₂T] and the level reached."""
+    design = lss_designs().hinf
+    return _figure("fig_4_31", "Fig. 4.31 Closed-loop transfer function (H∞)", {
+        "T_zw": _sigma(design.closed_loop), "level": floats(design.gamma)})
+
+
+def cltr_closed_loops() -> FigureData:
+    """Fig. 4.34: σ̄ of the designed T_cs and the recovered T_c, with ‖T_c − T_cs‖∞."""
+    design = lss_designs().cltr
+    return _figure("fig_4_34", "Fig. 4.34 Designed and recovered closed-loop transfer function",
+                   {"T_cs": _sigma(design.state_feedback_loop)[:, 0],
+                    "T_c": _sigma(design.closed_loop)[:, 0], "level": floats(design.gamma)},
+                   diagnostics={"recovery error ‖T_c − T_cs‖∞ / ‖T_cs‖∞":
+                                design.recovery_error / design.closed_loop_norm})
+
+
+def comparison_4_5_5() -> FigureData:
+    """Section 4.5.5: −3 dB bandwidths of σ̄(T), compensator orders, the "optimal γ" of W₁."""
+    designs = lss_designs()
+    widths = {name: bandwidth(designs.sensitivities(name)[1], omega=OMEGA_LSS)
+              for name in ("lqg", "hinf", "cltr")}
+    return FigureData(name="ch4_lss_comparison", title="Section 4.5.5: the three designs compared",
+                      arrays={"bandwidths": floats([widths["lqg"], widths["hinf"],
+                                                    widths["cltr"]]),
+                              "orders": floats([designs.lqg_controller.nstates,
+                                                designs.hinf.controller.nstates,
+                                                designs.cltr.controller.nstates]),
+                              "optimal_weight_scale": floats([optimal_weight_scale("hinf"),
+                                                              optimal_weight_scale("cltr")])},
+                      tolerances={"bandwidths": GAMMA_TOL, "optimal_weight_scale": 1e-3})
+
+
+def lss_puzzle() -> FigureData:
+    """The printed LQG/LTR gains against the reconstructed model: ρ, q, K_c and K_f.
+
+    K_c is realization-fixed (the printed ordering, integrators first), so it
+    is compared entry by entry; K_f's 10¹⁰ scale fixes q.
+    """
+    designs = lss_designs()
+    Kc_printed = printed(LSS_SOURCE, "lqg_Kc")
+    Kf_printed = printed(LSS_SOURCE, "lqg_Kf")
+    Kc = designs.lqg.Kc
+    Kf = designs.lqg.Kf
+    return FigureData(
+        name="ch4_lss_puzzle",
+        title="Section 4.5.2: the model and weights behind the printed gains",
+        arrays={"rho": floats(designs.rho), "q": floats(designs.q), "Kc": Kc, "Kf": Kf,
+                "Kc_max_relative_entry_difference": floats(
+                    np.max(np.abs(Kc - Kc_printed.values)) / np.abs(Kc_printed.values).max()),
+                "Kf_top_block_singular_values": np.linalg.svd(Kf[:2]).S,
+                "printed_Kf_top_block_singular_values": np.linalg.svd(Kf_printed.values[:2]).S,
+                "plant_poles": np.sort(designs.plant.poles().real)},
+        tolerances={"rho": 1e-6, "q": 1e-6, "Kc": 1e-6, "Kf": 1e-6,
+                    "Kc_max_relative_entry_difference": 1e-5,
+                    "Kf_top_block_singular_values": 1e-6})
+
+
+def appendix_b() -> FigureData:
+    """Appendix B by invariants: orders, D₁₂'s W₂ block, K_f = B₁, the gains' scales.
+
+    Most of Appendix B is lost in the OCR (columns 5–8 of A, one row of B₁
+    and B₂, a scrambled D), so what is compared is what survives:
+
+    - the W₂ rows of D₁₂ = C_gB_g/2000 (realization-invariant) against the two
+      printed entries;
+    - the thesis's own consistency: its H∞/CLTR K_f equals its B₁ (rows 2–8)
+      and its H∞ compensator's B_K equals the same B₁;
+    - the largest entry of our H∞ compensator's A_K against the printed 2.48e10
+      (not invariant, but the scale shows how close to the optimum each is).
+    """
+    designs = lss_designs()
+    P = lss_plant()
+    Kf = printed(LSS_SOURCE, "cltr_Kf").values
+    B1 = printed(LSS_SOURCE, "appendix_b_B1_rows_2_8").values
+    Bk = printed(LSS_SOURCE, "appendix_b_compensator_Bk").values
+    return FigureData(
+        name="appendix_b", title="Appendix B: the augmented plant and the H∞ compensator",
+        arrays={"order": floats([P.n, designs.hinf.controller.nstates]),
+                "D12_W2_block": P.D12[2:],
+                "thesis_Kf_minus_B1": floats(np.abs(Kf[1:] - B1).max()),
+                "thesis_Bk_minus_B1": floats(np.abs(Bk[1:] - B1).max()),
+                "Ak_largest": floats(np.abs(designs.hinf.controller.A).max()),
+                "cltr_Kc_norm": floats(np.linalg.norm(designs.cltr.Kc, 2)),
+                "cltr_Kc_norm_at_level_1": floats(np.linalg.norm(
+                    hinf_cltr(P, 1.0).Kc, 2))},
+        tolerances={"Ak_largest": 1e-2, "cltr_Kc_norm": 1e-2})
+
+
+def _riccati_rows(name: str, solution: RiccatiSolution) -> dict[str, float]:
+    size = max(float(np.linalg.norm(solution.X, 2)), np.finfo(float).tiny)
+    return {f"{name}: relative residual": solution.relative_residual,
+            f"{name}: stabilizing (1 = yes)": float(solution.stabilizing),
+            f"{name}: positive semidefinite (1 = yes)": float(
+                solution.definiteness in ("positive definite", "positive semidefinite")),
+            f"{name}: forward error / ‖X‖": solution.forward_error / size}
+
+
+def evaluation_agreement(sys: ct.StateSpace, omega: np.ndarray = OMEGA_LSS) -> float:
+    """Max relative difference of σ̄(G(jω)) from python-control and from a balanced direct solve.
+
+    The second method solves (jωI − Ã)X = B̃ on the power-of-two balanced
+    realization (:func:`cltr.lti.balance_states`), independently of
+    python-control's evaluation; their agreement bounds the round-off in the
+    plotted curves.
+    """
+    first = singular_values(sys, omega)[:, 0]
+    A, B, C = balance_states(sys.A, sys.B, sys.C)
+    identity = np.eye(A.shape[0])
+    second = np.array([np.linalg.norm(C @ np.linalg.solve(1j * w * identity - A, B) + sys.D, 2)
+                       for w in omega])
+    return float(np.max(np.abs(first - second) / np.maximum(second, np.finfo(float).tiny)))
+
+
+def conditioning_report() -> FigureData:
+    """Riccati residuals, eigenvector conditioning and frequency-response agreement of the designs.
+
+    For each design: every Riccati solution's relative residual, whether it
+    stabilizes and its definiteness margin; the condition number of the
+    closed loop's eigenvector matrix (how far eigenvalue-based statements can
+    be trusted); and :func:`evaluation_agreement` of the curves the figures plot.
+    """
+    designs = lss_designs()
+    diagnostics: dict[str, float] = {}
+    diagnostics |= _riccati_rows("LQR", designs.lqg.lqr.riccati)
+    diagnostics |= _riccati_rows("KBF", designs.lqg.kbf.riccati)
+    diagnostics |= _riccati_rows("DGKF X∞", designs.hinf.X)
+    diagnostics |= _riccati_rows("DGKF Y∞", designs.hinf.Y)
+    diagnostics |= _riccati_rows("H∞/CLTR X", designs.cltr.state_feedback.X)
+    arrays: dict[str, np.ndarray] = {}
+    for name in ("lqg", "hinf", "cltr"):
+        S, T = designs.sensitivities(name)
+        arrays[f"{name}_eigenvector_condition"] = floats(np.linalg.cond(
+            np.linalg.eig(T.A)[1]))
+        arrays[f"{name}_evaluation_agreement"] = floats(max(evaluation_agreement(S),
+                                                            evaluation_agreement(T)))
+    arrays["cltr_recovery_evaluation_agreement"] = floats(
+        evaluation_agreement(designs.cltr.closed_loop))
+    return FigureData(name="ch4_lss_conditioning", title="Section 4.5: conditioning of the designs",
+                      arrays=arrays, diagnostics=diagnostics,
+                      tolerances=dict.fromkeys(arrays, 1.0))
+
+
+FIGURES: dict[str, Callable[[], FigureData]] = {
+    "appendix_b": appendix_b,
+    "ch4_lss_comparison": comparison_4_5_5,
+    "ch4_lss_conditioning": conditioning_report,
+    "ch4_lss_puzzle": lss_puzzle,
+    "fig_4_26": weights_figure,
+    "fig_4_27": lqg_target_loop,
+    "fig_4_28": lqg_loops,
+    "fig_4_29": lambda: _sensitivity("fig_4_29", "lqg", 0, "Fig. 4.29 Sensitivity function "
+                                     "(LQG/LTR)"),
+    "fig_4_30": lambda: _sensitivity("fig_4_30", "lqg", 1, "Fig. 4.30 Complementary sensitivity "
+                                     "function (LQG/LTR)"),
+    "fig_4_31": hinf_closed_loop,
+    "fig_4_32": lambda: _sensitivity("fig_4_32", "hinf", 0, "Fig. 4.32 Sensitivity function "
+                                     "and W₁⁻¹ (H∞)"),
+    "fig_4_33": lambda: _sensitivity("fig_4_33", "hinf", 1, "Fig. 4.33 Complementary sensitivity "
+                                     "function and W₂⁻¹ (H∞)"),
+    "fig_4_34": cltr_closed_loops,
+    "fig_4_35": lambda: _sensitivity("fig_4_35", "cltr", 0, "Fig. 4.35 Sensitivity function "
+                                     "and W₁⁻¹ (H∞/CLTR)"),
+    "fig_4_36": lambda: _sensitivity("fig_4_36", "cltr", 1, "Fig. 4.36 Complementary sensitivity "
+                                     "function and W₂⁻¹ (H∞/CLTR)"),
+}

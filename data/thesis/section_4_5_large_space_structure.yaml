@@ -1,0 +1,157 @@
+# Section 4.5 and Appendix B: the large space structure (4-state reduced model).
+# Conventions as in section_4_2_double_mass_spring.yaml. Gains printed as
+# "1.0 × 10^k [..]" are transcribed entry by entry with the exponent, so the printed
+# precision is kept.
+section: "4.5 Large Space Structure; Appendix B"
+values:
+  Ag:
+    printed:
+      - ["-.99", ".005", ".4899", "1.9219"]
+      - [".009", "-.9876", "1.9010", "-.4918"]
+      - ["-.4961", "-1.9005", "-511.7030", "4.9716"]
+      - ["-1.9215", ".4907", "-7.7879", "-398.3118"]
+    where: section 4.5, A_g of the reduced model
+    line: 2249
+    raw: "$$A_g = \\begin{bmatrix} -.99 & .005 & .4899 & 1.9219"
+    correction: >-
+      two entries restored. (2,2) is printed ".9876": the sign is restored because the thesis
+      calls the plant stable (section 4.5.4, K_f = B₁) and +.9876 gives a pole at +0.98.
+      (3,3) is printed ".511.7030": read as −511.7030 (a stray "." for the minus sign). Among
+      the readings −511.7030, −51.703, −11.703, −5.117, −1.703, −.703, −.5117 with (4,4) as
+      printed or with digits dropped, this one fits the printed LQG/LTR gain best (2.5 %
+      relative, against 3.3 % for the next); see the book's large-space-structure page
+  Bg:
+    printed: [[".7827", "-.6140"], [".6130", ".7826"], [".7835", ".5960"], [".6069", ".7878"]]
+    where: section 4.5, B_g
+    line: 2251
+    raw: "$$B_{g} = \\begin{bmatrix} .7827 & -.6140"
+  Cg:
+    printed: [[".7829", ".6128", "-.7816", "-.6061"], ["-.6144", ".7820", "-.5984", ".7884"]]
+    where: section 4.5, C_g
+    line: 2252
+    raw: "$$C_{g} = \\begin{bmatrix} .7829 & .6128 & -.7816 & -6061"
+    correction: (1,4) printed "-6061", read as −.6061 (the decimal point lost)
+  W1_gamma_range:
+    printed: ["1", "1.5"]
+    where: section 4.5.1, "γ goes from one to 1.5"
+    line: 2269
+    raw: "where γ goes from one to 1.5."
+  lqg_Kc:
+    printed:
+      - ["1.8311e3", "0.0006e3", "0.7236e3", "0.5734e3", "-0.6206e3", "-0.4594e3"]
+      - ["0.0006e3", "1.8308e3", "-0.5655e3", "0.7290e3", "-0.4797e3", "0.5960e3"]
+    where: section 4.5.2, the LQR gain (printed as the transpose of this 2 × 6 matrix)
+    line: 2303
+    raw: "$$K_{e} = 1.0 \\times 10^{3} \\begin{bmatrix} 1.8311 & 0.0006"
+    note: the state ordering is integrators first (x_i, x_g); see the book's page
+  lqg_Kf:
+    printed:
+      - ["1.001e10", "-0.0118e10"]
+      - ["0.119e10", "0.9999e10"]
+      - ["0.0045e10", "-0.0035e10"]
+      - ["0.0039e10", "0.0047e10"]
+      - ["0.0014e10", "0.0010e10"]
+      - ["0.0007e10", "-0.0010e10"]
+    where: section 4.5.2, the KBF gain
+    line: 2313
+    raw: "$$K_{f} = 1.0 \\times 10^{10} \\begin{bmatrix} 1.001 & -0.0118"
+  hinf_gamma:
+    printed: "1.5"
+    where: section 4.5.3, "The optimal γ was found to be 1.5"
+    line: 2324
+    raw: "The optimal γ was found to be 1.5"
+  hinf_compensator_order:
+    printed: "8"
+    where: section 4.5.3, "The compensator has eight states"
+    line: 2324
+    raw: "The compensator has eight states"
+  cltr_Kc:
+    printed:
+      - ["1.8666e9", "-0.3510e9", "0.1602e9", "0.8344e9", "1.5027e9", "-0.1605e9", "-0.0047e9", "-0.0250e9"]
+      - ["-1.3926e9", "0.1914e9", "-0.0880e9", "-0.6226e9", "-1.1166e9", "0.0639e9", "0.0022e9", "0.0186e9"]
+    where: section 4.5.4, the H∞ state-feedback gain (printed as the transpose)
+    line: 2342
+    raw: "$$K_{c} = 1.0 \\times 10^{9} \\begin{bmatrix} 1.8666 & -1.3926"
+  cltr_Kf:
+    printed:
+      - ["-40.5808", "54.4904"]
+      - ["54.4967", "40.5855"]
+      - ["-22.6707", "-16.7456"]
+      - ["-16.7562", "22.6844"]
+      - ["46.1146", "-52.6214"]
+      - ["-52.6213", "-46.1145"]
+      - ["-0.0035", "-0.0030"]
+      - ["-0.0015", "0.0016"]
+    where: section 4.5.4, K_f = B₁ of the Appendix B realization
+    line: 2346
+    raw: "$$K_{f} = \\begin{bmatrix} -40.5808 & 54.4904"
+  bandwidth_hinf:
+    printed: "2000"
+    where: section 4.5.5, the bandwidth of both H∞ designs
+    line: 2357
+    raw: "The bandwidth requirement was satisfied using these two compensators which is 2000 rad/sec"
+  bandwidth_lqg:
+    printed: "300"
+    where: section 4.5.5, the best LQG/LTR bandwidth
+    line: 2357
+    raw: "The bandwidth requirement was satisfied using these two compensators which is 2000 rad/sec"
+  appendix_b_A_columns_1_4:
+    printed:
+      - ["-2.4523e1", "3.2248e-4", "-6.2501e-2", "-1.6091e1"]
+      - ["-3.4589e-4", "-2.4529e1", "1.6087e1", "-6.2561e-2"]
+      - ["-3.0551e-2", "7.7662e0", "-6.5680e0", "-2.8572e-4"]
+      - ["-7.7701e0", "-3.0405e-2", "2.2037e-4", "-6.5741e0"]
+      - ["5.9096e1", "-4.7074e0", "2.9958e0", "3.5869e1"]
+      - ["4.7067e0", "5.9105e1", "3.5855e1", "2.9969e0"]
+      - ["9.1236e-4", "1.4677e-1", "4.3794e-1", "-3.9326e-3"]
+      - ["-1.2053e-1", "1.5458e-3", "5.8382e-3", "3.6120e-1"]
+    where: Appendix B, A of the augmented plant, columns 1–4 (columns 5–8 are lost)
+    line: 2475
+    raw: "$$A = \\begin{bmatrix} -2.4523e+001 & 3.2248e-004"
+  appendix_b_B1_rows_2_8:
+    printed:
+      - ["5.4497e1", "4.0586e1"]
+      - ["-2.2671e1", "-1.6746e1"]
+      - ["-1.6756e1", "2.2684e1"]
+      - ["4.6115e1", "-5.2621e1"]
+      - ["-5.2621e1", "-4.6114e1"]
+      - ["-3.4803e-3", "-3.0010e-3"]
+      - ["-1.4600e-3", "1.6267e-3"]
+    where: Appendix B, B₁ of the augmented plant (the first row is lost)
+    line: 2477
+    raw: "$$B_{1} = \\begin{bmatrix} 5.4497e+001 & 4.0586e+001"
+  appendix_b_B2_rows_2_8:
+    printed:
+      - ["-3.9399e0", "-2.9379e0"]
+      - ["-8.9808e0", "-6.6341e0"]
+      - ["-6.6282e0", "8.9737e0"]
+      - ["5.6545e-2", "-6.6836e-2"]
+      - ["-1.2732e-1", "-9.7200e-2"]
+      - ["2.2025e0", "1.6586e0"]
+      - ["1.3792e0", "-1.8046e0"]
+    where: Appendix B, B₂ of the augmented plant (one row is lost)
+    line: 2477
+    raw: "$$B_{1} = \\begin{bmatrix} 5.4497e+001 & 4.0586e+001"
+  appendix_b_D12_W2_block:
+    printed: ["4.1120e-6", "5.2801e-6"]
+    where: Appendix B, two entries of the W₂ rows of D₁₂ (the rest of D is scrambled)
+    line: 2481
+    raw: "-4.6115e + 001 & 5.2621e + 001 & 2.1224e + 000"
+  appendix_b_compensator_Bk:
+    printed:
+      - ["4.0581e1", "5.4490e1"]
+      - ["5.4497e1", "4.0586e1"]
+      - ["-2.2671e1", "-1.6746e1"]
+      - ["-1.6756e1", "2.2684e1"]
+      - ["4.6115e1", "-5.2621e1"]
+      - ["-5.1621e1", "-4.6114e1"]
+      - ["-3.4803e-3", "-3.0010e-3"]
+      - ["-1.4600e-3", "1.6267e-3"]
+    where: Appendix B, B_K of the H∞ compensator
+    line: 2487
+    raw: "$$B_{t} = \\begin{bmatrix} 4.0581e+001 & 5.4490e+001"
+  appendix_b_compensator_Ak_largest:
+    printed: "2.4841e10"
+    where: Appendix B, the largest printed entry of A_K (14 of its 16 half-rows survive)
+    line: 2485
+    raw: "$$\\frac{1}{2} = \\begin{bmatrix} -1.1041e+010"
