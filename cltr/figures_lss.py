@@ -47,7 +47,12 @@ def balancing_weight(G: ct.StateSpace) -> np.ndarray:
     """H = [H_l  H_k] of section 4.5.2 for G·I/s with the integrator states first.
 
     H_l = −[C_gA_g⁻¹B_g]⁻¹ and H_k = C_gᵀ(C_gC_gᵀ)⁻¹, printed as the stacked
-    [H_l; H_k]; as a weight on x = (x_i, x_g) it is [H_lᵀ  H_kᵀ] (2 × 6).
+    [H_l; H_k]; as a weight on x = (x_i, x_g) it is [H_lᵀ  H_kᵀ] (2 × 6). Then
+    s·H(sI − A_α)⁻¹B_α tends to H_lᵀ as s → ∞ and to H_lᵀ − H_kᵀA_g⁻¹B_g as
+    s → 0; for this plant both are close to multiples of I (1.0 and 1.5), so
+    the two singular values of the loop coincide at both ends, as the thesis
+    requires. (These are Athans's formulas for the *filter* loop; on the
+    state-feedback side they balance the loop without making the two ends equal.)
     """
     low = -np.linalg.inv(G.C @ np.linalg.solve(G.A, G.B))
     high = G.C.T @ np.linalg.inv(G.C @ G.C.T)
@@ -202,6 +207,7 @@ def comparison_4_5_5() -> FigureData:
                               "orders": floats([designs.lqg_controller.nstates,
                                                 designs.hinf.controller.nstates,
                                                 designs.cltr.controller.nstates]),
+                              "hinf_order": floats(designs.hinf.controller.nstates),
                               "optimal_weight_scale": floats([optimal_weight_scale("hinf"),
                                                               optimal_weight_scale("cltr")])},
                       tolerances={"bandwidths": GAMMA_TOL, "optimal_weight_scale": 1e-3})

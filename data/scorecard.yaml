@@ -59,54 +59,60 @@
   page: 97
   example: double mass–spring, discrete LQG/LTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "l_m(θ) over the 11 × 9 (k, b) grid of the ZOH family; the thesis states only the definition"
+  reason: "The OCR copy has no plot images; the bound is recomputed from its definition (section 4.2.1) on the model that reproduces the printed gains"
+  check: fig_4_6
 - id: Fig. 4.7
   kind: figure
   title: LQR Return Difference
   page: 99
   example: double mass–spring, discrete LQG/LTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: deviates
+  measured: "min over θ of abs(1 + L⁻¹)/l_m = 0.913 < 1, below one for 0.99 ≤ θ ≤ 1.43"
+  reason: "The thesis says the robust-stability condition holds. It fails in a narrow band around θ = √2, the resonance of the lightly damped corner (k, b) = (2, 0.1), which a coarse frequency grid misses; the corner family alone gives the same 0.913"
+  check: fig_4_7
 - id: Fig. 4.8
   kind: figure
   title: LQR Inverse Return Difference
   page: 100
   example: double mass–spring, discrete LQG/LTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: deviates
+  measured: "the inverse return difference is below l_m for 0.99 ≤ θ ≤ 1.43 (min ratio 0.913)"
+  reason: "as Fig. 4.7: the condition fails at the (2, 0.1) resonance"
+  check: fig_4_8
 - id: Fig. 4.9
   kind: figure
   title: Designed and Recovered Return Difference
   page: 101
   example: double mass–spring, discrete LQG/LTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "recovery incomplete, as the thesis says: sup over θ of abs(L − KG) = 0.291 (exact), up to 33 % of abs(1 + L)"
+  reason: "G_o(z) has a zero at z = −6.10, so B(CB)⁻¹ is refused and a Kalman current estimator (q = 9.66) recovers only partly"
+  check: fig_4_9
 - id: Fig. 4.10
   kind: figure
   title: Designed and Recovered Inverse Return Difference
   page: 102
   example: double mass–spring, discrete LQG/LTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: deviates
+  measured: "min over θ of abs(1 + (KG)⁻¹)/l_m = 0.707 with our K(z), 0.971 with the printed K(z)"
+  reason: "The thesis says K(z)G_o(z) satisfies the uncertainty requirement; neither compensator does at the (2, 0.1) resonance (a sufficient condition: the printed K(z) still stabilizes all 99 grid members)"
+  check: fig_4_10
 - id: Fig. 4.11
   kind: figure
   title: Step Response
   page: 103
   example: double mass–spring, discrete LQG/LTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: deviates
+  measured: "our K(z) destabilizes (k, b) = (2, 0.1) (closed-loop spectral radius 1.011); the printed K(z) stabilizes all five cases (largest 0.995)"
+  reason: "Our K(z) reproduces the printed numerator at q = 9.66 but not its denominator. The thesis's estimator differs, and its K(z) is the more robust of the two; both are plotted"
+  check: fig_4_11
 - id: Fig. 4.12
   kind: figure
   title: State Feedback Loop Transfer Function
@@ -234,99 +240,110 @@
   page: 125
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "perfect recovery: ‖T_c − T_cs‖∞ = 5.0e-9 at the optimal level 0.672"
+  reason: "The OCR copy has no plot images; the stated property (identical curves) holds"
+  check: fig_4_23
 - id: Fig. 4.24
   kind: figure
   title: Sensitivity Function
   page: 126
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "‖W₁S‖∞ = 0.592 ≤ level 0.672 (W₁ discretized by Tustin, as the w-plane design implies)"
+  reason: "The OCR copy has no plot images; S lies below W₁⁻¹"
+  check: fig_4_24
 - id: Fig. 4.25
   kind: figure
   title: Complementary Sensitivity Function
   page: 127
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "‖W₂T‖∞ = 0.672 = the level: T pushed against W₂⁻¹"
+  reason: "The OCR copy has no plot images; the stated property holds"
+  check: fig_4_25
 - id: Fig. 4.26
   kind: figure
   title: Weighting Functions
   page: 131
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "W₁ (γ = 1.5) and W₂ = s/2000 from their printed definitions"
+  reason: "The OCR copy has no plot images; the curves are the definitions"
+  check: fig_4_26
 - id: Fig. 4.27
   kind: figure
   title: State-Feedback Transfer Function
   page: 133
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "σ̄/σ_ of L = 1.005 at 0.01 rad/s and 1.017 at 10⁶ rad/s: the two singular values coincide"
+  reason: "The OCR copy has no plot images; the stated property holds with the reconstructed A_g and ρ fitted to the printed K_c"
+  check: fig_4_27
 - id: Fig. 4.28
   kind: figure
   title: Designed and Recovered Transfer Function
   page: 135
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "σ̄(L − KG)/σ̄(L) ≤ 0.17 below 10³ rad/s"
+  reason: "The OCR copy has no plot images; KG approximates L below crossover, as stated"
+  check: fig_4_28
 - id: Fig. 4.29
   kind: figure
   title: Sensitivity Function
   page: 136
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "‖S‖∞ = 1.154"
+  reason: "The OCR copy has no plot images; the thesis states no numbers for this curve"
+  check: fig_4_29
 - id: Fig. 4.30
   kind: figure
   title: Complementary Sensitivity Function
   page: 137
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "‖T‖∞ = 1.0003, −3 dB bandwidth 2036 rad/s (the thesis's 300 rad/s is the comparison row)"
+  reason: "The OCR copy has no plot images"
+  check: fig_4_30
 - id: Fig. 4.31
   kind: figure
   title: Closed-Loop Transfer Function
   page: 138
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "optimal level ‖[W₁S; W₂T]‖∞ = 0.927 at γ = 1.5: the closed loop is below one"
+  reason: "The OCR copy has no plot images; the stated property (closed-loop singular values almost one) holds"
+  check: fig_4_31
 - id: Fig. 4.32
   kind: figure
   title: Sensitivity Function
   page: 139
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "‖W₁S‖∞ = 0.927 = the level: S pushed against W₁⁻¹"
+  reason: "The OCR copy has no plot images; the stated property holds"
+  check: fig_4_32
 - id: Fig. 4.33
   kind: figure
   title: Complementary Sensitivity Function
   page: null
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "‖T‖∞ = 1.149, bandwidth 2525 rad/s"
+  reason: "The OCR copy has no plot images; T stays under W₂⁻¹ at high frequency"
+  check: fig_4_33
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
 - id: Fig. 4.34
   kind: figure
@@ -334,9 +351,10 @@
   page: null
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "perfect recovery: ‖T_c − T_cs‖∞/‖T_cs‖∞ = 2.0e-7 at level 0.927"
+  reason: "The OCR copy has no plot images; the stated property (identical curves) holds"
+  check: fig_4_34
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
 - id: Fig. 4.35
   kind: figure
@@ -344,9 +362,10 @@
   page: null
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "‖W₁S‖∞ = 0.927 = the level"
+  reason: "The OCR copy has no plot images; the stated property holds"
+  check: fig_4_35
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
 - id: Fig. 4.36
   kind: figure
@@ -354,9 +373,10 @@
   page: null
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: reproduced in shape
+  measured: "‖T‖∞ = 1.149, bandwidth 2525 rad/s"
+  reason: "The OCR copy has no plot images; the stated property holds"
+  check: fig_4_36
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
 - id: Table 4.1
   kind: table
@@ -581,33 +601,195 @@
   page: 124
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: deviates
+  measured: "D₂₂ = −3.7423e-4 reproduced to every digit; D₁₂(2) 3.5552e-3 against 3.5528e-3; D₁₁ 0 against 1.6667e-1; 5 states against 6; the printed K_c makes the printed A − B₂K_c unstable"
+  reason: "The printed D₁₁ = 1/6 needs a biproper W₁ that section 4.4 does not state, and the transcribed A is not consistent with its own D (P₂₁ ≠ 1): the table is damaged or belongs to other weights"
+  check: table_4_4
 - id: Table 4.5
   kind: table
   title: State Space Matrices for K(z)
   page: 128
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: deviates
+  measured: "D_K 33.31 against the printed 18.747; the printed A_K has eigenvalues −0.73 ± 62j, 1.065, 1.008 (not a usable discrete controller)"
+  reason: "At least one entry of the transcribed A_K is damaged beyond recovery; our K(z) has 5 states (6 printed) and poles inside the unit circle except the W₁ pole at 0.99999"
+  check: table_4_5
 - id: Appendix B, augmented plant
   kind: table
   title: State space realization of the augmented system (large space structure)
   page: 154
   example: large space structure
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: deviates
+  measured: "8 states (reproduced); the W₂ rows of D₁₂ = C_gB_g/2000 give 4.098e-6 and 4.054e-6 against the printed 4.1120e-6 and 5.2801e-6"
+  reason: "Columns 5–8 of A, a row of B₁ and B₂ and most of D are lost in the OCR; the realization is the toolbox's, so only invariants and the thesis's own K_f = B₁ (equal to 5e-4) can be checked"
+  check: appendix_b
 - id: Appendix B, H∞ compensator
   kind: table
   title: State space realization of the H∞ compensator (large space structure)
   page: 155
   example: large space structure
   issue: 6
-  status: not yet
-  measured: null
-  reason: regenerated with issue 6
+  status: deviates
+  measured: "8 states (reproduced); B_K equals the printed B₁ except one digit (5.1621 against 5.2621); largest A_K entry 2.5e10 printed, 3.7e14 ours"
+  reason: "A_K and C_K are missing two half-rows each, so no invariant survives; the gain scale grows without bound as γ approaches the optimum, and ours is within 1e-4 of it"
+  check: appendix_b
+- id: 4.2 discrete G_o(z) denominator
+  kind: number
+  title: "z⁴ − 2.6093z³ + 2.9973z² − 2.1669z + .7788"
+  page: null
+  example: double mass–spring, discrete LQG/LTR
+  issue: 6
+  status: reproduced
+  measured: "every digit: the ZOH (T = 1 s) of (bs + k)/(s²(s² + bs + k)) is (z − 1)²(z² − .6093z + .7788)"
+  reason: "the printed '+2.6093' has lost its sign (recorded correction)"
+  check: ch4_discrete_mass_spring_puzzle
+  printed: section_4_2d_discrete_mass_spring:Go_denominator
+  computed: zoh_denominator
+- id: 4.2 discrete G_o(z) numerator
+  kind: number
+  title: "(.5z + 2)"
+  page: null
+  example: double mass–spring, discrete LQG/LTR
+  issue: 6
+  status: deviates
+  measured: "the ZOH numerator is 0.09307z³ + 0.6365z² + 0.4234z + 0.01664 (zeros −6.097, −0.699, −0.042)"
+  reason: "the printed numerator is garbled in the OCR; the ZOH's zero at −6.10 is the non-minimum-phase zero the thesis mentions"
+  check: ch4_discrete_mass_spring_puzzle
+- id: 4.2 discrete K_c
+  kind: number
+  title: "LQR gain K_c = [.2647 −.3951 .3486 −.1821]"
+  page: null
+  example: double mass–spring, discrete LQG/LTR
+  issue: 6
+  status: reproduced
+  measured: "every digit with the printed H and ρ = 800 (controller-canonical G(z))"
+  reason: "the printed ρ = 10 gives K_c up to 1.9 times larger (see the page)"
+  check: ch4_discrete_mass_spring_puzzle
+  printed: section_4_2d_discrete_mass_spring:Kc
+  computed: Kc
+- id: 4.2 discrete K(z)
+  kind: number
+  title: "K(z) = (.3349z³ − .5047z² + .444z − .2341)/(z³ + .6705z² + .328z − .0007)"
+  page: null
+  example: double mass–spring, discrete LQG/LTR
+  issue: 6
+  status: deviates
+  measured: "with a current estimator at q = 9.66 (R_w = q²BBᵀ) the numerator is (.3354, −.5045, .4441, −.2338), within 0.2 %; the denominator z⁴ + .1557z³ + .2245z² − .0581z + .0108 is not the printed one"
+  reason: "the thesis's estimator (its noise model) is not stated; no q of R_w = q²BBᵀ, predictor or current, gives the printed cubic denominator"
+  check: ch4_discrete_mass_spring_puzzle
+- id: 4.4 G_o(z) denominator
+  kind: number
+  title: "z³ − 2.68z² + 2.42z − .741"
+  page: null
+  example: hydraulic actuator, discrete H∞/CLTR
+  issue: 6
+  status: reproduced
+  measured: "every digit at T = 0.01 s, the period its constant term e^(−30T) = .741 implies (0.00999 s)"
+  reason: "the sampling period is not printed"
+  check: ch4_discrete_hydraulic_puzzle
+  printed: section_4_4_discrete_hydraulic:Go_denominator
+  computed: zoh_denominator
+- id: 4.4 G_o(z) numerator
+  kind: number
+  title: "−.075z² + .553z + .295"
+  page: null
+  example: hydraulic actuator, discrete H∞/CLTR
+  issue: 6
+  status: deviates
+  measured: "the ZOH numerator at T = 0.01 s is 1.389e-3z² + 5.146e-3z + 1.196e-3"
+  reason: "no period fits both printed polynomials; Table 4.4's D₂₂ = −3.7423e-4 is the w-plane feedthrough of the true numerator, so the design used it"
+  check: ch4_discrete_hydraulic_puzzle
+- id: 4.4 K_c
+  kind: number
+  title: "K_c = 10⁴[2.96 −3.10 1.119 .099 −.095 .002]"
+  page: null
+  example: hydraulic actuator, discrete H∞/CLTR
+  issue: 6
+  status: deviates
+  measured: "the printed K_c on the printed Table 4.4 plant gives an unstable A − B₂K_c (eigenvalue real part +108); our K_c (‖K_c‖ = 1.2e8) is in our realization"
+  reason: "K_c depends on the realization, and Table 4.4 as transcribed is not self-consistent"
+  check: table_4_4
+- id: 4.4 K_f = B₁
+  kind: number
+  title: "K_f = [−2.47 −.67 2.12 .127 −.095 −.002]ᵀ"
+  page: null
+  example: hydraulic actuator, discrete H∞/CLTR
+  issue: 6
+  status: deviates
+  measured: "K_f = B₁ holds in our design (B₁ = e₄, the W₁ state) and in the thesis (its K_f rounds its Table 4.4 B₁)"
+  reason: "B₁ depends on the realization; the entries cannot be compared"
+  check: table_4_4
+- id: 4.5.2 K_c
+  kind: number
+  title: "LQR gain K_c = 10³[1.8311 .0006 …]"
+  page: null
+  example: large space structure, LQG/LTR
+  issue: 6
+  status: deviates
+  measured: "largest entry difference 2.75 % of the largest entry, at ρ = 2.97e-7 fitted, with the reconstructed A_g and the integrators first"
+  reason: "two entries of A_g are reconstructed (recorded in the transcription); the residual 2.75 % points at further damage in A_g, B_g or C_g"
+  check: ch4_lss_puzzle
+- id: 4.5.2 K_f
+  kind: number
+  title: "KBF gain K_f = 10¹⁰[1.001 −.0118; …]"
+  page: null
+  example: large space structure, LQG/LTR
+  issue: 6
+  status: deviates
+  measured: "q = 1.056e10 reproduces the scale (σ̄ of the integrator rows 1.056e10); ours is q times a rotation by 36°, the printed one is close to qI (σ_ = 0.949e10)"
+  reason: "the printed K_f's integrator block is not orthogonal, so the thesis's noise model differs from R_w = q²BBᵀ, R_v = I"
+  check: ch4_lss_puzzle
+- id: 4.5.3 optimal γ
+  kind: number
+  title: "The optimal γ was found to be 1.5"
+  page: null
+  example: large space structure, H∞
+  issue: 6
+  status: deviates
+  measured: "the optimal level reaches one at γ = 1.848 (DGKF) and 1.848 (H∞/CLTR); at γ = 1.5 it is 0.927"
+  reason: "with the reconstructed plant the problem stays solvable beyond 1.5; the toolbox's γ iteration (which stops at its first failure) is not modelled"
+  check: ch4_lss_comparison
+- id: 4.5.3 compensator order
+  kind: number
+  title: "eight states"
+  page: null
+  example: large space structure, H∞
+  issue: 6
+  status: reproduced
+  measured: "8 states (4 plant, 4 of W₁)"
+  reason: "as measured"
+  check: ch4_lss_comparison
+  printed: section_4_5_large_space_structure:hinf_compensator_order
+  computed: hinf_order
+- id: 4.5.4 K_c
+  kind: number
+  title: "K_c = 10⁹[1.8666 −1.3926; …]"
+  page: null
+  example: large space structure, H∞/CLTR
+  issue: 6
+  status: deviates
+  measured: "‖K_c‖ = 2.3e15 at the optimal level (tolerance 1e-4) and 2.5e12 at level 1; the printed gain has norm 2.7e9"
+  reason: "K_c depends on the realization (the toolbox's, mostly lost) and grows without bound as the level approaches the optimum"
+  check: appendix_b
+- id: 4.5.4 K_f = B₁
+  kind: number
+  title: "K_f = [−40.5808 54.4904; …]"
+  page: null
+  example: large space structure, H∞/CLTR
+  issue: 6
+  status: deviates
+  measured: "K_f = B₁ holds in our design and in the thesis (its K_f equals its Appendix B B₁ to 5e-4)"
+  reason: "B₁ depends on the realization; the entries cannot be compared"
+  check: appendix_b
+- id: 4.5.5 bandwidths
+  kind: number
+  title: "2000 rad/s (H∞, H∞/CLTR), 300 rad/s (LQG/LTR)"
+  page: null
+  example: large space structure, comparison
+  issue: 6
+  status: deviates
+  measured: "−3 dB bandwidths of σ̄(T): 2525 (H∞), 2525 (H∞/CLTR), 2036 rad/s (LQG/LTR)"
+  reason: "2000 rad/s is the W₂⁻¹ crossover, the specification; our LQG/LTR design, with ρ fitted to the printed K_c, is as fast as the H∞ designs"
+  check: ch4_lss_comparison

@@ -45,10 +45,8 @@ def test_malformed_entries_are_refused(tmp_path, monkeypatch):
             load_scorecard()
 
 
-def test_issue_5_sections_have_no_not_yet_entries():
-    for entry in load_scorecard():
-        if entry.issue == 5:
-            assert entry.status != "not yet", entry.id
+def test_no_entry_is_left_not_yet():
+    assert [entry.id for entry in load_scorecard() if entry.status == "not yet"] == []
 
 
 def test_printed_numbers_marked_reproduced_round_to_the_printed_value():
