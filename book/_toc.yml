@@ -29,6 +29,9 @@ parts:
         sections:
           - file: ch4/double_mass_spring
           - file: ch4/hydraulic_actuator
+          - file: ch4/discrete_mass_spring
+          - file: ch4/discrete_hydraulic
+          - file: ch4/large_space_structure
   - caption: Appendices
     chapters:
       - file: appendix_a

@@ -233,7 +233,7 @@ class DiscreteLQGLTR:
     lqr: LQRDesign
 
 
-#: A pole closer than this to the unit circle (relative) is treated as on it: the
+#: A pole closer than this to the unit circle (relative) is treated as on it; the
 #: double integrator of the thesis's plants is a Jordan block, whose computed
 #: eigenvalues scatter by about √ε ≈ 1e-8 around z = 1.
 BOUNDARY_TOLERANCE = 1e-6

@@ -169,7 +169,7 @@ def discrete_hydraulic_puzzle() -> FigureData:
                 "zoh_numerator": Gz.num[0][0] / Gz.den[0][0][0],
                 "zoh_denominator": denominator,
                 "w_plane_feedthrough": floats(z_to_w(discrete_hydraulic_actuator(),
-                                                     DISCRETE_HYDRAULIC_PERIOD / 2.0).D)},
+                                                     DISCRETE_HYDRAULIC_PERIOD / 2.0).D.ravel())},
         diagnostics={"ZOH denominator vs printed, excess (half-units)": compare_printed(
             denominator, printed(SOURCE, "Go_denominator")).excess})
 

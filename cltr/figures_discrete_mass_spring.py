@@ -36,7 +36,7 @@ __all__ = ["DISCRETE_MASS_SPRING_Q", "FIGURES", "SAMPLING_PERIOD", "discrete_mas
 SOURCE = "section_4_2d_discrete_mass_spring"
 #: T_s of section 4.2.1 (s).
 SAMPLING_PERIOD = 1.0
-#: R_w = q²BBᵀ for the current estimator: the q whose K(z) numerator fits the printed one.
+#: The q of R_w = q²BBᵀ (current estimator) whose K(z) numerator fits the printed one.
 DISCRETE_MASS_SPRING_Q = 9.66
 #: θ = ωT from 0.01 to π (Figs 4.6–4.10 are plotted against frequency in rad/s, T = 1 s).
 THETA = np.linspace(0.01, np.pi, 400)

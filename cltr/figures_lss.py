@@ -37,7 +37,7 @@ from cltr.thesis import printed
 __all__ = ["FIGURES", "LSS_GAMMA", "LSSDesigns", "balancing_weight", "conditioning_report",
            "evaluation_agreement", "lss_designs", "lss_plant", "optimal_weight_scale"]
 
-#: The W₁ scaling of the figures (section 4.5.1: "for γ = 1.5").
+#: The W₁ scaling γ = 1.5 of the figures (section 4.5.1).
 LSS_GAMMA = 1.5
 OMEGA_LSS = np.logspace(-2, 6, 321)
 GAMMA_TOL = 1e-4
