@@ -165,16 +165,16 @@ def lqg_loops() -> FigureData:
 
 
 def _sensitivity(name: str, design: str, which: int, title: str) -> FigureData:
+    """S (``which`` = 0, against W₁⁻¹) or T (1, against W₂⁻¹) of one design."""
     loop = lss_designs().sensitivities(design)[which]
-    weight = ct.ss(lss_weights(LSS_GAMMA)[which]) if which == 0 else None
+    weight = ct.ss(lss_weights(LSS_GAMMA)[0])
     _, W2 = lss_weights(LSS_GAMMA)
-    inverse_weight = (1.0 / _sigma(weight)[:, 0] if weight is not None
-                      else 1.0 / np.abs(W2(1j * OMEGA_LSS)))
-    arrays = {"value": _sigma(loop), "inverse_weight": inverse_weight,
-              "peak": floats(hinf_norm(loop).norm)}
+    arrays = {"value": _sigma(loop), "peak": floats(hinf_norm(loop).norm)}
     if which == 0:
+        arrays["inverse_weight"] = 1.0 / _sigma(weight)[:, 0]
         arrays["weighted_peak"] = floats(hinf_norm(weight * loop).norm)
     else:
+        arrays["inverse_weight"] = 1.0 / np.abs(W2(1j * OMEGA_LSS))
         arrays["bandwidth"] = floats(bandwidth(loop, omega=OMEGA_LSS))
     return _figure(name, title, arrays, searched=design != "lqg")
 
