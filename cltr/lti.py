@@ -39,6 +39,7 @@ __all__ = [
     "frequency_grid",
     "frequency_response",
     "hinf_norm",
+    "hinf_norm_below",
     "internal_stability",
     "is_stable",
     "linf_norm",
@@ -499,6 +500,41 @@ def _hamiltonian_pencil(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: f
     return M, N
 
 
+def _crossings(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float) -> NDArray:
+    """Frequencies ω ≥ 0 where γ is a singular value of G(jω) (imaginary pencil eigenvalues)."""
+    M, N = _hamiltonian_pencil(A, B, C, D, gamma)
+    eigenvalues = sla.eigvals(M, N, check_finite=False)
+    eigenvalues = eigenvalues[np.isfinite(eigenvalues)]
+    threshold = 1e-6 * np.abs(eigenvalues) + 1e-12 * np.linalg.norm(M, 1)
+    imaginary = np.abs(eigenvalues.real) <= threshold
+    return np.unique(np.abs(eigenvalues[imaginary].imag))
+
+
+def hinf_norm_below(sys: SystemLike, level: float) -> bool:
+    """Whether ‖G‖∞ < level for a stable continuous G, decided exactly by one Hamiltonian test.
+
+    σ̄(G(jω)) < level at ω = 0 and ω = ∞ and no singular value crosses the
+    level (the pencil of :func:`hinf_norm` at γ = level has no imaginary
+    eigenvalue) imply σ̄ < level at every ω. One generalized eigenvalue problem
+    instead of the iteration of :func:`hinf_norm`; the γ searches use it.
+
+    Examples
+    --------
+    >>> G = ([[-1.0]], [[1.0]], [[2.0]], [[0.0]])      # 2/(s + 1), norm 2
+    >>> hinf_norm_below(G, 2.001), hinf_norm_below(G, 1.999)
+    (True, False)
+    """
+    G = as_statespace(sys, name="sys", domain="continuous")
+    if not is_stable(G):
+        raise UnstableSystemError("hinf_norm_below needs a stable system; this one has poles "
+                                  f"{_format_roots(G.poles()[G.poles().real >= 0])}")
+    A, B, C = balance_states(G.A, G.B, G.C)
+    ends = max(_sigma_max_at(A, B, C, G.D, 0.0), _sigma_max_at(A, B, C, G.D, np.inf))
+    if not ends < level:
+        return False
+    return A.shape[0] == 0 or _crossings(A, B, C, G.D, float(level)).size == 0
+
+
 def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: float,
                         max_iterations: int = 200) -> tuple[float, float]:
     """H∞ norm and peak frequency of a stable continuous system (A, B, C, D).
@@ -516,12 +552,7 @@ def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: flo
     bracket: tuple[float, float] | None = None
     for _ in range(max_iterations):
         gamma = (1.0 + 2.0 * tol) * lower
-        M, N = _hamiltonian_pencil(A, B, C, D, gamma)
-        eigenvalues = sla.eigvals(M, N, check_finite=False)
-        eigenvalues = eigenvalues[np.isfinite(eigenvalues)]
-        threshold = 1e-6 * np.abs(eigenvalues) + 1e-12 * np.linalg.norm(M, 1)
-        imaginary = np.abs(eigenvalues.real) <= threshold
-        crossings = np.unique(np.abs(eigenvalues[imaginary].imag))
+        crossings = _crossings(A, B, C, D, gamma)
         if crossings.size == 0:
             break
         edges = np.concatenate([[0.0], crossings])

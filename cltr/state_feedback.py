@@ -39,16 +39,20 @@ from numpy.typing import ArrayLike, NDArray
 from cltr.errors import InfeasibleGammaError, RiccatiError
 from cltr.gamma_search import GammaTrial, bisect_gamma
 from cltr.generalized import GeneralizedPlant
-from cltr.lti import hinf_norm, is_stable
+from cltr.lti import hinf_norm, hinf_norm_below, is_stable
 from cltr.riccati import RiccatiSolution, solve_care
 from cltr.validation import as_matrix, require_stabilizable
 
 __all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "solve_at",
            "zhou_khargonekar_data"]
 
-#: The ε values tried at each γ, in order (step (4) of section 2.6.2: start at
-#: ε = 1 and decrease it until (2.6.2-1) has a positive definite solution).
+#: The ε grid of step (4) of section 2.6.2 (start at ε = 1 and decrease it until
+#: (2.6.2-1) has a positive definite solution): 1, 10⁻¹, …, 10⁻¹².
 EPSILONS = tuple(10.0 ** -k for k in range(0, 13))
+#: Grid indices probed to decide feasibility at a γ: the smallest ε, then 10⁻⁹ in case
+#: the smallest fails for round-off alone. Both ε-terms of (2.6.2-1) shrink with ε, so
+#: a γ feasible for some ε of the grid is feasible for the smallest.
+PROBES = (len(EPSILONS) - 1, len(EPSILONS) - 4)
 
 
 @dataclass(frozen=True)
@@ -167,12 +171,21 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
 
     Works for any rank of D₁₂, including D₁₂ = 0 (then Ξ_H = 0 and the gain is
     carried by the ε term, which is how the thesis obtains gains of 10⁸), and
-    for D₁₁ ≠ 0. At each γ, ε runs through 1, 10⁻¹, …, 10⁻¹² (steps (3)–(4)) until
-    (2.6.2-1) has a verified stabilizing solution X that is positive definite to
-    working accuracy (near the optimum its smallest eigenvalue falls within the
-    round-off estimate, so X ≥ 0 is what can be verified) and whose gain makes
-    A − B₂K_c stable and ‖T_cs‖∞ < γ (exact norm) — the conclusions the
-    theorem draws from X > 0, checked directly.
+    for D₁₁ ≠ 0. The returned design uses the largest ε of the grid 1, 10⁻¹, …,
+    10⁻¹² (steps (3)–(4)) for which (2.6.2-1) has a verified stabilizing
+    solution X that is positive definite to working accuracy (near the optimum
+    its smallest eigenvalue falls within the round-off estimate, so X ≥ 0 is
+    what can be verified) and whose gain makes A − B₂K_c stable and
+    ‖T_cs‖∞ < γ (exact norm) — the conclusions the theorem draws from X > 0,
+    checked directly.
+
+    Cost: smaller ε only weakens both ε-terms of (2.6.2-1), so feasibility at a
+    γ is decided by the smallest ε (with 10⁻⁹ as a fallback against round-off):
+    one Riccati solve per γ of the search, with ‖T_cs‖∞ < γ taken from the
+    theorem when X > 0 and tested by one Hamiltonian eigenvalue problem
+    (:func:`cltr.lti.hinf_norm_below`) when X is only ≥ 0. At the final γ the
+    largest feasible ε is found by bisection over the grid and the norm is
+    computed exactly.
 
     Parameters
     ----------
@@ -204,37 +217,63 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     weight = np.eye(P.n) if Q is None else as_matrix("Q", Q, (P.n, P.n))
     if np.linalg.eigvalsh((weight + weight.T) / 2).min() <= 0:
         raise InfeasibleGammaError("Q of (2.6.2-1) must be positive definite")
-    def attempt(level: float) -> HinfStateFeedback:
-        data = zhou_khargonekar_data(P, level)
-        reasons = []
-        for eps in EPSILONS:
-            try:
-                Kc, X = solve_at(P, data, eps, weight)
-            except RiccatiError as exc:
-                reasons.append(f"ε={eps:.0e}: {exc}")
-                continue
-            closed = P.state_feedback_closed_loop(Kc)
-            if not is_stable(closed):
-                reasons.append(f"ε={eps:.0e}: A − B2 Kc is not stable")
-                continue
+    def design_at(level: float, data: ZhouKhargonekarData, eps: float, exact: bool
+                  ) -> HinfStateFeedback:
+        Kc, X = solve_at(P, data, eps, weight)
+        closed = P.state_feedback_closed_loop(Kc)
+        if not is_stable(closed):
+            raise InfeasibleGammaError("A − B2 Kc is not stable")
+        if exact:
             norm = hinf_norm(closed).norm
             if not norm < level:
-                reasons.append(f"ε={eps:.0e}: ‖T_cs‖∞ = {norm:.6g} is not below γ")
-                continue
-            return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=closed,
-                                     closed_loop_norm=norm, data=data, trials=())
-        raise InfeasibleGammaError(
-            f"γ = {level:.6g}: (2.6.2-1) has no verified positive (semi)definite solution for "
-            f"ε from 1 down to {EPSILONS[-1]:.0e} (smallest ε: {reasons[-1]})")
+                raise InfeasibleGammaError(f"‖T_cs‖∞ = {norm:.6g} is not below γ")
+        else:
+            # X > 0 beyond its error estimate: the theorem gives ‖T_cs‖∞ < γ. At the
+            # optimum X is only ≥ 0 to working accuracy; then test the norm directly.
+            if X.definiteness != "positive definite" and not hinf_norm_below(closed, level):
+                raise InfeasibleGammaError("‖T_cs‖∞ is not below γ")
+            norm = float("nan")
+        return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=closed,
+                                 closed_loop_norm=norm, data=data, trials=())
+
+    def attempt(level: float, exact: bool = False) -> HinfStateFeedback:
+        data = zhou_khargonekar_data(P, level)
+        reasons: dict[int, str] = {}
+
+        def feasible_at(index: int) -> HinfStateFeedback | None:
+            try:
+                return design_at(level, data, EPSILONS[index], exact)
+            except (RiccatiError, InfeasibleGammaError) as exc:
+                reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
+                return None
+
+        found = next(((i, d) for i in PROBES if (d := feasible_at(i)) is not None), None)
+        if found is None:
+            raise InfeasibleGammaError(
+                f"γ = {level:.6g}: (2.6.2-1) has no verified positive (semi)definite solution "
+                f"for ε = {', '.join(f'{EPSILONS[i]:.0e}' for i in PROBES)} (smallest ε: "
+                f"{reasons[PROBES[0]]})")
+        if not exact:
+            return found[1]
+        low, (high, best) = 0, found
+        while low < high:                  # the largest ε of the grid that works
+            middle = (low + high) // 2
+            candidate = feasible_at(middle)
+            if candidate is None:
+                low = middle + 1
+            else:
+                high, best = middle, candidate
+        return best
 
     def describe(design: HinfStateFeedback) -> str:
         return f"feasible with ε = {design.eps:.0e}"
 
     if gamma is not None:
-        design = attempt(float(gamma))
+        design = attempt(float(gamma), exact=True)
         trials: tuple[GammaTrial, ...] = (GammaTrial(design.gamma, True, describe(design)),)
     else:
         lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
         search = bisect_gamma(attempt, lower=lower, tol=tol, describe=describe)
-        design, trials = search.result, search.trials
+        design = attempt(search.gamma, exact=True)
+        trials = (*search.trials, GammaTrial(design.gamma, True, describe(design)))
     return replace(design, trials=trials)
