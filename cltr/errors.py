@@ -17,6 +17,7 @@ __all__ = [
     "InfeasibleGammaError",
     "NonFiniteError",
     "PlantAssumptionError",
+    "RiccatiAccuracyError",
     "RiccatiError",
     "StabilizabilityError",
     "TimeDomainError",
@@ -57,6 +58,10 @@ class UnstableSystemError(CLTRError, ValueError):
 
 class RiccatiError(CLTRError):
     """An algebraic Riccati equation has no verified stabilizing solution."""
+
+
+class RiccatiAccuracyError(RiccatiError):
+    """A Riccati solution was found but its residual is too large to accept (round-off)."""
 
 
 class InfeasibleGammaError(CLTRError, ValueError):

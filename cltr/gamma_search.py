@@ -5,6 +5,9 @@ The thesis searches γ by hand (section 2.5.5.2; steps (1)–(5) of section
 start value until it succeeds, halving down until it fails or reaches the
 lower bound — and then bisected geometrically until the bracket's relative
 width is below ``tol``. Every γ tried is logged with why it passed or failed.
+The bisection may use a cheaper test than the final design needs (the
+syntheses take ‖T‖∞ < γ from their theorems); :func:`confirm_gamma` then
+verifies the result exactly.
 """
 
 from __future__ import annotations
@@ -17,7 +20,7 @@ import numpy as np
 
 from cltr.errors import CLTRError, ConvergenceError, InfeasibleGammaError
 
-__all__ = ["GammaSearch", "GammaTrial", "bisect_gamma"]
+__all__ = ["GammaSearch", "GammaTrial", "bisect_gamma", "confirm_gamma"]
 
 Result = TypeVar("Result")
 
@@ -103,3 +106,42 @@ def bisect_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
         else:
             high, best = middle, candidate
     return GammaSearch(gamma=high, result=best, trials=tuple(trials), lower=lower)
+
+
+def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result], tol: float,
+                  steps: int = 3) -> GammaSearch[Result]:
+    """Verify a search's γ with the exact test ``attempt``.
+
+    At the optimum the closed-loop norm equals γ to round-off, so a γ the
+    search's cheaper test accepts can fail a strict exact ‖T‖∞ < γ; the next
+    levels up, by factors (1 + tol), usually pass. If ``steps`` of them fail,
+    the cheaper test was wrong by more than round-off, and the search is
+    resumed above the last failure with the exact test alone. The returned
+    search reports the confirmed γ, its design and every trial.
+
+    Examples
+    --------
+    >>> def exact(gamma):
+    ...     if gamma < 2.0:
+    ...         raise InfeasibleGammaError("too small")
+    ...     return gamma
+    >>> confirmed = confirm_gamma(exact, GammaSearch(1.999, 1.999, (), 0.0), tol=1e-3)
+    >>> round(confirmed.gamma, 4)
+    2.001
+    >>> round(confirm_gamma(exact, GammaSearch(1.5, 1.5, (), 0.0), tol=1e-3).gamma, 2)
+    2.0
+    """
+    trials = list(search.trials)
+    gamma = search.gamma
+    for _ in range(steps):
+        try:
+            result = attempt(gamma)
+        except CLTRError as exc:
+            trials.append(GammaTrial(gamma, False, f"exact check: {exc}"))
+            gamma *= 1.0 + tol
+            continue
+        trials.append(GammaTrial(gamma, True, "exact check passed"))
+        return GammaSearch(gamma=gamma, result=result, trials=tuple(trials), lower=search.lower)
+    resumed = bisect_gamma(attempt, lower=gamma / (1.0 + tol), tol=tol, start=gamma)
+    return GammaSearch(gamma=resumed.gamma, result=resumed.result,
+                       trials=(*trials, *resumed.trials), lower=search.lower)

@@ -24,10 +24,14 @@ import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
-from cltr.errors import InfeasibleGammaError, PlantAssumptionError, RiccatiError
-from cltr.gamma_search import GammaTrial, bisect_gamma
+from cltr.errors import (
+    InfeasibleGammaError,
+    PlantAssumptionError,
+    RiccatiError,
+)
+from cltr.gamma_search import GammaTrial, bisect_gamma, confirm_gamma
 from cltr.generalized import GeneralizedPlant
-from cltr.lti import hinf_norm, is_stable
+from cltr.lti import hinf_norm, hinf_norm_below, is_stable
 from cltr.riccati import RiccatiSolution, solve_care
 from cltr.validation import require_detectable, require_stabilizable
 
@@ -204,7 +208,7 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     require_detectable(P.A, P.C2, names=("A", "C2"))
     normalized = _normalize(P)
 
-    def attempt(level: float) -> HinfDesign:
+    def attempt(level: float, exact: bool = False) -> HinfDesign:
         controller, X, Y, radius = _central_controller(normalized, level, P.nu, P.ny)
         if np.any(normalized.D22):
             controller = ct.feedback(controller, ct.ss([], [], [], normalized.D22))
@@ -214,18 +218,29 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         closed = P.closed_loop(controller)
         if not is_stable(closed):
             raise InfeasibleGammaError(f"γ = {level:.6g}: the closed loop is not stable")
-        norm = hinf_norm(closed).norm
-        if not norm < level:
-            raise InfeasibleGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not below γ")
+        if exact:
+            norm = hinf_norm(closed).norm
+            if not norm < level:
+                raise InfeasibleGammaError(
+                    f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not below γ")
+        else:
+            # X, Y > 0 beyond their error estimates and ρ(XY) < γ²: the theorem gives
+            # ‖T_zw‖∞ < γ. Near the optimum they are only ≥ 0: test the norm directly.
+            definite = "positive definite"
+            if (X.definiteness != definite or Y.definiteness != definite) and not (
+                    hinf_norm_below(closed, level)):
+                raise InfeasibleGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ is not below γ")
+            norm = float("nan")
         return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
                           closed_loop=closed, closed_loop_norm=norm, trials=())
 
     if gamma is not None:
-        design = attempt(float(gamma))
+        design = attempt(float(gamma), exact=True)
         return replace(design, trials=(GammaTrial(float(gamma), True, "feasible"),))
     search = bisect_gamma(attempt, lower=_feedthrough_bound(normalized.D11, P.nu, P.ny),
                           tol=tol)
-    return replace(search.result, trials=search.trials)
+    confirmed = confirm_gamma(lambda level: attempt(level, exact=True), search, tol)
+    return replace(confirmed.result, trials=confirmed.trials)
 
 
 def _feedthrough_bound(D11: NDArray, nu: int, ny: int) -> float:

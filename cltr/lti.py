@@ -535,6 +535,10 @@ def hinf_norm_below(sys: SystemLike, level: float) -> bool:
     return A.shape[0] == 0 or _crossings(A, B, C, G.D, float(level)).size == 0
 
 
+#: How many of the least damped poles seed the H∞-norm iteration's lower bound.
+START_POLES = 12
+
+
 def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: float,
                         max_iterations: int = 200) -> tuple[float, float]:
     """H∞ norm and peak frequency of a stable continuous system (A, B, C, D).
@@ -543,7 +547,11 @@ def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: flo
     frequency; the true norm lies within a factor (1 + 2·tol) above it.
     """
     poles = np.linalg.eigvals(A) if A.size else np.array([], dtype=complex)
-    candidates = np.unique(np.concatenate([[0.0, np.inf], np.abs(poles), np.abs(poles.imag)]))
+    # The starting lower bound only sets how many iterations follow, not the result:
+    # σ̄ at 0, ∞ and the natural frequencies of the least damped poles.
+    damping = np.abs(poles.real) / np.maximum(np.abs(poles), np.finfo(float).tiny)
+    light = poles[np.argsort(damping)[:START_POLES]]
+    candidates = np.unique(np.concatenate([[0.0, np.inf], np.abs(light), np.abs(light.imag)]))
     values = [_sigma_max_at(A, B, C, D, w) for w in candidates]
     lower = max(values)
     peak = float(candidates[int(np.argmax(values))])

@@ -40,7 +40,7 @@ from cltr.observer_design import MinimumNormGain, minimum_norm_observer_gain
 from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
 from cltr.validation import require_detectable, unstable_region
 
-__all__ = ["HinfCLTRDesign", "hinf_cltr", "observer_compensator"]
+__all__ = ["HinfCLTRDesign", "hinf_cltr", "observer_compensator", "recovery_error_system"]
 
 Recovery = Literal["perfect", "origin-shift", "approximate"]
 
@@ -105,6 +105,33 @@ def observer_compensator(P: GeneralizedPlant, Kc: NDArray, Kf: NDArray) -> ct.St
     P.require_measurement()
     A_K = P.A - P.B2 @ Kc - Kf @ P.C2 + Kf @ P.D22 @ Kc
     return ct.ss(A_K, Kf, -Kc, np.zeros((P.nu, P.ny)))
+
+
+def recovery_error_system(P: GeneralizedPlant, Kc: NDArray, Kf: NDArray) -> ct.StateSpace:
+    """T_c − T_cs for the observer compensator on P, in the coordinates (x − x_cs, x − x̂).
+
+    With d = x − x_cs (the loop's plant state minus the state-feedback loop's)
+    and e = x − x̂ (the observer error), the plant and the target share the
+    dynamics A − B₂K_c and cancel exactly:
+
+        ḋ = (A − B₂K_c)d + B₂K_c e,   ė = (A − K_fC₂)e + (B₁ − K_fD₂₁)w,
+        T_c − T_cs:  z − z_cs = (C₁ − D₁₂K_c)d + D₁₂K_c e,
+
+    a 2n-state realization of the 3n-state difference, and exactly zero when
+    K_fD₂₁ = B₁ (the perfect recovery of section 2.6.1).
+
+    Examples
+    --------
+    >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0]],
+    ...                      C2=[[-1.0]], D21=[[1.0]])
+    >>> float(np.abs(recovery_error_system(P, np.array([[2.0]]), P.B1).B).max())
+    0.0
+    """
+    n = P.n
+    A = np.block([[P.A - P.B2 @ Kc, P.B2 @ Kc], [np.zeros((n, n)), P.A - Kf @ P.C2]])
+    B = np.vstack([np.zeros((n, P.nw)), P.B1 - Kf @ P.D21])
+    C = np.hstack([P.C1 - P.D12 @ Kc, P.D12 @ Kc])
+    return ct.ss(A, B, C, np.zeros((P.nz, P.nw)))
 
 
 def _origin_projector(M: NDArray, tol: float) -> NDArray:
@@ -190,7 +217,10 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
             f"({recovery} recovery); largest closed-loop eigenvalue real part "
             f"{closed.poles().real.max():.3g}")
     target = P.state_feedback_closed_loop(Kc)
-    error = hinf_norm(closed - target).norm
+    if design_plant is P and not np.any(P.D22):
+        error = hinf_norm(recovery_error_system(P, Kc, Kf)).norm
+    else:                                  # the observer's model is not the plant's
+        error = hinf_norm(closed - target).norm
     return HinfCLTRDesign(
         gamma=state_feedback.gamma, Kc=Kc, Kf=Kf, controller=controller, closed_loop=closed,
         state_feedback_loop=target, recovery_error=error,

@@ -20,7 +20,7 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.errors import DimensionError, RiccatiError
+from cltr.errors import DimensionError, RiccatiAccuracyError, RiccatiError
 from cltr.validation import Domain, as_matrix, unstable_region
 
 __all__ = ["RiccatiSolution", "definiteness", "solve_care", "solve_dare"]
@@ -193,7 +193,7 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
         relative_residual=relative, forward_error=forward_error, stabilizing=stabilizing,
         definiteness=kind, min_eigenvalue=float(np.linalg.eigvalsh(X).min()), domain=domain)
     if not relative <= rtol:
-        raise RiccatiError(
+        raise RiccatiAccuracyError(
             f"{domain} ARE residual too large: relative residual {relative:.3e} > {rtol:.1e}")
     if not stabilizing:
         worst = eigenvalues[unstable_region(eigenvalues, domain)][0]

@@ -36,8 +36,8 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.errors import InfeasibleGammaError, RiccatiError
-from cltr.gamma_search import GammaTrial, bisect_gamma
+from cltr.errors import InfeasibleGammaError, RiccatiAccuracyError, RiccatiError
+from cltr.gamma_search import GammaTrial, bisect_gamma, confirm_gamma
 from cltr.generalized import GeneralizedPlant
 from cltr.lti import hinf_norm, hinf_norm_below, is_stable
 from cltr.riccati import RiccatiSolution, solve_care
@@ -49,9 +49,9 @@ __all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "s
 #: The ε grid of step (4) of section 2.6.2 (start at ε = 1 and decrease it until
 #: (2.6.2-1) has a positive definite solution): 1, 10⁻¹, …, 10⁻¹².
 EPSILONS = tuple(10.0 ** -k for k in range(0, 13))
-#: Grid indices probed to decide feasibility at a γ: the smallest ε, then 10⁻⁹ in case
-#: the smallest fails for round-off alone. Both ε-terms of (2.6.2-1) shrink with ε, so
-#: a γ feasible for some ε of the grid is feasible for the smallest.
+#: Grid indices probed to decide feasibility at a γ: the smallest ε, then 10⁻⁹ if the
+#: smallest fails for round-off alone (residual too large). Both ε-terms of (2.6.2-1)
+#: shrink with ε, so a γ feasible for some ε of the grid is feasible for the smallest.
 PROBES = (len(EPSILONS) - 1, len(EPSILONS) - 4)
 
 
@@ -239,15 +239,27 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     def attempt(level: float, exact: bool = False) -> HinfStateFeedback:
         data = zhou_khargonekar_data(P, level)
         reasons: dict[int, str] = {}
+        roundoff: set[int] = set()
 
         def feasible_at(index: int) -> HinfStateFeedback | None:
             try:
                 return design_at(level, data, EPSILONS[index], exact)
+            except RiccatiAccuracyError as exc:
+                reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
+                roundoff.add(index)
+                return None
             except (RiccatiError, InfeasibleGammaError) as exc:
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
                 return None
 
-        found = next(((i, d) for i in PROBES if (d := feasible_at(i)) is not None), None)
+        found = None
+        for index in PROBES:
+            design = feasible_at(index)
+            if design is not None:
+                found = (index, design)
+                break
+            if index not in roundoff:
+                break                      # a definite answer, not round-off: infeasible
         if found is None:
             raise InfeasibleGammaError(
                 f"γ = {level:.6g}: (2.6.2-1) has no verified positive (semi)definite solution "
@@ -273,7 +285,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         trials: tuple[GammaTrial, ...] = (GammaTrial(design.gamma, True, describe(design)),)
     else:
         lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
-        search = bisect_gamma(attempt, lower=lower, tol=tol, describe=describe)
-        design = attempt(search.gamma, exact=True)
-        trials = (*search.trials, GammaTrial(design.gamma, True, describe(design)))
+        search = confirm_gamma(lambda level: attempt(level, exact=True),
+                               bisect_gamma(attempt, lower=lower, tol=tol, describe=describe), tol)
+        design, trials = search.result, search.trials
     return replace(design, trials=trials)

@@ -17,7 +17,8 @@ from cltr import (
     minimum_norm_observer_gain,
     singular_values,
 )
-from cltr.lti import frequency_response
+from cltr.lti import frequency_response, is_stable
+from cltr.recovery import observer_compensator, recovery_error_system
 
 WS = ct.tf([1.0], [1.0, 0.01])
 WT = ct.tf([1.0, 1.0], [1.0, 100.0])
@@ -123,3 +124,22 @@ def test_bad_input_is_refused():
         hinf_cltr(P)
     with pytest.raises(PlantAssumptionError, match="unobservable"):
         minimum_norm_observer_gain([[1.0, 0.0], [0.0, -1.0]], [[0.0, 1.0]])
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_error_coordinates_realize_the_recovery_difference(seed):
+    rng = np.random.default_rng(seed)
+    n = 4
+    A = rng.standard_normal((n, n)) - 3.0 * np.eye(n)
+    P = GeneralizedPlant(A=A, B1=rng.standard_normal((n, 1)), B2=rng.standard_normal((n, 1)),
+                         C1=rng.standard_normal((2, n)), D12=rng.standard_normal((2, 1)),
+                         C2=rng.standard_normal((1, n)), D21=[[1.0]])
+    Kc = rng.standard_normal((1, n))
+    Kf = P.B1 + 0.3 * rng.standard_normal((n, 1))       # imperfect: a nonzero difference
+    closed = P.closed_loop(observer_compensator(P, Kc, Kf))
+    if not is_stable(closed):
+        pytest.skip("this random gain pair does not stabilize")
+    generic = closed - P.state_feedback_closed_loop(Kc)
+    structured = recovery_error_system(P, Kc, Kf)
+    for w in (0.0, 0.3, 2.0, 40.0):
+        np.testing.assert_allclose(structured(1j * w), generic(1j * w), rtol=1e-8, atol=1e-12)
