@@ -43,8 +43,8 @@ from cltr.lti import hinf_norm, hinf_norm_below, is_stable
 from cltr.riccati import RiccatiSolution, solve_care
 from cltr.validation import as_matrix, require_stabilizable
 
-__all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "solve_at",
-           "zhou_khargonekar_data"]
+__all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "riccati_matrices",
+           "solve_at", "zhou_khargonekar_data"]
 
 #: The ε grid of step (4) of section 2.6.2 (start at ε = 1 and decrease it until
 #: (2.6.2-1) has a positive definite solution): 1, 10⁻¹, …, 10⁻¹².
@@ -150,18 +150,27 @@ def zhou_khargonekar_data(P: GeneralizedPlant, gamma: float) -> ZhouKhargonekarD
         C_H=root_R @ P.C1, D_H=P.B1 @ _psd_sqrt(N), E_H=root_R @ D12)
 
 
-def solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray
-             ) -> tuple[NDArray, RiccatiSolution]:
-    """Solve (2.6.2-1) at ε and return the gain (2.6.2-2) with the verified X > 0."""
+def riccati_matrices(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray
+                     ) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    """(A, B, Q, R) of (2.6.2-1) at ε in the form AᵀX + XA − XBR⁻¹BᵀX + Q = 0.
+
+    B = [D_H B_H] and R = diag(−I, M⁻¹) with M = Ξ_H + ΦᵀΦ/ε.
+    """
     H = data
-    PhiTPhi = H.Phi.T @ H.Phi
-    M = H.Xi + PhiTPhi / eps
+    M = H.Xi + H.Phi.T @ H.Phi / eps
     A_bar = H.A_H - H.B_H @ H.Xi @ H.E_H.T @ H.C_H
     Q_bar = H.C_H.T @ (np.eye(P.nz) - H.E_H @ H.Xi @ H.E_H.T) @ H.C_H + eps * Q
     B_bar = np.hstack([H.D_H, H.B_H])
     R_bar = sla.block_diag(-np.eye(P.nw), np.linalg.inv(M))
-    X = solve_care(A_bar, B_bar, (Q_bar + Q_bar.T) / 2, (R_bar + R_bar.T) / 2, require="psd")
-    Kc = (PhiTPhi / (2 * eps) + H.Xi) @ H.B_H.T @ X.X + H.Xi @ H.E_H.T @ H.C_H
+    return A_bar, B_bar, (Q_bar + Q_bar.T) / 2, (R_bar + R_bar.T) / 2
+
+
+def solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray
+             ) -> tuple[NDArray, RiccatiSolution]:
+    """Solve (2.6.2-1) at ε and return the gain (2.6.2-2) with the verified X > 0."""
+    H = data
+    X = solve_care(*riccati_matrices(P, data, eps, Q), require="psd")
+    Kc = (H.Phi.T @ H.Phi / (2 * eps) + H.Xi) @ H.B_H.T @ X.X + H.Xi @ H.E_H.T @ H.C_H
     return Kc, X
 
 

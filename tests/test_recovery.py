@@ -48,9 +48,12 @@ def test_stable_plants_are_recovered_to_rounding(seed, control_weight):
     # internal stability: both A − B2Kc and A − KfC2 are stable
     assert np.all(np.linalg.eigvals(P.A - P.B2 @ design.Kc).real < 0)
     assert np.all(np.linalg.eigvals(P.A - design.Kf @ P.C2).real < 0)
-    # ‖T_cs‖∞ < γ is guaranteed; T_c inherits it up to the (rounding-level) recovery error
+    # ‖T_cs‖∞ < γ is guaranteed; T_c inherits it. The recovery error is measured on the
+    # error-coordinate realization, where it is exactly zero here, so the two norms differ
+    # only by the rounding of evaluating each loop — the same ~1e-15 × max|K_c| as above.
     assert design.state_feedback.closed_loop_norm < design.gamma
-    assert design.closed_loop_norm <= design.state_feedback.closed_loop_norm * (1 + 1e-12) + (
+    rounding = max(1e-12, 1e-15 * np.abs(design.Kc).max())
+    assert design.closed_loop_norm <= design.state_feedback.closed_loop_norm * (1 + rounding) + (
         design.recovery_error)
 
 
