@@ -40,6 +40,7 @@ from cltr.discrete import (
     simplified_siso_ltr,
     zoh_family,
 )
+from cltr.discrete_state_feedback import DiscreteHinfStateFeedback, hinf_state_feedback_discrete
 from cltr.errors import (
     CLTRError,
     ConvergenceError,
@@ -103,6 +104,7 @@ __all__ = [
     "CLTRError",
     "ConvergenceError",
     "DimensionError",
+    "DiscreteHinfStateFeedback",
     "GeneralizedPlant",
     "HinfCLTRDesign",
     "HinfDesign",
@@ -140,6 +142,7 @@ __all__ = [
     "hinf_dgkf",
     "hinf_norm",
     "hinf_state_feedback",
+    "hinf_state_feedback_discrete",
     "internal_stability",
     "is_stable",
     "kalman_bucy_filter",

@@ -22,6 +22,7 @@ What is timed
 3. The floor: the bare scipy Riccati solves of each method for its number of γ steps.
 4. :func:`cltr.hinf_norm` against slycot's AB13DD and a 10⁴-point grid.
 5. The whole book: ``pytest`` and a cold ``jupyter-book build``.
+6. :func:`cltr.hinf_state_feedback_discrete` against the bilinear route.
 """
 
 from __future__ import annotations
@@ -43,7 +44,10 @@ import numpy as np
 import scipy
 import scipy.linalg as sla
 
+from cltr.bilinear import z_to_w
 from cltr.data_paths import data_dir
+from cltr.discrete_state_feedback import hinf_state_feedback_discrete
+from cltr.figures_discrete_sf import discrete_hydraulic_plant
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
 from cltr.lti import hinf_norm, singular_values
@@ -318,6 +322,36 @@ def norm_comparison(repeats: int) -> list[dict]:
     return rows
 
 
+# ----------------------------------------------------------------------------- discrete
+
+def discrete_routes(sizes: Sequence[int], repeats: int) -> list[dict]:
+    """Direct discrete H∞ state feedback against the bilinear route: γ, time, Riccati accuracy.
+
+    The discrete hydraulic problem of section 4.4, then ZOH (T = 0.05 s)
+    discretizations of :func:`random_mixed_sensitivity_plant`.
+    """
+    problems = {"discrete hydraulic (section 4.4)": (discrete_hydraulic_plant(), 0.005)}
+    for n in sizes:
+        P = random_mixed_sensitivity_plant(n, seed=100 + n)
+        problems[f"random, n = {n}"] = (GeneralizedPlant.from_statespace(
+            ct.c2d(P.ss, 0.05, "zoh"), nw=P.nw, nu=P.nu, ny=P.ny), 0.025)
+    rows = []
+    for name, (Pz, alpha) in problems.items():
+        Pw = GeneralizedPlant.from_statespace(z_to_w(Pz.ss, alpha), nw=Pz.nw, nu=Pz.nu, ny=Pz.ny)
+        row: dict[str, object] = {"problem": name, "states": Pz.n}
+        for route, method, plant in (("direct", hinf_state_feedback_discrete, Pz),
+                                     ("bilinear", hinf_state_feedback, Pw)):
+            timing, design = timed(lambda m=method, p=plant: m(p, tol=GAMMA_TOL), repeats)
+            row[route] = {"timing": timing, "gamma": design.gamma,
+                          "closed_loop_norm": design.closed_loop_norm,
+                          "relative_residual": design.X.relative_residual,
+                          "forward_error_over_norm": design.X.forward_error
+                          / np.linalg.norm(design.X.X, 2),
+                          "gain_norm": float(np.linalg.norm(design.Kc, 2))}
+        rows.append(row)
+    return rows
+
+
 # ----------------------------------------------------------------------------- the book
 
 def book_timings(root: Path) -> dict:
@@ -356,7 +390,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     results: dict[str, object] = {
         "machine": {"python": platform.python_version(), "numpy": np.__version__,
                     "scipy": scipy.__version__, "control": ct.__version__,
-                    "cpus": os.cpu_count(), "platform": platform.platform()}}
+                    "cpus": os.cpu_count(), "platform": platform.platform(),
+                    "blas_threads": os.environ.get("OPENBLAS_NUM_THREADS", "default")}}
     log("hydraulic actuator")
     results["hydraulic"] = hydraulic_problem(repeats=5)
     W1, W2 = hydraulic_weights(2.0)
@@ -366,6 +401,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     results["lss"] = lss_problem(repeats=3)
     results["lss"]["dgkf_independent_bisection"] = independent_bisection(
         augment(large_space_structure(), ws=lss_weights(1.5)[0], wt=lss_weights()[1]))
+    log("direct discrete state feedback against the bilinear route")
+    results["discrete"] = discrete_routes((4, 16, 64), repeats=3)
     log("H∞ norms")
     results["norms"] = norm_comparison(repeats=3)
     sizes = [n for n in SIZES if not args.quick or n <= 64]

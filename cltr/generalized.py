@@ -20,7 +20,7 @@ import control as ct
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.errors import DimensionError, PlantAssumptionError
+from cltr.errors import DimensionError, PlantAssumptionError, TimeDomainError
 from cltr.validation import SystemLike, as_matrix, as_statespace
 from cltr.weights import Weight, realize_weight
 
@@ -29,12 +29,13 @@ __all__ = ["GeneralizedPlant", "augment"]
 
 @dataclass(frozen=True)
 class GeneralizedPlant:
-    """A continuous generalized plant [A B₁ B₂; C₁ D₁₁ D₁₂; C₂ D₂₁ D₂₂].
+    """A generalized plant [A B₁ B₂; C₁ D₁₁ D₁₂; C₂ D₂₁ D₂₂], continuous or discrete.
 
     Built by keyword, ``GeneralizedPlant(A=..., B1=..., B2=..., C1=..., D11=..., D12=...,
     C2=..., D21=..., D22=...)``. ``C2``, ``D21`` and ``D22`` may be omitted for a
     pure state-feedback problem (then there is no measured output); ``D11``,
-    ``D12``, ``D21`` and ``D22`` default to zero.
+    ``D12``, ``D21`` and ``D22`` default to zero. ``dt`` is 0 for a continuous
+    plant (the default) and the sampling period T > 0 for a discrete one.
 
     Examples
     --------
@@ -55,8 +56,12 @@ class GeneralizedPlant:
     C2: NDArray[np.float64] | None = None
     D21: NDArray[np.float64] | None = None
     D22: NDArray[np.float64] | None = None
+    dt: float = 0.0
 
     def __post_init__(self) -> None:
+        if not (np.isfinite(self.dt) and self.dt >= 0.0):
+            raise DimensionError(f"dt must be 0 (continuous) or a sampling period > 0, "
+                                 f"got {self.dt}")
         A = as_matrix("A", self.A)
         n = A.shape[0]
         if A.shape != (n, n):
@@ -79,6 +84,26 @@ class GeneralizedPlant:
         for key, value in values.items():
             value.setflags(write=False)
             object.__setattr__(self, key, value)
+
+    @classmethod
+    def from_statespace(cls, sys: SystemLike, nw: int, nu: int, ny: int) -> GeneralizedPlant:
+        """The plant of a system with inputs [w; u] and outputs [z; y] (the inverse of :attr:`ss`).
+
+        Examples
+        --------
+        >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1.0]], B2=[[2.0]], C1=[[1.0]], C2=[[3.0]])
+        >>> Q = GeneralizedPlant.from_statespace(P.ss, nw=1, nu=1, ny=1)
+        >>> float(Q.B2[0, 0]), float(Q.C2[0, 0])
+        (2.0, 3.0)
+        """
+        G = as_statespace(sys, name="P")
+        if G.ninputs != nw + nu or G.noutputs <= ny:
+            raise DimensionError(f"P has {G.ninputs} inputs and {G.noutputs} outputs, which "
+                                 f"nw = {nw}, nu = {nu}, ny = {ny} do not split")
+        nz = G.noutputs - ny
+        return cls(A=G.A, B1=G.B[:, :nw], B2=G.B[:, nw:], C1=G.C[:nz], D11=G.D[:nz, :nw],
+                   D12=G.D[:nz, nw:], C2=G.C[nz:], D21=G.D[nz:, :nw], D22=G.D[nz:, nw:],
+                   dt=float(G.dt or 0.0))
 
     @staticmethod
     def _block(name: str, value: ArrayLike | None, rows: int, cols: int) -> NDArray[np.float64]:
@@ -120,7 +145,20 @@ class GeneralizedPlant:
             D = np.vstack([D, np.hstack([self.D21, self.D22])])
             outputs += [f"y[{i}]" for i in range(self.ny)]
         inputs = [f"w[{i}]" for i in range(self.nw)] + [f"u[{i}]" for i in range(self.nu)]
-        return ct.ss(self.A, B, C, D, inputs=inputs, outputs=outputs)
+        return ct.ss(self.A, B, C, D, self.dt, inputs=inputs, outputs=outputs)
+
+    @property
+    def domain(self) -> str:
+        """``"continuous"`` or ``"discrete"``."""
+        return "discrete" if self.dt else "continuous"
+
+    def require_domain(self, domain: str, method: str) -> None:
+        """Raise :class:`~cltr.errors.TimeDomainError` unless the plant is ``domain``."""
+        if self.domain != domain:
+            other = "cltr.hinf_state_feedback_discrete" if domain == "continuous" else (
+                "the continuous syntheses")
+            raise TimeDomainError(f"{method} needs a {domain} generalized plant; this one is "
+                                  f"{self.domain} (dt = {self.dt}); see {other}")
 
     def require_measurement(self) -> None:
         """Raise unless the plant has a measured output (C₂ given)."""
@@ -137,7 +175,7 @@ class GeneralizedPlant:
             loop is ill-posed (I − D₂₂D_K singular).
         """
         self.require_measurement()
-        Ks = as_statespace(K, name="K", domain="continuous")
+        Ks = as_statespace(K, name="K", domain=self.domain)
         if (Ks.ninputs, Ks.noutputs) != (self.ny, self.nu):
             raise DimensionError(
                 f"K must map the {self.ny} measurements to the {self.nu} controls; "
@@ -157,12 +195,13 @@ class GeneralizedPlant:
         B = np.vstack([self.B1 + self.B2 @ Du, Ks.B @ Dy])
         C = np.hstack([self.C1, np.zeros((self.nz, Ks.nstates))]) + self.D12 @ Cu
         D = self.D11 + self.D12 @ Du
-        return ct.ss(A, B, C, D)
+        return ct.ss(A, B, C, D, self.dt)
 
     def state_feedback_closed_loop(self, Kc: ArrayLike) -> ct.StateSpace:
         """T_cs(s) = (C₁ − D₁₂K_c)(sI − A + B₂K_c)⁻¹B₁ + D₁₁ with u = −K_c x (eq. 2.6.2-3)."""
         gain = as_matrix("Kc", Kc, (self.nu, self.n))
-        return ct.ss(self.A - self.B2 @ gain, self.B1, self.C1 - self.D12 @ gain, self.D11)
+        return ct.ss(self.A - self.B2 @ gain, self.B1, self.C1 - self.D12 @ gain, self.D11,
+                     self.dt)
 
 
 def _markov_terms(G: ct.StateSpace, weight: Weight) -> tuple[NDArray, NDArray]:

@@ -203,6 +203,7 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     >>> bool(design.closed_loop_norm < design.gamma), round(design.gamma, 4)
     (True, 0.7321)
     """
+    P.require_domain("continuous", "hinf_dgkf")
     P.require_measurement()
     require_stabilizable(P.A, P.B2, names=("A", "B2"))
     require_detectable(P.A, P.C2, names=("A", "C2"))

@@ -184,6 +184,7 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     >>> design.recovery, bool(design.recovery_error < 1e-8 * design.closed_loop_norm)
     ('perfect', True)
     """
+    P.require_domain("continuous", "hinf_cltr")
     P.require_measurement()
     if P.ny != P.nw or np.linalg.cond(P.D21) > 1e12:
         raise PlantAssumptionError(

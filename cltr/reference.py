@@ -4,7 +4,8 @@
 :data:`FIGURES` (chapter 2 in :mod:`cltr.figures`, chapter 3 in
 :mod:`cltr.figures_ch3`, chapter 4 in :mod:`cltr.figures_mass_spring`,
 :mod:`cltr.figures_hydraulic`, :mod:`cltr.figures_discrete_mass_spring`,
-:mod:`cltr.figures_discrete_hydraulic` and :mod:`cltr.figures_lss`) as this project
+:mod:`cltr.figures_discrete_hydraulic`, :mod:`cltr.figures_lss`; chapter 5 in
+:mod:`cltr.figures_discrete_sf`) as this project
 last regenerated them. They are written only by
 
     python -m cltr.reference regenerate [NAME ...]
@@ -28,6 +29,7 @@ from cltr import (
     figures_ch3,
     figures_discrete_hydraulic,
     figures_discrete_mass_spring,
+    figures_discrete_sf,
     figures_hydraulic,
     figures_lss,
     figures_mass_spring,
@@ -49,7 +51,8 @@ __all__ = [
 #: Every figure of the book by reference name.
 FIGURES = {**figures.FIGURES, **figures_ch3.FIGURES, **figures_mass_spring.FIGURES,
            **figures_hydraulic.FIGURES, **figures_discrete_mass_spring.FIGURES,
-           **figures_discrete_hydraulic.FIGURES, **figures_lss.FIGURES}
+           **figures_discrete_hydraulic.FIGURES, **figures_lss.FIGURES,
+           **figures_discrete_sf.FIGURES}
 
 #: Relative tolerance of a reference comparison. On the development machine
 #: the arrays came out bit-identical with 1 and 2 BLAS threads; 1e-7 leaves

@@ -222,6 +222,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     >>> round(design.gamma, 4), bool(design.closed_loop_norm < design.gamma)
     (0.7071, True)
     """
+    P.require_domain("continuous", "hinf_state_feedback")
     require_stabilizable(P.A, P.B2, names=("A", "B2"))
     weight = np.eye(P.n) if Q is None else as_matrix("Q", Q, (P.n, P.n))
     if np.linalg.eigvalsh((weight + weight.T) / 2).min() <= 0:

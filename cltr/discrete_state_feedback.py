@@ -1,0 +1,159 @@
+"""Discrete-time H∞ state feedback by one discrete Riccati equation (the thesis's section 5.2).
+
+The thesis designs discrete H∞/CLTR controllers through the w-plane and
+recommends, as future work, "a discrete-time solution for the H∞ state
+feedback". For x⁺ = Ax + B₁w + B₂u, z = C₁x + D₁₁w + D₁₂u and u = −K_c x,
+‖T_zw‖∞ < γ on the unit circle holds for some K_c if and only if the
+indefinite-weight discrete Riccati equation
+
+    X = AᵀXA + C₁ᵀC₁ − (AᵀXB + C₁ᵀD)(R + BᵀXB)⁻¹(BᵀXA + DᵀC₁),
+    B = [B₁ B₂],  D = [D₁₁ D₁₂],  R = DᵀD − diag(γ²I, 0),
+
+has a stabilizing solution X ≥ 0 with
+
+    Δ = γ²I − D₁₁ᵀD₁₁ − B₁ᵀXB₁ > 0 and V = D₁₂ᵀD₁₂ + B₂ᵀXB₂ + (…)Δ⁻¹(…)ᵀ > 0
+
+(Green and Limebeer, *Linear Robust Control*, ch. 11). The gain follows from
+the Bellman inequality taken in the state-feedback order — the worst w is
+chosen after u, so u may not depend on w: with the quadratic form
+
+    M = [C₁ D₁₂ D₁₁]ᵀ[C₁ D₁₂ D₁₁] + [A B₂ B₁]ᵀX[A B₂ B₁] − diag(0, 0, γ²I)
+
+over (x, u, w), maximizing over w gives N = M_vv − M_vw M_ww⁻¹ M_wv over
+v = (x, u), and K_c = N_uu⁻¹N_ux.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+import scipy.linalg as sla
+from numpy.typing import NDArray
+
+from cltr.errors import CLTRError, InfeasibleGammaError
+from cltr.gamma_search import GammaTrial, bisect_gamma, confirm_gamma
+from cltr.generalized import GeneralizedPlant
+from cltr.lti import hinf_norm, is_stable
+from cltr.riccati import RiccatiSolution, solve_dare
+from cltr.validation import require_stabilizable
+
+__all__ = ["DiscreteHinfStateFeedback", "hinf_state_feedback_discrete"]
+
+
+@dataclass(frozen=True)
+class DiscreteHinfStateFeedback:
+    """A discrete H∞ state-feedback design u = −K_c x.
+
+    Attributes
+    ----------
+    gamma
+        The level γ (the smallest feasible γ found when searching).
+    Kc
+        The gain N_uu⁻¹N_ux.
+    X
+        The verified stabilizing solution X ≥ 0 of the discrete Riccati equation.
+    closed_loop
+        T_zw(z) = (C₁ − D₁₂K_c)(zI − A + B₂K_c)⁻¹B₁ + D₁₁.
+    closed_loop_norm
+        ‖T_zw‖∞ on the unit circle, computed exactly; below γ.
+    trials
+        Every γ tried and why it passed or failed.
+    """
+
+    gamma: float
+    Kc: NDArray[np.float64]
+    X: RiccatiSolution
+    closed_loop: ct.StateSpace
+    closed_loop_norm: float
+    trials: tuple[GammaTrial, ...]
+
+
+def _gain(P: GeneralizedPlant, X: NDArray, gamma: float) -> NDArray:
+    """K_c from the state-feedback order of the Bellman inequality; raises if Δ or N_uu ≤ 0."""
+    n, nu = P.n, P.nu
+    outputs = np.hstack([P.C1, P.D12, P.D11])
+    states = np.hstack([P.A, P.B2, P.B1])
+    M = outputs.T @ outputs + states.T @ X @ states
+    M[n + nu:, n + nu:] -= gamma**2 * np.eye(P.nw)
+    Mvv, Mvw, Mww = M[:n + nu, :n + nu], M[:n + nu, n + nu:], M[n + nu:, n + nu:]
+    if np.linalg.eigvalsh(-(Mww + Mww.T) / 2).min() <= 0:
+        raise InfeasibleGammaError(
+            f"γ = {gamma:.6g}: Δ = γ²I − D11ᵀD11 − B1ᵀXB1 is not positive definite")
+    N = Mvv - Mvw @ np.linalg.solve(Mww, Mvw.T)
+    Nuu, Nux = N[n:, n:], N[n:, :n]
+    if np.linalg.eigvalsh((Nuu + Nuu.T) / 2).min() <= 0:
+        raise InfeasibleGammaError(f"γ = {gamma:.6g}: the control Hessian N_uu is not positive "
+                                   "definite")
+    return np.linalg.solve(Nuu, Nux)
+
+
+def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None, *,
+                                 tol: float = 1e-4) -> DiscreteHinfStateFeedback:
+    """Discrete H∞ state feedback u = −K_c x by one discrete Riccati equation.
+
+    During the γ bisection a level is feasible when the Riccati equation has a
+    verified stabilizing X ≥ 0 and Δ, N_uu > 0 (the theorem's conditions); the
+    final γ is then confirmed by the exact ‖T_zw‖∞ on the unit circle
+    (:func:`cltr.lti.hinf_norm`), raised by steps of tol if round-off at the
+    optimum makes it fail (:func:`cltr.gamma_search.confirm_gamma`).
+
+    Parameters
+    ----------
+    P
+        Discrete generalized plant (``dt`` > 0); C₂, D₂₁, D₂₂ are not used.
+    gamma
+        The level γ; ``None`` bisects for the smallest feasible γ to ``tol``.
+    tol
+        Relative tolerance of the γ search.
+
+    Raises
+    ------
+    TimeDomainError
+        If P is continuous.
+    StabilizabilityError
+        If (A, B₂) is not stabilizable.
+    InfeasibleGammaError
+        If an explicitly given γ is not achievable.
+
+    Examples
+    --------
+    >>> P = GeneralizedPlant(A=[[0.5]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0], [0.0]],
+    ...                      D12=[[0.0], [1.0]], dt=1.0)
+    >>> design = hinf_state_feedback_discrete(P, tol=1e-6)
+    >>> bool(design.closed_loop_norm < design.gamma), round(design.gamma, 4)   # √5/2, K_c = ½
+    (True, 1.118)
+    """
+    P.require_domain("discrete", "hinf_state_feedback_discrete")
+    require_stabilizable(P.A, P.B2, names=("A", "B2"), domain="discrete")
+    B = np.hstack([P.B1, P.B2])
+    D = np.hstack([P.D11, P.D12])
+
+    def attempt(level: float, exact: bool = False) -> DiscreteHinfStateFeedback:
+        R = D.T @ D - sla.block_diag(level**2 * np.eye(P.nw), np.zeros((P.nu, P.nu)))
+        try:
+            X = solve_dare(P.A, B, P.C1.T @ P.C1, (R + R.T) / 2, P.C1.T @ D, require="psd")
+        except CLTRError as exc:
+            raise InfeasibleGammaError(f"γ = {level:.6g}: {exc}") from exc
+        Kc = _gain(P, X.X, level)
+        closed = P.state_feedback_closed_loop(Kc)
+        if not is_stable(closed):
+            raise InfeasibleGammaError(f"γ = {level:.6g}: A − B2 Kc is not stable")
+        norm = float("nan")
+        if exact:
+            norm = hinf_norm(closed).norm
+            if not norm < level:
+                raise InfeasibleGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not "
+                                           "below γ")
+        return DiscreteHinfStateFeedback(gamma=level, Kc=Kc, X=X, closed_loop=closed,
+                                         closed_loop_norm=norm, trials=())
+
+    if gamma is not None:
+        design = attempt(float(gamma), exact=True)
+        return DiscreteHinfStateFeedback(**{**design.__dict__, "trials": (
+            GammaTrial(design.gamma, True, "feasible"),)})
+    lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
+    search = confirm_gamma(lambda level: attempt(level, exact=True),
+                           bisect_gamma(attempt, lower=lower, tol=tol), tol)
+    return DiscreteHinfStateFeedback(**{**search.result.__dict__, "trials": search.trials})

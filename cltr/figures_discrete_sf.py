@@ -1,0 +1,72 @@
+"""Direct discrete H∞ state feedback against the bilinear route (the thesis's section 5.2).
+
+Two ways to an H∞ state-feedback gain for a discrete plant P(z):
+
+- **bilinear** (what the thesis does, section 3.6): map P to the w-plane with
+  α = T/2 (:func:`cltr.bilinear.z_to_w`), solve the continuous one-Riccati
+  problem there (:func:`cltr.state_feedback.hinf_state_feedback`);
+- **direct** (the thesis's recommendation for future work):
+  :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete` on P(z).
+
+The bilinear map preserves ‖·‖∞ but not "state feedback": a static gain on the
+w-plane state is a dynamic-free but *different* law in z (the w-plane state
+mixes x and u), so the two optimal levels need not agree — they are measured
+here, with the accuracy of each Riccati solution.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from cltr.bilinear import w_to_z, z_to_w
+from cltr.discrete_state_feedback import hinf_state_feedback_discrete
+from cltr.figures import FigureData, floats
+from cltr.figures_discrete_hydraulic import DISCRETE_HYDRAULIC_PERIOD, w_plane_plant
+from cltr.generalized import GeneralizedPlant
+from cltr.state_feedback import hinf_state_feedback
+
+__all__ = ["FIGURES", "direct_versus_bilinear", "discrete_hydraulic_plant"]
+
+GAMMA_TOL = 1e-4
+
+
+def discrete_hydraulic_plant() -> GeneralizedPlant:
+    """Section 4.4's design problem posed in z: the w-plane plant mapped back (α = T/2)."""
+    Pw = w_plane_plant()
+    Pz = w_to_z(Pw.ss, DISCRETE_HYDRAULIC_PERIOD / 2.0, DISCRETE_HYDRAULIC_PERIOD)
+    return GeneralizedPlant.from_statespace(Pz, nw=Pw.nw, nu=Pw.nu, ny=Pw.ny)
+
+
+def _route_rows(Pz: GeneralizedPlant, alpha: float) -> dict[str, np.ndarray]:
+    direct = hinf_state_feedback_discrete(Pz, tol=GAMMA_TOL)
+    Pw = GeneralizedPlant.from_statespace(z_to_w(Pz.ss, alpha), nw=Pz.nw, nu=Pz.nu, ny=Pz.ny)
+    bilinear = hinf_state_feedback(Pw, tol=GAMMA_TOL)
+    return {"gamma": floats([direct.gamma, bilinear.gamma]),
+            "closed_loop_norm": floats([direct.closed_loop_norm, bilinear.closed_loop_norm]),
+            "relative_residual": floats([direct.X.relative_residual,
+                                         bilinear.X.relative_residual]),
+            "forward_error_over_norm": floats([
+                direct.X.forward_error / np.linalg.norm(direct.X.X, 2),
+                bilinear.X.forward_error / np.linalg.norm(bilinear.X.X, 2)]),
+            "X_condition": floats([np.linalg.cond(direct.X.X), np.linalg.cond(bilinear.X.X)]),
+            "gain_norm": floats([np.linalg.norm(direct.Kc, 2), np.linalg.norm(bilinear.Kc, 2)]),
+            "trials": floats([len(direct.trials), len(bilinear.trials)])}
+
+
+def direct_versus_bilinear() -> FigureData:
+    """Both routes on the discrete hydraulic problem (section 4.4), [direct, bilinear] per array."""
+    rows = _route_rows(discrete_hydraulic_plant(), DISCRETE_HYDRAULIC_PERIOD / 2.0)
+    return FigureData(name="ch5_direct_discrete_state_feedback",
+                      title="Section 5.2: direct discrete H∞ state feedback and the bilinear "
+                      "route (discrete hydraulic actuator)",
+                      arrays=rows,
+                      tolerances={"gamma": GAMMA_TOL, "closed_loop_norm": 2 * GAMMA_TOL,
+                                  "relative_residual": 1e6, "forward_error_over_norm": 1e6,
+                                  "X_condition": 1.0, "gain_norm": 1.0, "trials": 1.0})
+
+
+FIGURES: dict[str, Callable[[], FigureData]] = {
+    "ch5_direct_discrete_state_feedback": direct_versus_bilinear,
+}
