@@ -32,6 +32,12 @@ parts:
           - file: ch4/discrete_mass_spring
           - file: ch4/discrete_hydraulic
           - file: ch4/large_space_structure
+  - caption: Chapter 5 — recommendations and performance
+    chapters:
+      - file: ch5/index
+        sections:
+          - file: ch5/direct_discrete_state_feedback
+          - file: ch5/performance
   - caption: Appendices
     chapters:
       - file: appendix_a

@@ -32,6 +32,7 @@ import json
 import multiprocessing
 import os
 import platform
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -59,8 +60,8 @@ __all__ = ["GAMMA_TOL", "SIZES", "main", "random_mixed_sensitivity_plant", "time
 
 GAMMA_TOL = 1e-4
 SIZES = (4, 8, 16, 32, 64, 128, 256)
-#: Control weights tried, smallest first, until the peer returns a controller.
-PEER_CONTROL_WEIGHTS = (1e-6, 1e-5, 1e-4, 1e-3, 1e-2)
+#: Control weights tried, none first, then smallest first, until the peer returns a controller.
+PEER_CONTROL_WEIGHTS = (0.0, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2)
 PEER_TIMEOUT = 60.0
 
 
@@ -96,7 +97,8 @@ def _peer_child(queue: multiprocessing.Queue, kind: str, payload: dict, repeats:
     try:
         if kind == "mixsyn":
             G, W1, wks, W2 = payload["G"], payload["W1"], payload["wks"], payload["W2"]
-            call = lambda: ct.mixsyn(G, W1, ct.tf([wks], [1.0]), W2)  # noqa: E731
+            control = ct.tf([wks], [1.0]) if wks else None
+            call = lambda: ct.mixsyn(G, W1, control, W2)  # noqa: E731
             timing, (K, _, (gamma, _)) = timed(call, repeats)
         else:
             P, nmeas, ncon = payload["P"], payload["nmeas"], payload["ncon"]
@@ -168,7 +170,8 @@ def hydraulic_problem(repeats: int) -> dict:
     rows["hinf_dgkf"]["control_weight"] = 1e-3
     attempts = []
     for wks in PEER_CONTROL_WEIGHTS:
-        result = run_peer("mixsyn", {"G": G, "W1": W1, "wks": wks, "W2": W2}, repeats)
+        result = run_peer("mixsyn", {"G": G, "W1": W1, "wks": wks, "W2": W2}, repeats,
+                          timeout=PEER_TIMEOUT if wks else 20.0)
         attempts.append({"control_weight": wks, "error": result.get("error")})
         if "error" not in result:
             result["control_weight"] = wks
@@ -363,9 +366,11 @@ def book_timings(root: Path) -> dict:
                           capture_output=True, text=True)
     results["pytest"] = {"seconds": time.perf_counter() - start, "returncode": done.returncode,
                          "summary": done.stdout.strip().splitlines()[-1] if done.stdout else ""}
+    # The console script beside this interpreter (a venv need not be activated).
+    book = shutil.which("jupyter-book", path=str(Path(sys.executable).parent)) or "jupyter-book"
     with tempfile.TemporaryDirectory() as output:
         start = time.perf_counter()
-        done = subprocess.run(["jupyter-book", "build", "book/", "--path-output", output],
+        done = subprocess.run([book, "build", "book/", "--path-output", output],
                               cwd=root, env=environment, capture_output=True, text=True)
         results["jupyter_book_build"] = {"seconds": time.perf_counter() - start,
                                          "returncode": done.returncode}

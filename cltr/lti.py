@@ -437,7 +437,7 @@ def linf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
     return HinfNorm(*_bruinsma_steinbuch(*balance_states(G.A, G.B, G.C), G.D, tol))
 
 
-def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 30
+def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60
                    ) -> tuple[NDArray, NDArray, NDArray]:
     """Diagonal state scaling (A, B, C) → (T⁻¹AT, T⁻¹B, CT) that balances rows and columns.
 
@@ -455,23 +455,22 @@ def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 30
     (0.745, 1.342)
     """
     A, B, C = A.copy(), B.copy(), C.copy()
-    n = A.shape[0]
     for _ in range(sweeps):
-        changed = False
-        for i in range(n):
-            column = np.hypot(np.linalg.norm(np.delete(A[:, i], i)), np.linalg.norm(C[:, i]))
-            row = np.hypot(np.linalg.norm(np.delete(A[i, :], i)), np.linalg.norm(B[i, :]))
-            if column == 0.0 or row == 0.0:
-                continue
-            factor = 2.0 ** np.round(np.log2(np.sqrt(row / column)))
-            if factor != 1.0:
-                A[:, i] *= factor
-                C[:, i] *= factor
-                A[i, :] /= factor
-                B[i, :] /= factor
-                changed = True
-        if not changed:
+        off_diagonal = A * A
+        np.fill_diagonal(off_diagonal, 0.0)
+        columns = np.sqrt(off_diagonal.sum(axis=0) + (C * C).sum(axis=0))
+        rows = np.sqrt(off_diagonal.sum(axis=1) + (B * B).sum(axis=1))
+        usable = (columns > 0.0) & (rows > 0.0)
+        # Every state is rescaled at once (a vectorized Jacobi sweep of Osborne's
+        # iteration); the sweeps repeat until no power of two changes.
+        exponent = np.zeros_like(columns)
+        exponent[usable] = np.round(0.5 * np.log2(rows[usable] / columns[usable]))
+        if not np.any(exponent):
             break
+        factor = 2.0 ** exponent
+        A *= factor[None, :] / factor[:, None]
+        C *= factor[None, :]
+        B /= factor[:, None]
     return A, B, C
 
 

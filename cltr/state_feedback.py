@@ -227,24 +227,17 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     weight = np.eye(P.n) if Q is None else as_matrix("Q", Q, (P.n, P.n))
     if np.linalg.eigvalsh((weight + weight.T) / 2).min() <= 0:
         raise InfeasibleGammaError("Q of (2.6.2-1) must be positive definite")
-    def design_at(level: float, data: ZhouKhargonekarData, eps: float, exact: bool
-                  ) -> HinfStateFeedback:
+    def design_at(level: float, data: ZhouKhargonekarData, eps: float) -> HinfStateFeedback:
         Kc, X = solve_at(P, data, eps, weight)
         closed = P.state_feedback_closed_loop(Kc)
         if not is_stable(closed):
             raise InfeasibleGammaError("A − B2 Kc is not stable")
-        if exact:
-            norm = hinf_norm(closed).norm
-            if not norm < level:
-                raise InfeasibleGammaError(f"‖T_cs‖∞ = {norm:.6g} is not below γ")
-        else:
-            # X > 0 beyond its error estimate: the theorem gives ‖T_cs‖∞ < γ. At the
-            # optimum X is only ≥ 0 to working accuracy; then test the norm directly.
-            if X.definiteness != "positive definite" and not hinf_norm_below(closed, level):
-                raise InfeasibleGammaError("‖T_cs‖∞ is not below γ")
-            norm = float("nan")
+        # X > 0 beyond its error estimate: the theorem gives ‖T_cs‖∞ < γ. At the optimum
+        # X is only ≥ 0 to working accuracy; then test the norm directly.
+        if X.definiteness != "positive definite" and not hinf_norm_below(closed, level):
+            raise InfeasibleGammaError("‖T_cs‖∞ is not below γ")
         return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=closed,
-                                 closed_loop_norm=norm, data=data, trials=())
+                                 closed_loop_norm=float("nan"), data=data, trials=())
 
     def attempt(level: float, exact: bool = False) -> HinfStateFeedback:
         data = zhou_khargonekar_data(P, level)
@@ -253,7 +246,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
 
         def feasible_at(index: int) -> HinfStateFeedback | None:
             try:
-                return design_at(level, data, EPSILONS[index], exact)
+                return design_at(level, data, EPSILONS[index])
             except RiccatiAccuracyError as exc:
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
                 roundoff.add(index)
@@ -285,7 +278,10 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                 low = middle + 1
             else:
                 high, best = middle, candidate
-        return best
+        norm = hinf_norm(best.closed_loop).norm          # the returned design: exactly
+        if not norm < level:
+            raise InfeasibleGammaError(f"γ = {level:.6g}: ‖T_cs‖∞ = {norm:.6g} is not below γ")
+        return replace(best, closed_loop_norm=norm)
 
     def describe(design: HinfStateFeedback) -> str:
         return f"feasible with ε = {design.eps:.0e}"
