@@ -10,19 +10,21 @@ weight. The results go to a JSON file (``data/bench/results.json`` by
 default) that the book's performance page plots; this is a benchmark, not a
 test, and nothing in ``pytest`` runs it.
 
-What is timed
--------------
+Notes
+-----
+What is timed:
+
 1. The hydraulic actuator (section 4.3 weights) and the large space structure
    (section 4.5): the time to the optimal γ (relative tolerance 10⁻⁴) of
-   :func:`cltr.hinf_cltr`, :func:`cltr.hinf_state_feedback`,
-   :func:`cltr.hinf_dgkf` and the peer, the γ each reports and the exact
+   :func:`cltr.recovery.hinf_cltr`, :func:`cltr.state_feedback.hinf_state_feedback`,
+   :func:`cltr.hinf.hinf_dgkf` and the peer, the γ each reports and the exact
    ‖T_zw‖∞ of the controller each returns, on the problem without any
    control weight.
 2. Seeded random stable plants with mixed-sensitivity weights, n = 4 … 256.
 3. The floor: the bare scipy Riccati solves of each method for its number of γ steps.
-4. :func:`cltr.hinf_norm` against slycot's AB13DD and a 10⁴-point grid.
+4. :func:`cltr.lti.hinf_norm` against slycot's AB13DD and a 10⁴-point grid.
 5. The whole book: ``pytest`` and a cold ``jupyter-book build``.
-6. :func:`cltr.hinf_state_feedback_discrete` against the bilinear route.
+6. :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete` against the bilinear route.
 """
 
 from __future__ import annotations
@@ -131,7 +133,7 @@ def _controller(result: dict) -> ct.StateSpace:
 # ----------------------------------------------------------------------------- problems
 
 def _exact_level(P: GeneralizedPlant, K: ct.StateSpace) -> dict[str, float]:
-    """‖T_zw‖∞ of the loop K closes on P, by :func:`cltr.hinf_norm` and by slycot's AB13DD."""
+    """‖T_zw‖∞ of the loop K closes on P, by :func:`cltr.lti.hinf_norm` and by slycot's AB13DD."""
     closed = P.closed_loop(K)
     if np.any(closed.poles().real >= 0):
         return {"cltr": np.inf, "linfnorm": np.inf}
@@ -300,7 +302,7 @@ def _weighted_plant(P: GeneralizedPlant) -> ct.StateSpace:
 
 
 def norm_comparison(repeats: int) -> list[dict]:
-    """:func:`cltr.hinf_norm` against ``control.linfnorm`` (slycot AB13DD) and a 10⁴-point grid."""
+    """:func:`cltr.lti.hinf_norm` against control.linfnorm (slycot AB13DD) and a 10⁴-point grid."""
     W1, W2 = hydraulic_weights(2.0)
     cases = {
         "hydraulic H∞/CLTR loop": hinf_cltr(augment(ct.ss(hydraulic_actuator()), ws=W1, wt=W2),
