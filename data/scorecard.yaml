@@ -401,7 +401,7 @@
     implied 9.4933(s+10)/(s+300), 0.069 % from 9.5(s+10)/(s+300); plant block equal to −G_o within 2.7e-5
   reason: compared by invariants (B and D blocks lost in the OCR, taken from the table's structure); the
     printed matrices were generated with a different γ than the text states
-  check: null
+  check: table_4_2
 - id: Table 4.3
   kind: table
   title: State Space Matrices for K(s)
@@ -414,7 +414,7 @@
     −0.001 vs ours −1.7e5, −3.1e3, …
   reason: the table is the H∞/CLTR compensator of 4.3.4 (B_K = K_f = e₃), not the toolbox's H∞ controller
     the text announces; its gain is not near the optimum
-  check: null
+  check: table_4_3
 - id: 4.2 K_c
   kind: number
   title: LQR gain K_c = [.2659 .1018 .4077 .0530]
