@@ -43,5 +43,6 @@ parts:
       - file: appendix_a
   - caption: Back matter
     chapters:
+      - file: failure_modes
       - file: api
       - file: bibliography

@@ -1,4 +1,8 @@
-"""Every kind of bad input raises a cltr exception whose message names the condition."""
+"""Every kind of bad input raises a cltr exception whose message names the condition.
+
+:data:`REFUSALS` is also the source of the book's failure-modes page, which
+runs each case and shows the exception and message a user sees.
+"""
 
 from __future__ import annotations
 
@@ -9,51 +13,97 @@ import pytest
 from cltr import (
     CLTRError,
     DimensionError,
+    GeneralizedPlant,
+    InfeasibleGammaError,
     NonFiniteError,
+    PlantAssumptionError,
     StabilizabilityError,
     TimeDomainError,
+    augment,
+    discrete_lqg_ltr,
+    hinf_cltr,
+    hinf_dgkf,
     hinf_norm,
+    hinf_state_feedback,
     internal_stability,
+    z_to_w,
 )
 from cltr.ltr import kalman_bucy_filter, lqg_ltr, lqr_loop_shaping
 from cltr.plants import TWO_BY_TWO_H, two_by_two_example
 
 G = two_by_two_example()
+#: A small H∞ problem: W₁ = 1/(s + .01) on S of 1/(s + 1), no control weight.
+MIXED = augment(ct.tf([1.0], [1.0, 1.0]), ws=ct.tf([1.0], [1.0, 0.01]), wt=0.5)
+#: x⁺ = Ax + Bu with CB = 0 (relative degree two): no perfect-recovery gain B(CB)⁻¹.
+DOUBLE_DELAY = ct.ss([[0.0, 1.0], [0.0, 0.5]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]], 1.0)
 
-
-@pytest.mark.parametrize("call, error, message", [
-    # wrong dimensions
-    (lambda: lqr_loop_shaping(G, np.ones((2, 3)), 1.0), DimensionError, "H must have shape"),
-    (lambda: lqg_ltr(ct.ss(G.A, G.B[:, :1], G.C, np.zeros((2, 1))), TWO_BY_TWO_H, 1.0, 10.0),
+#: (kind of bad input, what is wrong, call, exception, message pattern): the book's
+#: failure-modes page is generated from this table.
+REFUSALS = [
+    ("dimensions", "H with the wrong number of columns",
+     lambda: lqr_loop_shaping(G, np.ones((2, 3)), 1.0), DimensionError, "H must have shape"),
+    ("dimensions", "a non-square plant for LQG/LTR",
+     lambda: lqg_ltr(ct.ss(G.A, G.B[:, :1], G.C, np.zeros((2, 1))), TWO_BY_TWO_H, 1.0, 10.0),
      DimensionError, "must be square"),
-    (lambda: lqr_loop_shaping(([[0.0, 1.0]], [[1.0]], [[1.0]], [[0.0]]), [[1.0]], 1.0),
+    ("dimensions", "a non-square A",
+     lambda: lqr_loop_shaping(([[0.0, 1.0]], [[1.0]], [[1.0]], [[0.0]]), [[1.0]], 1.0),
      DimensionError, "G.A must be square"),
-    (lambda: internal_stability(G, np.ones((3, 2))), DimensionError, "K must map"),
-    # NaN and infinity
-    (lambda: lqr_loop_shaping(G, np.full((2, 4), np.nan), 1.0), NonFiniteError, "H has NaN"),
-    (lambda: hinf_norm(ct.ss([[np.inf]], [[1.0]], [[1.0]], [[0.0]])), NonFiniteError,
+    ("dimensions", "a controller with the wrong numbers of inputs and outputs",
+     lambda: internal_stability(G, np.ones((3, 2))), DimensionError, "K must map"),
+    ("NaN", "NaN in a weight",
+     lambda: lqr_loop_shaping(G, np.full((2, 4), np.nan), 1.0), NonFiniteError, "H has NaN"),
+    ("NaN", "an infinite entry in A",
+     lambda: hinf_norm(ct.ss([[np.inf]], [[1.0]], [[1.0]], [[0.0]])), NonFiniteError,
      "sys.A has NaN or infinite"),
-    (lambda: lqg_ltr(G, TWO_BY_TWO_H, float("nan"), 10.0), NonFiniteError, "rho must be finite"),
-    (lambda: lqg_ltr(G, TWO_BY_TWO_H, -1.0, 10.0), DimensionError, "rho must be positive"),
-    # wrong time domain
-    (lambda: lqg_ltr(ct.c2d(G, 0.1), TWO_BY_TWO_H, 1.0, 10.0), TimeDomainError,
+    ("NaN", "ρ = NaN",
+     lambda: lqg_ltr(G, TWO_BY_TWO_H, float("nan"), 10.0), NonFiniteError, "rho must be finite"),
+    ("dimensions", "ρ < 0",
+     lambda: lqg_ltr(G, TWO_BY_TWO_H, -1.0, 10.0), DimensionError, "rho must be positive"),
+    ("time domain", "a discrete plant for continuous LQG/LTR",
+     lambda: lqg_ltr(ct.c2d(G, 0.1), TWO_BY_TWO_H, 1.0, 10.0), TimeDomainError,
      "discrete-time system"),
-    (lambda: internal_stability(G, ct.c2d(ct.ss(-np.eye(2), np.eye(2), np.eye(2), 0 * np.eye(2)),
-                                          0.1)), TimeDomainError, "continuous-time system is"),
-    # unstabilizable / undetectable
-    (lambda: lqr_loop_shaping(([[1.0, 0.0], [0.0, -1.0]], [[0.0], [1.0]], [[1.0, 1.0]], [[0.0]]),
+    ("time domain", "a discrete controller on a continuous plant",
+     lambda: internal_stability(G, ct.c2d(ct.ss(-np.eye(2), np.eye(2), np.eye(2),
+                                                0 * np.eye(2)), 0.1)),
+     TimeDomainError, "continuous-time system is"),
+    ("time domain", "a discrete generalized plant for the continuous one-Riccati synthesis",
+     lambda: hinf_state_feedback(GeneralizedPlant(**{**MIXED.__dict__, "dt": 0.1})),
+     TimeDomainError, "needs a continuous generalized plant"),
+    ("unstabilizable", "(A, B) not stabilizable",
+     lambda: lqr_loop_shaping(([[1.0, 0.0], [0.0, -1.0]], [[0.0], [1.0]], [[1.0, 1.0]], [[0.0]]),
                               [[1.0, 1.0]], 1.0),
      StabilizabilityError, r"\(A, B\) is not stabilizable"),
-    (lambda: lqr_loop_shaping(([[1.0, 0.0], [0.0, -1.0]], [[1.0], [1.0]], [[1.0, 1.0]], [[0.0]]),
+    ("unstabilizable", "(A, H) not detectable",
+     lambda: lqr_loop_shaping(([[1.0, 0.0], [0.0, -1.0]], [[1.0], [1.0]], [[1.0, 1.0]], [[0.0]]),
                               [[0.0, 1.0]], 1.0),
      StabilizabilityError, r"\(A, H\) is not detectable"),
-    (lambda: kalman_bucy_filter(([[1.0, 0.0], [0.0, -1.0]], [[1.0], [1.0]], [[0.0, 1.0]],
+    ("unstabilizable", "(A, C) not detectable",
+     lambda: kalman_bucy_filter(([[1.0, 0.0], [0.0, -1.0]], [[1.0], [1.0]], [[0.0, 1.0]],
                                  [[0.0]]), 10.0),
      StabilizabilityError, r"\(A, C\) is not detectable"),
-    # not a system
-    (lambda: hinf_norm("G(s)"), DimensionError, "must be a StateSpace"),
-])
-def test_refusal_names_the_condition(call, error, message):
+    ("infeasible γ", "a level below the optimum",
+     lambda: hinf_state_feedback(MIXED, gamma=0.01), InfeasibleGammaError,
+     "no verified positive"),
+    ("D₁₂ rank", "DGKF without a control weight (D₁₂ = 0)",
+     lambda: hinf_dgkf(MIXED), PlantAssumptionError, "D12 of full column rank"),
+    ("D₂₁", "H∞/CLTR with D₂₁ not square",
+     lambda: hinf_cltr(GeneralizedPlant(A=[[-1.0]], B1=[[1.0, 0.0]], B2=[[1.0]], C1=[[1.0]],
+                                        C2=[[1.0]], D21=[[0.0, 1.0]])),
+     PlantAssumptionError, "D21 square and invertible"),
+    ("det CB = 0", "perfect discrete recovery on a plant with CB = 0",
+     lambda: discrete_lqg_ltr(DOUBLE_DELAY, [[1.0, 0.0]], 1.0), PlantAssumptionError,
+     "det CB"),
+    ("α ≤ 0", "a bilinear transformation with α = 0",
+     lambda: z_to_w(ct.c2d(ct.ss(ct.tf([1.0], [1.0, 1.0])), 0.1), alpha=0.0), DimensionError,
+     "must be positive"),
+    ("not a system", "a string where a system is expected",
+     lambda: hinf_norm("G(s)"), DimensionError, "must be a StateSpace"),
+]
+
+
+@pytest.mark.parametrize("kind, what, call, error, message", REFUSALS,
+                         ids=[f"{kind}: {what}" for kind, what, *_ in REFUSALS])
+def test_refusal_names_the_condition(kind, what, call, error, message):
     with pytest.raises(error, match=message) as info:
         call()
     assert isinstance(info.value, CLTRError)
