@@ -38,6 +38,7 @@ sphinx:
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
+    - sphinx-mathjax-offline          # MathJax 3 copied into _static: equations render offline
   config:
     nb_render_markdown_format: myst    # Markdown outputs (the scorecard) may hold tables
     autodoc_typehints: none
