@@ -35,6 +35,8 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  local_extensions:
+    offline_book: _ext                # no thebe scripts, no theme-mode console error
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
