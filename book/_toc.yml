@@ -5,6 +5,7 @@ parts:
     chapters:
       - file: notation
       - file: scorecard
+      - file: block_diagrams
   - caption: Chapter 2 — continuous-time LQG/LTR
     chapters:
       - file: ch2/index

@@ -73,20 +73,26 @@ def browser() -> Iterator[webdriver.Chrome]:
     driver.quit()
 
 
-#: Waits for MathJax (where the page loads it) and reports what the checks need.
+#: Polls (up to 30 s) until the page has loaded, every image has settled and every
+#: equation holds a rendered MathJax container, then reports what the checks need.
 INSPECT = """
 const done = arguments[arguments.length - 1];
-const finish = () => {
+const deadline = Date.now() + 30000;
+const report = () => {
   const images = [...document.images].filter(i => !(i.complete && i.naturalWidth > 0))
                                       .map(i => i.src);
   const math = [...document.querySelectorAll('.math')];
   const unrendered = math.filter(m => !m.querySelector('mjx-container')).length;
   const errors = document.querySelectorAll('mjx-merror, .MathJax_Error').length;
-  done({images, math: math.length, unrendered, errors, text: document.body.innerText});
+  return {images, math: math.length, unrendered, errors, text: document.body.innerText};
 };
-if (window.MathJax && MathJax.startup && MathJax.startup.promise) {
-  MathJax.startup.promise.then(finish, finish);
-} else { finish(); }
+const poll = () => {
+  const now = report();
+  const settled = document.readyState === 'complete' && now.unrendered === 0
+                  && now.images.length === 0;
+  if (settled || Date.now() > deadline) { done(now); } else { setTimeout(poll, 100); }
+};
+poll();
 """
 
 
@@ -121,7 +127,9 @@ def test_every_thesis_figure_and_table_number_is_on_a_chapter_4_page(server, bro
 
 def test_the_scorecard_table_has_one_row_per_item(server, browser):
     browser.get(server + "scorecard.html")
+    browser.execute_async_script(INSPECT)             # the page (and MathJax) settled
     rows = browser.execute_script(
-        "const t = [...document.querySelectorAll('table')].find(t => "
-        "t.innerText.includes('status')); return t ? t.tBodies[0].rows.length : -1;")
+        "const t = [...document.querySelectorAll('table')].find(t => t.tHead && "
+        "t.tHead.textContent.includes('status')); "
+        "return t ? t.querySelectorAll('tbody > tr').length : -1;")
     assert rows == len(load_scorecard())
