@@ -51,7 +51,9 @@ __all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "r
 EPSILONS = tuple(10.0 ** -k for k in range(0, 13))
 #: Grid indices probed to decide feasibility at a γ: the smallest ε, then 10⁻⁹ if the
 #: smallest fails for round-off alone (residual too large). Both ε-terms of (2.6.2-1)
-#: shrink with ε, so a γ feasible for some ε of the grid is feasible for the smallest.
+#: shrink with ε, so in exact arithmetic a γ feasible for some ε of the grid is
+#: feasible for the smallest; in floating point the smallest can fail by round-off
+#: (seen on the large space structure), which the fallback catches.
 PROBES = (len(EPSILONS) - 1, len(EPSILONS) - 4)
 
 
@@ -193,8 +195,9 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     one Riccati solve per γ of the search, with ‖T_cs‖∞ < γ taken from the
     theorem when X > 0 and tested by one Hamiltonian eigenvalue problem
     (:func:`cltr.lti.hinf_norm_below`) when X is only ≥ 0. At the final γ the
-    largest feasible ε is found by bisection over the grid and the norm is
-    computed exactly.
+    largest feasible ε is found by bisection over the grid — which relies on the
+    same monotonicity; on every reference problem of the book it picks the ε the
+    thesis's top-down scan picks — and the norm is computed exactly.
 
     Parameters
     ----------
