@@ -47,10 +47,9 @@ import numpy as np
 import scipy
 import scipy.linalg as sla
 
-from cltr.bilinear import z_to_w
 from cltr.data_paths import data_dir
 from cltr.discrete_state_feedback import hinf_state_feedback_discrete
-from cltr.figures_discrete_sf import discrete_hydraulic_plant
+from cltr.figures_discrete_sf import bilinear_image, discrete_hydraulic_plant, route_summary
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
 from cltr.lti import hinf_norm, singular_values
@@ -342,17 +341,11 @@ def discrete_routes(sizes: Sequence[int], repeats: int) -> list[dict]:
             ct.c2d(P.ss, 0.05, "zoh"), nw=P.nw, nu=P.nu, ny=P.ny), 0.025)
     rows = []
     for name, (Pz, alpha) in problems.items():
-        Pw = GeneralizedPlant.from_statespace(z_to_w(Pz.ss, alpha), nw=Pz.nw, nu=Pz.nu, ny=Pz.ny)
         row: dict[str, object] = {"problem": name, "states": Pz.n}
         for route, method, plant in (("direct", hinf_state_feedback_discrete, Pz),
-                                     ("bilinear", hinf_state_feedback, Pw)):
+                                     ("bilinear", hinf_state_feedback, bilinear_image(Pz, alpha))):
             timing, design = timed(lambda m=method, p=plant: m(p, tol=GAMMA_TOL), repeats)
-            row[route] = {"timing": timing, "gamma": design.gamma,
-                          "closed_loop_norm": design.closed_loop_norm,
-                          "relative_residual": design.X.relative_residual,
-                          "forward_error_over_norm": design.X.forward_error
-                          / np.linalg.norm(design.X.X, 2),
-                          "gain_norm": float(np.linalg.norm(design.Kc, 2))}
+            row[route] = {"timing": timing, **route_summary(design)}
         rows.append(row)
     return rows
 

@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from cltr.generalized import augment
-from cltr.hinf import hinf_dgkf
+from cltr.hinf import HinfDesign, hinf_dgkf
 from cltr.lti import (
     bandwidth,
     crossing_frequencies,
@@ -30,7 +30,13 @@ from cltr.lti import (
     loop_sensitivities,
     singular_values,
 )
-from cltr.ltr import crossover_estimate, kalman_equality, lqg_ltr, lqr_loop_shaping
+from cltr.ltr import (
+    LQGLTRDesign,
+    crossover_estimate,
+    kalman_equality,
+    lqg_ltr,
+    lqr_loop_shaping,
+)
 from cltr.observer_design import appendix_a_observer, minimum_norm_observer_gain
 from cltr.observers import (
     full_order_observer,
@@ -39,11 +45,12 @@ from cltr.observers import (
     recovery_error,
 )
 from cltr.plants import TWO_BY_TWO_H, hydraulic_actuator, two_by_two_example
-from cltr.recovery import hinf_cltr
+from cltr.recovery import HinfCLTRDesign, hinf_cltr
 from cltr.state_feedback import hinf_state_feedback
 
 __all__ = [
     "FIGURES",
+    "ComparedDesigns",
     "FigureData",
     "appendix_a_example",
     "cltr_plants",
@@ -79,6 +86,23 @@ class FigureData:
     arrays: dict[str, NDArray[np.float64]]
     diagnostics: dict[str, float] = field(default_factory=dict)
     tolerances: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class ComparedDesigns:
+    """An example's LQG/LTR, H∞ (DGKF) and H∞/CLTR designs and the plant they close."""
+
+    lqg: LQGLTRDesign
+    lqg_controller: ct.StateSpace
+    hinf: HinfDesign
+    cltr: HinfCLTRDesign
+    plant: ct.StateSpace
+
+    def sensitivities(self, name: str) -> tuple[ct.StateSpace, ct.StateSpace]:
+        """(S, T) of the loop closed by design ``name`` ("lqg", "hinf" or "cltr") with the plant."""
+        controller = {"lqg": self.lqg_controller, "hinf": self.hinf.controller,
+                      "cltr": self.cltr.controller}[name]
+        return loop_sensitivities(self.plant, controller)
 
 
 def floats(value: object) -> NDArray[np.float64]:

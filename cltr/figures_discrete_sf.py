@@ -27,7 +27,8 @@ from cltr.figures_discrete_hydraulic import DISCRETE_HYDRAULIC_PERIOD, w_plane_p
 from cltr.generalized import GeneralizedPlant
 from cltr.state_feedback import hinf_state_feedback
 
-__all__ = ["FIGURES", "direct_versus_bilinear", "discrete_hydraulic_plant"]
+__all__ = ["FIGURES", "bilinear_image", "direct_versus_bilinear", "discrete_hydraulic_plant",
+           "route_summary"]
 
 GAMMA_TOL = 1e-4
 
@@ -39,20 +40,26 @@ def discrete_hydraulic_plant() -> GeneralizedPlant:
     return GeneralizedPlant.from_statespace(Pz, nw=Pw.nw, nu=Pw.nu, ny=Pw.ny)
 
 
+def bilinear_image(Pz: GeneralizedPlant, alpha: float) -> GeneralizedPlant:
+    """The w-plane plant of a discrete generalized plant (:func:`cltr.bilinear.z_to_w`)."""
+    return GeneralizedPlant.from_statespace(z_to_w(Pz.ss, alpha), nw=Pz.nw, nu=Pz.nu, ny=Pz.ny)
+
+
+def route_summary(design: object) -> dict[str, float]:
+    """What both routes are compared by: level, exact norm, Riccati accuracy, gain size."""
+    X = design.X
+    return {"gamma": design.gamma, "closed_loop_norm": design.closed_loop_norm,
+            "relative_residual": X.relative_residual,
+            "forward_error_over_norm": X.forward_error / np.linalg.norm(X.X, 2),
+            "X_condition": float(np.linalg.cond(X.X)),
+            "gain_norm": float(np.linalg.norm(design.Kc, 2)),
+            "trials": float(len(design.trials))}
+
+
 def _route_rows(Pz: GeneralizedPlant, alpha: float) -> dict[str, np.ndarray]:
-    direct = hinf_state_feedback_discrete(Pz, tol=GAMMA_TOL)
-    Pw = GeneralizedPlant.from_statespace(z_to_w(Pz.ss, alpha), nw=Pz.nw, nu=Pz.nu, ny=Pz.ny)
-    bilinear = hinf_state_feedback(Pw, tol=GAMMA_TOL)
-    return {"gamma": floats([direct.gamma, bilinear.gamma]),
-            "closed_loop_norm": floats([direct.closed_loop_norm, bilinear.closed_loop_norm]),
-            "relative_residual": floats([direct.X.relative_residual,
-                                         bilinear.X.relative_residual]),
-            "forward_error_over_norm": floats([
-                direct.X.forward_error / np.linalg.norm(direct.X.X, 2),
-                bilinear.X.forward_error / np.linalg.norm(bilinear.X.X, 2)]),
-            "X_condition": floats([np.linalg.cond(direct.X.X), np.linalg.cond(bilinear.X.X)]),
-            "gain_norm": floats([np.linalg.norm(direct.Kc, 2), np.linalg.norm(bilinear.Kc, 2)]),
-            "trials": floats([len(direct.trials), len(bilinear.trials)])}
+    direct = route_summary(hinf_state_feedback_discrete(Pz, tol=GAMMA_TOL))
+    bilinear = route_summary(hinf_state_feedback(bilinear_image(Pz, alpha), tol=GAMMA_TOL))
+    return {key: floats([direct[key], bilinear[key]]) for key in direct}
 
 
 def direct_versus_bilinear() -> FigureData:

@@ -24,21 +24,20 @@ import control as ct
 import numpy as np
 
 from cltr.errors import RiccatiError
-from cltr.figures import FigureData, floats
+from cltr.figures import ComparedDesigns, FigureData, floats
 from cltr.generalized import GeneralizedPlant, augment
-from cltr.hinf import HinfDesign, hinf_dgkf
+from cltr.hinf import hinf_dgkf
 from cltr.lti import (
     bandwidth,
     compare_systems,
     crossing_frequencies,
     frequency_response,
     hinf_norm,
-    loop_sensitivities,
     singular_values,
 )
-from cltr.ltr import LQGLTRDesign, lqg_ltr
+from cltr.ltr import lqg_ltr
 from cltr.plants import hydraulic_actuator, hydraulic_actuator_with_integrator, hydraulic_weights
-from cltr.recovery import HinfCLTRDesign, hinf_cltr, observer_compensator
+from cltr.recovery import hinf_cltr, observer_compensator
 from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
 from cltr.thesis import printed
 
@@ -64,20 +63,8 @@ GAMMA_TOL = 1e-4
 
 
 @dataclass(frozen=True)
-class HydraulicDesigns:
+class HydraulicDesigns(ComparedDesigns):
     """The three section-4.3 designs and the loops they close with G_o."""
-
-    lqg: LQGLTRDesign
-    lqg_controller: ct.StateSpace
-    hinf: HinfDesign
-    cltr: HinfCLTRDesign
-    plant: ct.StateSpace
-
-    def sensitivities(self, name: str) -> tuple[ct.StateSpace, ct.StateSpace]:
-        """(S, T) of the loop closed by design ``name`` ("lqg", "hinf" or "cltr") with G_o."""
-        controller = {"lqg": self.lqg_controller, "hinf": self.hinf.controller,
-                      "cltr": self.cltr.controller}[name]
-        return loop_sensitivities(self.plant, controller)
 
 
 @cache

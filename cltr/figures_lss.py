@@ -23,14 +23,14 @@ import control as ct
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
-from cltr.figures import FigureData, floats
+from cltr.figures import ComparedDesigns, FigureData, floats
 from cltr.figures_mass_spring import fit_rho
 from cltr.generalized import GeneralizedPlant, augment
-from cltr.hinf import HinfDesign, hinf_dgkf
-from cltr.lti import balance_states, bandwidth, hinf_norm, loop_sensitivities, singular_values
-from cltr.ltr import LQGLTRDesign, lqg_ltr
+from cltr.hinf import hinf_dgkf
+from cltr.lti import balance_states, bandwidth, hinf_norm, singular_values
+from cltr.ltr import lqg_ltr
 from cltr.plants import LSS_SOURCE, large_space_structure, lss_weights, lss_with_integrators
-from cltr.recovery import HinfCLTRDesign, hinf_cltr
+from cltr.recovery import hinf_cltr
 from cltr.riccati import RiccatiSolution
 from cltr.thesis import printed
 
@@ -76,22 +76,11 @@ def _fit_q(G: ct.StateSpace, H: np.ndarray, rho: float) -> float:
 
 
 @dataclass(frozen=True)
-class LSSDesigns:
-    """The three section-4.5 designs and the loops they close with G."""
+class LSSDesigns(ComparedDesigns):
+    """The three section-4.5 designs and the loops they close with G, with the fitted ρ and q."""
 
-    lqg: LQGLTRDesign
-    lqg_controller: ct.StateSpace
-    hinf: HinfDesign
-    cltr: HinfCLTRDesign
-    plant: ct.StateSpace
     rho: float
     q: float
-
-    def sensitivities(self, name: str) -> tuple[ct.StateSpace, ct.StateSpace]:
-        """(S, T) of the loop closed by design ``name`` ("lqg", "hinf" or "cltr")."""
-        controller = {"lqg": self.lqg_controller, "hinf": self.hinf.controller,
-                      "cltr": self.cltr.controller}[name]
-        return loop_sensitivities(self.plant, controller)
 
 
 @cache

@@ -121,10 +121,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     items = select(entries, args.only)
     args.out.mkdir(parents=True, exist_ok=True)
     failures = []
+    computed: dict[str, FigureData] = {}   # items sharing a check (Appendix B) share one run
     for number, entry in enumerate(items, start=1):
         start = time.perf_counter()
-        data = FIGURES[entry.check]()
-        write_item(entry, data, args.out)
+        if entry.check not in computed:
+            computed[entry.check] = FIGURES[entry.check]()
+            write_item(entry, computed[entry.check], args.out)
+        data = computed[entry.check]
         check = check_reference(data)
         agreement = entry.printed_agreement(data)
         ok = check.passed and (agreement is None or agreement.reproduced)
