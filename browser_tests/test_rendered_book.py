@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pytest
 
-from cltr.scorecard import load_scorecard
+from cltr.thesis.scorecard import load_scorecard
 
 ROOT = Path(__file__).resolve().parents[1]
 HTML = Path(os.environ.get("CLTR_BOOK_HTML", ROOT / "book" / "_build" / "html"))

@@ -32,6 +32,7 @@ verification, ...).
 """
 
 from cltr.bilinear import w_to_z, z_to_w
+from cltr.comparison import SystemComparison, compare_systems
 from cltr.discrete import (
     discrete_lqg_ltr,
     discrete_lqr,
@@ -57,20 +58,14 @@ from cltr.errors import (
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import HinfDesign, hinf_dgkf
 from cltr.lti import (
-    HinfNorm,
     InternalStability,
-    SystemComparison,
     bandwidth,
-    compare_systems,
     crossing_frequencies,
     frequency_grid,
     frequency_response,
-    hinf_norm,
     internal_stability,
     is_stable,
-    linf_norm,
     loop_sensitivities,
-    minimal_realization,
     singular_values,
 )
 from cltr.ltr import (
@@ -85,6 +80,7 @@ from cltr.ltr import (
     lqg_ltr,
     lqr_loop_shaping,
 )
+from cltr.norms import HinfNorm, hinf_norm, linf_norm
 from cltr.observer_design import appendix_a_observer, minimum_norm_observer_gain
 from cltr.observers import (
     LuenbergerObserver,
@@ -94,6 +90,7 @@ from cltr.observers import (
     recovery_error,
     state_feedback_loop,
 )
+from cltr.realization import minimal_realization
 from cltr.recovery import HinfCLTRDesign, hinf_cltr
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
 from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback

@@ -4,7 +4,7 @@ Commands
 --------
 reproduce
     Regenerate every thesis figure and table as PNG, PDF and CSV
-    (:mod:`cltr.reproduce`); ``python -m cltr reproduce --help`` explains it.
+    (:mod:`cltr.thesis.reproduce`); ``python -m cltr reproduce --help`` explains it.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not argv or argv[0] not in COMMANDS:
         print("usage: python -m cltr {reproduce} [options]   (python -m cltr reproduce --help)")
         return 2
-    from cltr import reproduce
+    from cltr.thesis import reproduce
 
     return reproduce.main(argv[1:])
 

@@ -22,7 +22,7 @@ What is timed:
    control weight.
 2. Seeded random stable plants with mixed-sensitivity weights, n = 4 … 256.
 3. The floor: the bare scipy Riccati solves of each method for its number of γ steps.
-4. :func:`cltr.lti.hinf_norm` against slycot's AB13DD and a 10⁴-point grid.
+4. :func:`cltr.norms.hinf_norm` against slycot's AB13DD and a 10⁴-point grid.
 5. The whole book: ``pytest`` and a cold ``jupyter-book build``.
 6. :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete` against the bilinear route.
 """
@@ -47,15 +47,21 @@ import numpy as np
 import scipy
 import scipy.linalg as sla
 
-from cltr.data_paths import data_dir
 from cltr.discrete_state_feedback import hinf_state_feedback_discrete
-from cltr.figures_discrete_sf import bilinear_image, discrete_hydraulic_plant, route_summary
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
-from cltr.lti import hinf_norm, singular_values
-from cltr.plants import hydraulic_actuator, hydraulic_weights, large_space_structure, lss_weights
+from cltr.lti import singular_values
+from cltr.norms import hinf_norm
 from cltr.recovery import hinf_cltr
 from cltr.state_feedback import hinf_state_feedback, riccati_matrices, zhou_khargonekar_data
+from cltr.thesis.chapter5 import bilinear_image, discrete_hydraulic_plant, route_summary
+from cltr.thesis.data_paths import data_dir
+from cltr.thesis.plants import (
+    hydraulic_actuator,
+    hydraulic_weights,
+    large_space_structure,
+    lss_weights,
+)
 
 __all__ = ["GAMMA_TOL", "SIZES", "main", "random_mixed_sensitivity_plant", "timed"]
 
@@ -132,7 +138,7 @@ def _controller(result: dict) -> ct.StateSpace:
 # ----------------------------------------------------------------------------- problems
 
 def _exact_level(P: GeneralizedPlant, K: ct.StateSpace) -> dict[str, float]:
-    """‖T_zw‖∞ of the loop K closes on P, by :func:`cltr.lti.hinf_norm` and by slycot's AB13DD."""
+    """‖T_zw‖∞ of the loop K closes on P, by :func:`cltr.norms.hinf_norm` and by slycot's AB13DD."""
     closed = P.closed_loop(K)
     if np.any(closed.poles().real >= 0):
         return {"cltr": np.inf, "linfnorm": np.inf}
@@ -301,7 +307,7 @@ def _weighted_plant(P: GeneralizedPlant) -> ct.StateSpace:
 
 
 def norm_comparison(repeats: int) -> list[dict]:
-    """:func:`cltr.lti.hinf_norm` against control.linfnorm (slycot AB13DD) and a 10⁴-point grid."""
+    """:func:`cltr.norms.hinf_norm` against control.linfnorm (AB13DD) and a 10⁴-point grid."""
     W1, W2 = hydraulic_weights(2.0)
     cases = {
         "hydraulic H∞/CLTR loop": hinf_cltr(augment(ct.ss(hydraulic_actuator()), ws=W1, wt=W2),

@@ -28,15 +28,11 @@ from numpy.typing import ArrayLike, NDArray
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.errors import DimensionError, PlantAssumptionError
 from cltr.generalized import augment
-from cltr.lti import (
-    frequency_response,
-    hinf_norm,
-    linf_norm,
-    loop_sensitivities,
-    minimal_realization,
-)
+from cltr.lti import frequency_response, loop_sensitivities
 from cltr.ltr import KalmanEquality, LQRDesign, kalman_equality, lqr_design
+from cltr.norms import hinf_norm, linf_norm
 from cltr.observers import strictly_proper_plant
+from cltr.realization import minimal_realization
 from cltr.recovery import HinfCLTRDesign, hinf_cltr
 from cltr.riccati import RiccatiSolution, solve_dare
 from cltr.validation import (
@@ -240,7 +236,7 @@ BOUNDARY_TOLERANCE = 1e-6
 
 
 def _exact_difference_norm(first: ct.StateSpace, second: ct.StateSpace) -> float:
-    """Sup over the unit circle of σ̄(first − second), exact (:func:`cltr.lti.linf_norm`).
+    """Sup over the unit circle of σ̄(first − second), exact (:func:`cltr.norms.linf_norm`).
 
     For an unstable plant L and KG share its unstable poles, which cancel in
     the difference's transfer function; the L∞ norm measures it without

@@ -35,7 +35,8 @@ from numpy.typing import NDArray
 from cltr.errors import CLTRError, InfeasibleGammaError
 from cltr.gamma_search import GammaTrial, bisect_gamma, confirm_gamma
 from cltr.generalized import GeneralizedPlant
-from cltr.lti import hinf_norm, is_stable
+from cltr.lti import is_stable
+from cltr.norms import hinf_norm
 from cltr.riccati import RiccatiSolution, solve_dare
 from cltr.validation import require_stabilizable
 
@@ -96,7 +97,7 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
     During the γ bisection a level is feasible when the Riccati equation has a
     verified stabilizing X ≥ 0 and Δ, N_uu > 0 (the theorem's conditions); the
     final γ is then confirmed by the exact ‖T_zw‖∞ on the unit circle
-    (:func:`cltr.lti.hinf_norm`), raised by steps of tol if round-off at the
+    (:func:`cltr.norms.hinf_norm`), raised by steps of tol if round-off at the
     optimum makes it fail (:func:`cltr.gamma_search.confirm_gamma`).
 
     Parameters

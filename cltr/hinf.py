@@ -31,7 +31,8 @@ from cltr.errors import (
 )
 from cltr.gamma_search import GammaTrial, bisect_gamma, confirm_gamma
 from cltr.generalized import GeneralizedPlant
-from cltr.lti import hinf_norm, hinf_norm_below, is_stable
+from cltr.lti import is_stable
+from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import RiccatiSolution, solve_care
 from cltr.validation import require_detectable, require_stabilizable
 

@@ -1,4 +1,4 @@
-"""Matplotlib helpers that draw :mod:`cltr.figures` data in the thesis's style.
+"""Matplotlib helpers that draw :mod:`cltr.thesis.chapter2` data in the thesis's style.
 
 Singular values are plotted in dB against frequency in rad/s on a logarithmic
 axis, as in every frequency-domain figure of the thesis.

@@ -35,7 +35,8 @@ from numpy.typing import NDArray
 
 from cltr.errors import PlantAssumptionError, UnstableSystemError
 from cltr.generalized import GeneralizedPlant
-from cltr.lti import hinf_norm, is_stable
+from cltr.lti import is_stable
+from cltr.norms import hinf_norm
 from cltr.observer_design import MinimumNormGain, minimum_norm_observer_gain
 from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
 from cltr.validation import require_detectable, unstable_region

@@ -39,7 +39,8 @@ from numpy.typing import ArrayLike, NDArray
 from cltr.errors import InfeasibleGammaError, RiccatiAccuracyError, RiccatiError
 from cltr.gamma_search import GammaTrial, bisect_gamma, confirm_gamma
 from cltr.generalized import GeneralizedPlant
-from cltr.lti import hinf_norm, hinf_norm_below, is_stable
+from cltr.lti import is_stable
+from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import RiccatiSolution, solve_care
 from cltr.validation import as_matrix, require_stabilizable
 
@@ -194,7 +195,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     γ is decided by the smallest ε (with 10⁻⁹ as a fallback against round-off):
     one Riccati solve per γ of the search, with ‖T_cs‖∞ < γ taken from the
     theorem when X > 0 and tested by one Hamiltonian eigenvalue problem
-    (:func:`cltr.lti.hinf_norm_below`) when X is only ≥ 0. At the final γ the
+    (:func:`cltr.norms.hinf_norm_below`) when X is only ≥ 0. At the final γ the
     largest feasible ε is found by bisection over the grid — which relies on the
     same monotonicity; on every reference problem of the book it picks the ε the
     thesis's top-down scan picks — and the norm is computed exactly.

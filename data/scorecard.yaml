@@ -6,7 +6,7 @@
 #   deviates             with the measured difference, the closest reproduction and the
 #                        best-supported explanation in `reason`
 #   not yet              not attempted; `issue` names the issue that will
-# `check` (for reproduced entries) names the cltr.reference figure whose reference check
+# `check` (for reproduced entries) names the cltr.thesis.reference figure whose reference check
 # must keep passing; tests/test_scorecard.py runs it.
 # Titles and pages are those of the thesis's List of Figures / List of Tables.
 - id: Fig. 4.2

@@ -29,7 +29,7 @@ from cltr import (
     z_to_w,
 )
 from cltr.ltr import kalman_bucy_filter, lqg_ltr, lqr_loop_shaping
-from cltr.plants import TWO_BY_TWO_H, two_by_two_example
+from cltr.thesis.plants import TWO_BY_TWO_H, two_by_two_example
 
 G = two_by_two_example()
 #: A small H∞ problem: W₁ = 1/(s + .01) on S of 1/(s + 1), no control weight.

@@ -176,7 +176,7 @@ def test_recovery_error_stays_finite_when_a_double_integrator_does_not_reduce():
     # The ZOH double mass–spring has a double pole at z = 1 (a Jordan block): at
     # q = 1e4 a minimal realization at the tightest tolerance keeps it, and the
     # eigenvalues scattered by ~1e-8 used to give a "norm" of 5e16.
-    from cltr.figures_discrete_mass_spring import discrete_mass_spring_design
+    from cltr.thesis.discrete_mass_spring import discrete_mass_spring_design
 
     errors = [discrete_mass_spring_design(q).recovery_error for q in (3e3, 1e4, 3e4)]
     assert np.all(np.isfinite(errors))

@@ -15,7 +15,7 @@ from cltr import (
     hinf_state_feedback,
     hinf_state_feedback_discrete,
 )
-from cltr.lti import hinf_norm, hinf_norm_below
+from cltr.norms import hinf_norm, hinf_norm_below
 
 
 def random_discrete_plant(seed: int) -> GeneralizedPlant:

@@ -17,7 +17,7 @@ from cltr.ltr import (
     lqg_ltr,
     lqr_loop_shaping,
 )
-from cltr.plants import TWO_BY_TWO_H, two_by_two_example
+from cltr.thesis.plants import TWO_BY_TWO_H, two_by_two_example
 from tests.conftest import minimum_phase_square_plant
 
 W = np.logspace(-2, 3, 120)

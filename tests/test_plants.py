@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from cltr import DimensionError, NonFiniteError
-from cltr.lti import compare_systems
-from cltr.plants import (
+from cltr.comparison import compare_systems
+from cltr.thesis.plants import (
     companion_realization,
     double_mass_spring,
     hydraulic_actuator,
@@ -67,7 +67,7 @@ def test_large_space_structure_is_stable_and_its_integrators_come_first():
 def test_the_balancing_weight_balances_both_singular_values_at_both_ends():
     # s·H(sI − A_α)⁻¹B_α → H_lᵀ ≈ I as s → ∞ and → H_lᵀ − H_kᵀA_g⁻¹B_g ≈ 1.5 I as s → 0:
     # a multiple of the identity at each end, so the two singular values coincide there.
-    from cltr.figures_lss import balancing_weight
+    from cltr.thesis.large_space_structure import balancing_weight
 
     Ga = lss_with_integrators()
     loop = ct.ss(Ga.A, Ga.B, balancing_weight(large_space_structure()), 0.0)

@@ -6,9 +6,9 @@ import csv
 
 import pytest
 
-from cltr import reproduce
 from cltr.__main__ import main as cltr_main
-from cltr.reference import ReferenceCheck
+from cltr.thesis import reproduce
+from cltr.thesis.reference import ReferenceCheck
 
 
 def test_named_items_are_written_with_their_curves(tmp_path, capsys):

@@ -8,8 +8,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from cltr import DimensionError, NonFiniteError, RiccatiError, solve_care, solve_dare
-from cltr.plants import two_by_two_example
 from cltr.riccati import definiteness
+from cltr.thesis.plants import two_by_two_example
 
 
 def random_problem(seed: int, n: int, m: int):

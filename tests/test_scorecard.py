@@ -6,8 +6,8 @@ import pytest
 import yaml
 
 from cltr import CLTRError
-from cltr.reference import data_dir
-from cltr.scorecard import STATUSES, counts, load_scorecard, markdown_table, verify
+from cltr.thesis.reference import data_dir
+from cltr.thesis.scorecard import STATUSES, counts, load_scorecard, markdown_table, verify
 
 
 def test_every_chapter_4_figure_table_and_appendix_b_is_listed():

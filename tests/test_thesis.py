@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from cltr import CLTRError, DimensionError
-from cltr.data_paths import data_dir
-from cltr.thesis import compare_printed, half_unit, printed, printed_file
+from cltr.thesis.data_paths import data_dir
+from cltr.thesis.printed import compare_printed, half_unit, printed, printed_file
 
 SEED = Path(__file__).resolve().parents[2] / "shared" / "seed" / "000_369575c8dc03f69c.txt"
 FILES = sorted(path.stem for path in (data_dir() / "thesis").glob("*.yaml"))

@@ -2,7 +2,7 @@
 
 The nominal model is the ZOH (T_s = 1 s) of the continuous model that
 reproduces section 4.2's gains, G(s) = (bs + k)/(s²(s² + bs + k)), realized in
-the controller-canonical form of G(z) (:func:`cltr.plants.zoh_companion`).
+the controller-canonical form of G(z) (:func:`cltr.thesis.plants.zoh_companion`).
 With the printed H = [0 1 −.6093 .7788] and ρ = 800 — the continuous
 example's ρ, not the printed 10 — the LQR gain reproduces every printed digit
 of K_c. G_o(z) has a zero at z = −6.10, so the perfect-recovery gain
@@ -23,11 +23,11 @@ from scipy.optimize import minimize_scalar
 
 from cltr.discrete import DiscreteLQGLTR, discrete_lqg_ltr, discrete_lqr
 from cltr.discrete import multiplicative_uncertainty_bound as bound_over
-from cltr.figures import FigureData, floats
-from cltr.figures_mass_spring import FAMILY, MASS_SPRING_RHO, STEP_CASES
 from cltr.lti import frequency_response, is_stable
-from cltr.plants import double_mass_spring, zoh_companion
-from cltr.thesis import compare_printed, printed
+from cltr.thesis.double_mass_spring import FAMILY, MASS_SPRING_RHO, STEP_CASES
+from cltr.thesis.figure_data import FigureData, floats
+from cltr.thesis.plants import double_mass_spring, zoh_companion
+from cltr.thesis.printed import compare_printed, printed
 
 __all__ = ["DISCRETE_MASS_SPRING_Q", "FIGURES", "SAMPLING_PERIOD", "discrete_mass_spring",
            "discrete_mass_spring_design", "discrete_mass_spring_puzzle",

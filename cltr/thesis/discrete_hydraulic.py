@@ -19,12 +19,13 @@ import numpy as np
 
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.discrete import DiscreteHinfCLTR, hinf_cltr_discrete
-from cltr.figures import FigureData, floats, root_arrays
-from cltr.figures_hydraulic import GAMMA_TOL, HYDRAULIC_GAMMA
 from cltr.generalized import GeneralizedPlant, augment
-from cltr.lti import frequency_response, hinf_norm, loop_sensitivities, singular_values
-from cltr.plants import hydraulic_actuator, hydraulic_weights, zoh_companion
-from cltr.thesis import compare_printed, printed
+from cltr.lti import frequency_response, loop_sensitivities, singular_values
+from cltr.norms import hinf_norm
+from cltr.thesis.figure_data import FigureData, floats, root_arrays
+from cltr.thesis.hydraulic_actuator import GAMMA_TOL, HYDRAULIC_GAMMA
+from cltr.thesis.plants import hydraulic_actuator, hydraulic_weights, zoh_companion
+from cltr.thesis.printed import compare_printed, printed
 
 __all__ = ["DISCRETE_HYDRAULIC_PERIOD", "FIGURES", "discrete_hydraulic_actuator",
            "discrete_hydraulic_design", "implied_sampling_period", "table_4_4", "table_4_5",

@@ -3,7 +3,7 @@
 ``data/scorecard.yaml`` holds the entries; each has a ``status`` from DESIGN.md
 (*reproduced*, *reproduced in shape*, *deviates*, *not yet*), the measured
 difference and a one-line reason. An entry marked reproduced names, in
-``check``, the ``cltr.reference.FIGURES`` entry whose reference check must
+``check``, the ``cltr.thesis.reference.FIGURES`` entry whose reference check must
 keep passing. An entry for a printed number also names, in ``printed``, the
 transcription (``file:key`` of ``data/thesis/``) and, in ``computed``, the array
 of that figure that must round to it; :func:`verify` runs both checks, so a
@@ -17,11 +17,11 @@ from dataclasses import dataclass
 
 import yaml
 
-from cltr.data_paths import data_dir
 from cltr.errors import CLTRError
-from cltr.figures import FigureData
-from cltr.reference import FIGURES, check_reference
-from cltr.thesis import PrintedAgreement, compare_printed, printed
+from cltr.thesis.data_paths import data_dir
+from cltr.thesis.figure_data import FigureData
+from cltr.thesis.printed import PrintedAgreement, compare_printed, printed
+from cltr.thesis.reference import FIGURES, check_reference
 
 __all__ = ["STATUSES", "ScorecardEntry", "counts", "load_scorecard", "markdown_table", "verify"]
 

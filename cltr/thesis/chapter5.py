@@ -22,10 +22,10 @@ import numpy as np
 
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.discrete_state_feedback import hinf_state_feedback_discrete
-from cltr.figures import FigureData, floats
-from cltr.figures_discrete_hydraulic import DISCRETE_HYDRAULIC_PERIOD, w_plane_plant
 from cltr.generalized import GeneralizedPlant
 from cltr.state_feedback import hinf_state_feedback
+from cltr.thesis.discrete_hydraulic import DISCRETE_HYDRAULIC_PERIOD, w_plane_plant
+from cltr.thesis.figure_data import FigureData, floats
 
 __all__ = ["FIGURES", "bilinear_image", "direct_versus_bilinear", "discrete_hydraulic_plant",
            "route_summary"]

@@ -15,11 +15,11 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from cltr.discrete import multiplicative_uncertainty_bound
-from cltr.figures import FigureData, floats, root_arrays
 from cltr.lti import frequency_response, is_stable
 from cltr.ltr import LQGLTRDesign, kalman_bucy_filter, lqg_ltr, lqr_loop_shaping
-from cltr.plants import MASS_SPRING_NOMINAL, double_mass_spring
-from cltr.thesis import compare_printed, printed
+from cltr.thesis.figure_data import FigureData, floats, root_arrays
+from cltr.thesis.plants import MASS_SPRING_NOMINAL, double_mass_spring
+from cltr.thesis.printed import compare_printed, printed
 
 __all__ = ["FIGURES", "MASS_SPRING_H", "MASS_SPRING_Q", "MASS_SPRING_RHO", "fit_rho",
            "mass_spring_bound", "mass_spring_design", "mass_spring_loops",

@@ -17,8 +17,8 @@ import numpy as np
 import yaml
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.data_paths import data_dir
 from cltr.errors import CLTRError, DimensionError
+from cltr.thesis.data_paths import data_dir
 
 __all__ = ["PrintedAgreement", "PrintedValue", "compare_printed", "half_unit", "printed",
            "printed_file"]

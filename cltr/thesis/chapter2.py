@@ -1,42 +1,35 @@
-"""Data behind every figure of the book, one function per figure (arrays, never pictures).
+"""The illustrations of chapter 2 and appendix A, one function per figure (arrays, never pictures).
 
-Each function returns a :class:`FigureData`: the ``arrays`` are deterministic
-to far better than the reference tolerance and are compared with
-``data/reference/`` by the notebooks; the ``diagnostics`` are round-off-level
-checks (identities that hold exactly in exact arithmetic), shown and bounded
-but not stored, because their last digits depend on the machine.
-
-The chapter-2 figures use :func:`cltr.plants.two_by_two_example`, an
-illustrative plant (not from the thesis).
+Each function returns a :class:`~cltr.thesis.figure_data.FigureData`. The chapter-2
+figures use :func:`cltr.thesis.plants.two_by_two_example`, an illustrative plant (not
+from the thesis).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
 
 import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
 from cltr.generalized import augment
-from cltr.hinf import HinfDesign, hinf_dgkf
+from cltr.hinf import hinf_dgkf
 from cltr.lti import (
     bandwidth,
     crossing_frequencies,
     frequency_response,
-    hinf_norm,
     internal_stability,
     loop_sensitivities,
     singular_values,
 )
 from cltr.ltr import (
-    LQGLTRDesign,
     crossover_estimate,
     kalman_equality,
     lqg_ltr,
     lqr_loop_shaping,
 )
+from cltr.norms import hinf_norm
 from cltr.observer_design import appendix_a_observer, minimum_norm_observer_gain
 from cltr.observers import (
     full_order_observer,
@@ -44,24 +37,21 @@ from cltr.observers import (
     minimal_order_recovery_gain,
     recovery_error,
 )
-from cltr.plants import TWO_BY_TWO_H, hydraulic_actuator, two_by_two_example
-from cltr.recovery import HinfCLTRDesign, hinf_cltr
+from cltr.recovery import hinf_cltr
 from cltr.state_feedback import hinf_state_feedback
+from cltr.thesis.figure_data import FigureData, floats
+from cltr.thesis.plants import TWO_BY_TWO_H, hydraulic_actuator, two_by_two_example
 
 __all__ = [
     "FIGURES",
-    "ComparedDesigns",
-    "FigureData",
     "appendix_a_example",
     "cltr_plants",
     "doyle_stein_recovery",
-    "floats",
     "hinf_cltr_examples",
     "hinf_state_feedback_examples",
     "hinf_textbook",
     "lqr_loop_shapes",
     "observer_recovery",
-    "root_arrays",
     "sensitivity_functions",
     "textbook_problem",
 ]
@@ -71,60 +61,6 @@ CHAPTER2_OMEGA = np.logspace(-2, 3, 241)
 #: ρ and q of the chapter-2 LQG/LTR example design.
 CHAPTER2_RHO = 0.01
 CHAPTER2_Q = 1e4
-
-
-@dataclass(frozen=True)
-class FigureData:
-    """What a figure shows: reference-checked arrays and round-off diagnostics.
-
-    ``tolerances`` overrides the reference tolerance for arrays that come out of
-    a γ search, which is only determined to the search's relative tolerance.
-    """
-
-    name: str
-    title: str
-    arrays: dict[str, NDArray[np.float64]]
-    diagnostics: dict[str, float] = field(default_factory=dict)
-    tolerances: dict[str, float] = field(default_factory=dict)
-
-
-@dataclass(frozen=True)
-class ComparedDesigns:
-    """An example's LQG/LTR, H∞ (DGKF) and H∞/CLTR designs and the plant they close."""
-
-    lqg: LQGLTRDesign
-    lqg_controller: ct.StateSpace
-    hinf: HinfDesign
-    cltr: HinfCLTRDesign
-    plant: ct.StateSpace
-
-    def sensitivities(self, name: str) -> tuple[ct.StateSpace, ct.StateSpace]:
-        """(S, T) of the loop closed by design ``name`` ("lqg", "hinf" or "cltr") with the plant."""
-        controller = {"lqg": self.lqg_controller, "hinf": self.hinf.controller,
-                      "cltr": self.cltr.controller}[name]
-        return loop_sensitivities(self.plant, controller)
-
-
-def floats(value: object) -> NDArray[np.float64]:
-    """A value as a float array of at least one dimension (how figures store numbers)."""
-    return np.atleast_1d(np.asarray(value, dtype=float))
-
-
-def root_arrays(name: str, roots: object) -> dict[str, NDArray[np.float64]]:
-    """Roots stored as ``<name>_real`` and ``<name>_imag``, in a machine-independent order.
-
-    Sorted by real part rounded to 8 significant digits, then imaginary part,
-    so that a conjugate pair whose real parts differ in the last bit keeps its order.
-
-    Examples
-    --------
-    >>> root_arrays("p", [-1 + 2j, -1 - 2j, -3.0])["p_imag"]
-    array([ 0., -2.,  2.])
-    """
-    values = np.atleast_1d(np.asarray(roots, dtype=complex))
-    rounded = np.array([float(f"{x:.8g}") for x in values.real])
-    order = np.lexsort((values.imag, rounded))
-    return {f"{name}_real": values.real[order], f"{name}_imag": values.imag[order]}
 
 
 def sensitivity_functions() -> FigureData:

@@ -19,9 +19,9 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 
-from cltr.figures import FigureData
-from cltr.reference import FIGURES, check_reference
-from cltr.scorecard import ScorecardEntry, counts, load_scorecard
+from cltr.thesis.figure_data import FigureData
+from cltr.thesis.reference import FIGURES, check_reference
+from cltr.thesis.scorecard import ScorecardEntry, counts, load_scorecard
 
 __all__ = ["AXES", "main", "select", "write_item"]
 

@@ -1,14 +1,14 @@
 """The project's reference data: reading, regenerating and checking it.
 
 ``data/reference/<name>.json`` holds the arrays of the figure ``name`` of
-:data:`FIGURES` (chapter 2 in :mod:`cltr.figures`, chapter 3 in
-:mod:`cltr.figures_ch3`, chapter 4 in :mod:`cltr.figures_mass_spring`,
-:mod:`cltr.figures_hydraulic`, :mod:`cltr.figures_discrete_mass_spring`,
-:mod:`cltr.figures_discrete_hydraulic`, :mod:`cltr.figures_lss`; chapter 5 in
-:mod:`cltr.figures_discrete_sf`) as this project
-last regenerated them. They are written only by
+:data:`FIGURES` (chapter 2 and appendix A in :mod:`cltr.thesis.chapter2`,
+chapter 3 in :mod:`cltr.thesis.chapter3`, chapter 4 in
+:mod:`cltr.thesis.double_mass_spring`, :mod:`cltr.thesis.hydraulic_actuator`,
+:mod:`cltr.thesis.discrete_mass_spring`, :mod:`cltr.thesis.discrete_hydraulic`,
+:mod:`cltr.thesis.large_space_structure`; chapter 5 in :mod:`cltr.thesis.chapter5`)
+as this project last regenerated them. They are written only by
 
-    python -m cltr.reference regenerate [NAME ...]
+    python -m cltr.thesis.reference regenerate [NAME ...]
 
 and a change to them is a reviewed change. Notebooks call
 :func:`assert_matches_reference`, so a drift of any figure fails nbval.
@@ -24,18 +24,18 @@ from pathlib import Path
 
 import numpy as np
 
-from cltr import (
-    figures,
-    figures_ch3,
-    figures_discrete_hydraulic,
-    figures_discrete_mass_spring,
-    figures_discrete_sf,
-    figures_hydraulic,
-    figures_lss,
-    figures_mass_spring,
+from cltr.thesis import (
+    chapter2,
+    chapter3,
+    chapter5,
+    discrete_hydraulic,
+    discrete_mass_spring,
+    double_mass_spring,
+    hydraulic_actuator,
+    large_space_structure,
 )
-from cltr.data_paths import data_dir
-from cltr.figures import FigureData
+from cltr.thesis.data_paths import data_dir
+from cltr.thesis.figure_data import FigureData
 
 __all__ = [
     "DEFAULT_RTOL",
@@ -49,10 +49,10 @@ __all__ = [
 ]
 
 #: Every figure of the book by reference name.
-FIGURES = {**figures.FIGURES, **figures_ch3.FIGURES, **figures_mass_spring.FIGURES,
-           **figures_hydraulic.FIGURES, **figures_discrete_mass_spring.FIGURES,
-           **figures_discrete_hydraulic.FIGURES, **figures_lss.FIGURES,
-           **figures_discrete_sf.FIGURES}
+FIGURES = {**chapter2.FIGURES, **chapter3.FIGURES, **double_mass_spring.FIGURES,
+           **hydraulic_actuator.FIGURES, **discrete_mass_spring.FIGURES,
+           **discrete_hydraulic.FIGURES, **large_space_structure.FIGURES,
+           **chapter5.FIGURES}
 
 #: Relative tolerance of a reference comparison. On the development machine
 #: the arrays came out bit-identical with 1 and 2 BLAS threads; 1e-7 leaves
@@ -143,7 +143,7 @@ def regenerate(names: Sequence[str] | None = None) -> list[Path]:
         path = _reference_path(name)
         path.parent.mkdir(parents=True, exist_ok=True)
         payload = {"name": name, "title": data.title,
-                   "generated_by": "python -m cltr.reference regenerate",
+                   "generated_by": "python -m cltr.thesis.reference regenerate",
                    "arrays": {key: np.asarray(value, dtype=float).tolist()
                               for key, value in data.arrays.items()}}
         path.write_text(json.dumps(payload, indent=1, allow_nan=True) + "\n")
@@ -153,7 +153,7 @@ def regenerate(names: Sequence[str] | None = None) -> list[Path]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Command line: ``regenerate`` writes references, ``check`` compares against them."""
-    parser = argparse.ArgumentParser(prog="python -m cltr.reference", description=__doc__,
+    parser = argparse.ArgumentParser(prog="python -m cltr.thesis.reference", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("action", choices=["regenerate", "check"])
     parser.add_argument("names", nargs="*", help=f"figures to process (default all: "

@@ -18,7 +18,7 @@ import control as ct
 import numpy as np
 import scipy.signal as sig
 
-from cltr.thesis import printed
+from cltr.thesis.printed import printed
 from cltr.validation import as_positive, as_statespace
 
 __all__ = ["LSS_SOURCE", "MASS_SPRING_NOMINAL", "TWO_BY_TWO_H", "companion_realization",

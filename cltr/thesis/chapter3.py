@@ -1,4 +1,4 @@
-"""Data behind the chapter-3 figures (discrete time), in the form of :mod:`cltr.figures`.
+"""Data behind the chapter-3 figures (discrete time), in the form of :mod:`cltr.thesis.chapter2`.
 
 The illustrations use the ZOH equivalents (T = 0.1 s) of the chapter-2
 example plant and of small SISO plants, and the hydraulic actuator of section
@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from cltr.bilinear import w_to_z, z_to_w
+from cltr.comparison import compare_systems
 from cltr.discrete import (
     discrete_kalman_equality,
     discrete_lqg_ltr,
@@ -22,15 +23,10 @@ from cltr.discrete import (
     hinf_cltr_discrete,
     simplified_siso_ltr,
 )
-from cltr.figures import FigureData, floats
-from cltr.lti import (
-    compare_systems,
-    frequency_response,
-    hinf_norm,
-    loop_sensitivities,
-    singular_values,
-)
-from cltr.plants import TWO_BY_TWO_H, hydraulic_actuator, two_by_two_example
+from cltr.lti import frequency_response, loop_sensitivities, singular_values
+from cltr.norms import hinf_norm
+from cltr.thesis.figure_data import FigureData, floats
+from cltr.thesis.plants import TWO_BY_TWO_H, hydraulic_actuator, two_by_two_example
 
 __all__ = ["FIGURES", "bilinear_properties", "discrete_hinf_cltr", "discrete_lqg_ltr_figure",
            "simplified_siso"]

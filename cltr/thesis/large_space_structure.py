@@ -1,10 +1,10 @@
 """Data behind section 4.5 (large space structure) and Appendix B: Figs 4.26–4.36.
 
 Three designs for the 4-state reduced model G(s) = C_g(sI − A_g)⁻¹B_g
-(:func:`cltr.plants.large_space_structure`, A_g reconstructed from the OCR
+(:func:`cltr.thesis.plants.large_space_structure`, A_g reconstructed from the OCR
 damage as recorded in the transcription):
 
-- LQG/LTR on G_α = G·I/s (:func:`cltr.plants.lss_with_integrators`, the
+- LQG/LTR on G_α = G·I/s (:func:`cltr.thesis.plants.lss_with_integrators`, the
   integrator states first, which is the ordering of the printed gains) with
   the balancing weight of section 4.5.2 (:func:`balancing_weight`), ρ fitted
   to the printed K_c and q fitted to the printed K_f's scale;
@@ -23,16 +23,18 @@ import control as ct
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
-from cltr.figures import ComparedDesigns, FigureData, floats
-from cltr.figures_mass_spring import fit_rho
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
-from cltr.lti import balance_states, bandwidth, hinf_norm, singular_values
+from cltr.lti import bandwidth, singular_values
 from cltr.ltr import lqg_ltr
-from cltr.plants import LSS_SOURCE, large_space_structure, lss_weights, lss_with_integrators
+from cltr.norms import hinf_norm
+from cltr.realization import balance_states
 from cltr.recovery import hinf_cltr
 from cltr.riccati import RiccatiSolution
-from cltr.thesis import printed
+from cltr.thesis.double_mass_spring import fit_rho
+from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats
+from cltr.thesis.plants import LSS_SOURCE, large_space_structure, lss_weights, lss_with_integrators
+from cltr.thesis.printed import printed
 
 __all__ = ["FIGURES", "LSS_GAMMA", "LSSDesigns", "balancing_weight", "conditioning_report",
            "evaluation_agreement", "lss_designs", "lss_plant", "optimal_weight_scale"]
@@ -271,7 +273,7 @@ def evaluation_agreement(sys: ct.StateSpace, omega: np.ndarray = OMEGA_LSS) -> f
     """Max relative difference of σ̄(G(jω)) from python-control and from a balanced direct solve.
 
     The second method solves (jωI − Ã)X = B̃ on the power-of-two balanced
-    realization (:func:`cltr.lti.balance_states`), independently of
+    realization (:func:`cltr.realization.balance_states`), independently of
     python-control's evaluation; their agreement bounds the round-off in the
     plotted curves.
     """

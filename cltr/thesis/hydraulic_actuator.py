@@ -6,7 +6,7 @@ Three designs for G_o(s) = 9000/(s³ + 30s² + 700s + 1000):
   that reproduce the printed gains (H = [1 0 0 0], ρ = 1/800, q = 10⁷; H and
   ρ are not printed and were recovered by spectral factorization of the
   printed K_c's return difference —
-  :func:`cltr.figures_hydraulic.hydraulic_lqg_puzzle`);
+  :func:`cltr.thesis.hydraulic_actuator.hydraulic_lqg_puzzle`);
 - H∞ (DGKF, :func:`cltr.hinf.hinf_dgkf`) with W₁ at the thesis's γ = 2 and W₂;
   D₁₂ = 0 for that problem, which DGKF cannot solve, so the smallest control
   weight used elsewhere in this book, W_KS = 10⁻³, is added;
@@ -23,23 +23,22 @@ from functools import cache
 import control as ct
 import numpy as np
 
+from cltr.comparison import compare_systems
 from cltr.errors import RiccatiError
-from cltr.figures import ComparedDesigns, FigureData, floats
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
-from cltr.lti import (
-    bandwidth,
-    compare_systems,
-    crossing_frequencies,
-    frequency_response,
-    hinf_norm,
-    singular_values,
-)
+from cltr.lti import bandwidth, crossing_frequencies, frequency_response, singular_values
 from cltr.ltr import lqg_ltr
-from cltr.plants import hydraulic_actuator, hydraulic_actuator_with_integrator, hydraulic_weights
+from cltr.norms import hinf_norm
 from cltr.recovery import hinf_cltr, observer_compensator
 from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
-from cltr.thesis import printed
+from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats
+from cltr.thesis.plants import (
+    hydraulic_actuator,
+    hydraulic_actuator_with_integrator,
+    hydraulic_weights,
+)
+from cltr.thesis.printed import printed
 
 __all__ = ["FIGURES", "HYDRAULIC_GAMMA", "HYDRAULIC_H", "HYDRAULIC_Q", "HYDRAULIC_RHO",
            "HYDRAULIC_WKS", "HydraulicDesigns", "cltr_closed_loops", "comparison_4_3_5",

@@ -1,0 +1,77 @@
+"""What every figure function of the reproduction returns, and the helpers they share.
+
+Each figure function of :mod:`cltr.thesis` returns a :class:`FigureData`: the
+``arrays`` are deterministic to far better than the reference tolerance and are
+compared with ``data/reference/`` by the notebooks; the ``diagnostics`` are
+round-off-level checks (identities that hold exactly in exact arithmetic), shown
+and bounded but not stored, because their last digits depend on the machine.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import control as ct
+import numpy as np
+from numpy.typing import NDArray
+
+from cltr.hinf import HinfDesign
+from cltr.lti import loop_sensitivities
+from cltr.ltr import LQGLTRDesign
+from cltr.recovery import HinfCLTRDesign
+
+__all__ = ["ComparedDesigns", "FigureData", "floats", "root_arrays"]
+
+
+@dataclass(frozen=True)
+class FigureData:
+    """What a figure shows: reference-checked arrays and round-off diagnostics.
+
+    ``tolerances`` overrides the reference tolerance for arrays that come out of
+    a γ search, which is only determined to the search's relative tolerance.
+    """
+
+    name: str
+    title: str
+    arrays: dict[str, NDArray[np.float64]]
+    diagnostics: dict[str, float] = field(default_factory=dict)
+    tolerances: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class ComparedDesigns:
+    """An example's LQG/LTR, H∞ (DGKF) and H∞/CLTR designs and the plant they close."""
+
+    lqg: LQGLTRDesign
+    lqg_controller: ct.StateSpace
+    hinf: HinfDesign
+    cltr: HinfCLTRDesign
+    plant: ct.StateSpace
+
+    def sensitivities(self, name: str) -> tuple[ct.StateSpace, ct.StateSpace]:
+        """(S, T) of the loop closed by design ``name`` ("lqg", "hinf" or "cltr") with the plant."""
+        controller = {"lqg": self.lqg_controller, "hinf": self.hinf.controller,
+                      "cltr": self.cltr.controller}[name]
+        return loop_sensitivities(self.plant, controller)
+
+
+def floats(value: object) -> NDArray[np.float64]:
+    """A value as a float array of at least one dimension (how figures store numbers)."""
+    return np.atleast_1d(np.asarray(value, dtype=float))
+
+
+def root_arrays(name: str, roots: object) -> dict[str, NDArray[np.float64]]:
+    """Roots stored as ``<name>_real`` and ``<name>_imag``, in a machine-independent order.
+
+    Sorted by real part rounded to 8 significant digits, then imaginary part,
+    so that a conjugate pair whose real parts differ in the last bit keeps its order.
+
+    Examples
+    --------
+    >>> root_arrays("p", [-1 + 2j, -1 - 2j, -3.0])["p_imag"]
+    array([ 0., -2.,  2.])
+    """
+    values = np.atleast_1d(np.asarray(roots, dtype=complex))
+    rounded = np.array([float(f"{x:.8g}") for x in values.real])
+    order = np.lexsort((values.imag, rounded))
+    return {f"{name}_real": values.real[order], f"{name}_imag": values.imag[order]}
