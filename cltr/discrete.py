@@ -390,7 +390,7 @@ class DiscreteHinfCLTR:
 
 def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = None,
                        alpha: float | None = None, gamma: float | None = None,
-                       tol: float = 1e-4) -> DiscreteHinfCLTR:
+                       tol: float = 1e-4, balance: bool = True) -> DiscreteHinfCLTR:
     """H∞/CLTR for a discrete plant by the bilinear transformation (section 3.6.2).
 
     The plant is mapped to the w-plane (α = T/2 by default), the weights are
@@ -400,6 +400,7 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = 
     and the controller is mapped back. The closed loops T_c(z), T_cs(z) and
     their norms are computed on discrete systems: T_c(z) from the discrete
     loop with the discretized weights, T_cs(z) by mapping the w-plane one.
+    ``balance`` is passed to :func:`cltr.recovery.hinf_cltr`.
 
     Examples
     --------
@@ -413,7 +414,7 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = 
     T = sample_period(plant)
     a = T / 2.0 if alpha is None else float(alpha)
     Gw = z_to_w(plant, a)
-    design = hinf_cltr(augment(Gw, ws=ws, wks=wks, wt=wt), gamma, tol=tol)
+    design = hinf_cltr(augment(Gw, ws=ws, wks=wks, wt=wt), gamma, tol=tol, balance=balance)
     Kz = w_to_z(design.controller, a, plant.dt)
     S, Tz = loop_sensitivities(plant, Kz)
     blocks = [w_to_z(as_statespace(ws, name="ws"), a, plant.dt) * S]

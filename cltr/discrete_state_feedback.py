@@ -25,15 +25,20 @@ v = (x, u), and K_c = N_uu⁻¹N_ux.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import control as ct
 import numpy as np
 import scipy.linalg as sla
 from numpy.typing import NDArray
 
-from cltr.errors import CLTRError, InfeasibleGammaError
-from cltr.gamma_search import GammaTrial, bisect_gamma, confirm_gamma
+from cltr.errors import (
+    CLTRError,
+    InfeasibleGammaError,
+    RiccatiNoSolutionError,
+    UndecidedGammaError,
+)
+from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
 from cltr.generalized import GeneralizedPlant
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm
@@ -41,6 +46,10 @@ from cltr.riccati import RiccatiSolution, solve_dare
 from cltr.validation import require_stabilizable
 
 __all__ = ["DiscreteHinfStateFeedback", "hinf_state_feedback_discrete"]
+
+#: A matrix of the theorem counts as proved indefinite when its smallest eigenvalue is
+#: below −DEFINITENESS_RTOL times the norm of the matrix it is computed from.
+DEFINITENESS_RTOL = 1e-8
 
 
 @dataclass(frozen=True)
@@ -60,7 +69,10 @@ class DiscreteHinfStateFeedback:
     closed_loop_norm
         ‖T_zw‖∞ on the unit circle, computed exactly; below γ.
     trials
-        Every γ tried and why it passed or failed.
+        Every γ tried, its outcome and why.
+    gamma_lower
+        The largest γ proved infeasible, or the a-priori bound σ̄(D₁₁): the
+        optimum lies in [``gamma_lower``, ``gamma``].
     """
 
     gamma: float
@@ -69,6 +81,7 @@ class DiscreteHinfStateFeedback:
     closed_loop: ct.StateSpace
     closed_loop_norm: float
     trials: tuple[GammaTrial, ...]
+    gamma_lower: float = 0.0
 
 
 def _gain(P: GeneralizedPlant, X: NDArray, gamma: float) -> NDArray:
@@ -79,15 +92,25 @@ def _gain(P: GeneralizedPlant, X: NDArray, gamma: float) -> NDArray:
     M = outputs.T @ outputs + states.T @ X @ states
     M[n + nu:, n + nu:] -= gamma**2 * np.eye(P.nw)
     Mvv, Mvw, Mww = M[:n + nu, :n + nu], M[:n + nu, n + nu:], M[n + nu:, n + nu:]
-    if np.linalg.eigvalsh(-(Mww + Mww.T) / 2).min() <= 0:
-        raise InfeasibleGammaError(
-            f"γ = {gamma:.6g}: Δ = γ²I − D11ᵀD11 − B1ᵀXB1 is not positive definite")
+    _require_positive(-Mww, f"γ = {gamma:.6g}: Δ = γ²I − D11ᵀD11 − B1ᵀXB1", float(
+        np.linalg.norm(M, 2)))
     N = Mvv - Mvw @ np.linalg.solve(Mww, Mvw.T)
     Nuu, Nux = N[n:, n:], N[n:, :n]
-    if np.linalg.eigvalsh((Nuu + Nuu.T) / 2).min() <= 0:
-        raise InfeasibleGammaError(f"γ = {gamma:.6g}: the control Hessian N_uu is not positive "
-                                   "definite")
+    _require_positive(Nuu, f"γ = {gamma:.6g}: the control Hessian N_uu", float(
+        np.linalg.norm(N, 2)))
     return np.linalg.solve(Nuu, Nux)
+
+
+def _require_positive(M: NDArray, name: str, scale: float) -> None:
+    """Raise unless M > 0: proved infeasible when clearly not, undecided within round-off."""
+    smallest = float(np.linalg.eigvalsh((M + M.T) / 2).min())
+    if smallest > 0:
+        return
+    if smallest < -DEFINITENESS_RTOL * scale:
+        raise InfeasibleGammaError(f"{name} is not positive definite (smallest eigenvalue "
+                                   f"{smallest:.3e})")
+    raise UndecidedGammaError(f"{name} is singular to within round-off (smallest eigenvalue "
+                              f"{smallest:.3e})")
 
 
 def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None, *,
@@ -116,7 +139,9 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
     StabilizabilityError
         If (A, B₂) is not stabilizable.
     InfeasibleGammaError
-        If an explicitly given γ is not achievable.
+        If an explicitly given γ is proved not achievable.
+    UndecidedGammaError
+        If an explicitly given γ could neither be verified nor refuted.
 
     Examples
     --------
@@ -135,26 +160,28 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
         R = D.T @ D - sla.block_diag(level**2 * np.eye(P.nw), np.zeros((P.nu, P.nu)))
         try:
             X = solve_dare(P.A, B, P.C1.T @ P.C1, (R + R.T) / 2, P.C1.T @ D, require="psd")
+        except RiccatiNoSolutionError as exc:
+            raise InfeasibleGammaError(f"γ = {level:.6g} (proved): {exc}") from exc
         except CLTRError as exc:
-            raise InfeasibleGammaError(f"γ = {level:.6g}: {exc}") from exc
+            raise UndecidedGammaError(f"γ = {level:.6g}: {exc}") from exc
         Kc = _gain(P, X.X, level)
         closed = P.state_feedback_closed_loop(Kc)
         if not is_stable(closed):
-            raise InfeasibleGammaError(f"γ = {level:.6g}: A − B2 Kc is not stable")
+            raise UndecidedGammaError(f"γ = {level:.6g}: A − B2 Kc is not stable (round-off)")
         norm = float("nan")
         if exact:
             norm = hinf_norm(closed).norm
             if not norm < level:
-                raise InfeasibleGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not "
-                                           "below γ")
+                raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not "
+                                          "below γ")
         return DiscreteHinfStateFeedback(gamma=level, Kc=Kc, X=X, closed_loop=closed,
                                          closed_loop_norm=norm, trials=())
 
-    if gamma is not None:
-        design = attempt(float(gamma), exact=True)
-        return DiscreteHinfStateFeedback(**{**design.__dict__, "trials": (
-            GammaTrial(design.gamma, True, "feasible"),)})
     lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
+    if gamma is not None:
+        design = attempt(check_gamma(gamma), exact=True)
+        return replace(design, trials=(GammaTrial(design.gamma, "feasible", "feasible"),),
+                       gamma_lower=lower)
     search = confirm_gamma(lambda level: attempt(level, exact=True),
                            bisect_gamma(attempt, lower=lower, tol=tol), tol)
-    return DiscreteHinfStateFeedback(**{**search.result.__dict__, "trials": search.trials})
+    return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)

@@ -11,16 +11,20 @@ so that generic code catching ``ValueError`` keeps working.
 from __future__ import annotations
 
 __all__ = [
+    "ArgumentTypeError",
     "CLTRError",
     "ConvergenceError",
     "DimensionError",
     "InfeasibleGammaError",
     "NonFiniteError",
+    "ParameterError",
     "PlantAssumptionError",
     "RiccatiAccuracyError",
     "RiccatiError",
+    "RiccatiNoSolutionError",
     "StabilizabilityError",
     "TimeDomainError",
+    "UndecidedGammaError",
     "UnstableSystemError",
 ]
 
@@ -31,6 +35,18 @@ class CLTRError(Exception):
 
 class DimensionError(CLTRError, ValueError):
     """Matrices or systems whose shapes do not fit together (or a non-square loop)."""
+
+
+class ArgumentTypeError(CLTRError, TypeError):
+    """An argument of the wrong kind: text or complex entries, or the wrong object.
+
+    For example a plain plant where a :class:`~cltr.generalized.GeneralizedPlant`
+    is needed, or a matrix with complex entries where a real one is required.
+    """
+
+
+class ParameterError(CLTRError, ValueError):
+    """A scalar parameter outside its range: ρ ≤ 0, q ≤ 0, a tolerance ≤ 0, γ not real."""
 
 
 class NonFiniteError(CLTRError, ValueError):
@@ -64,8 +80,39 @@ class RiccatiAccuracyError(RiccatiError):
     """A Riccati solution was found but its residual is too large to accept (round-off)."""
 
 
+class RiccatiNoSolutionError(RiccatiError):
+    """The equation provably has no solution of the kind required, by a certificate.
+
+    The certificate stands clear of round-off: a Hamiltonian eigenvalue that is on
+    the imaginary axis (isolated from every other eigenvalue by more than its error
+    bound, so that it is its own mirror image), or a verified solution whose
+    smallest eigenvalue is negative by more than its error estimate.
+    """
+
+
 class InfeasibleGammaError(CLTRError, ValueError):
-    """No controller achieves the requested H∞ level γ (an existence condition fails)."""
+    """No controller achieves the requested H∞ level γ, proved by a certificate.
+
+    An existence condition fails by more than round-off, or the exact closed-loop
+    norm is not below γ. A numerical failure is never reported as this; it is an
+    :class:`UndecidedGammaError`.
+    """
+
+
+class UndecidedGammaError(CLTRError):
+    """Neither feasibility nor infeasibility of an H∞ level γ could be proved.
+
+    The solvers failed on every formulation and scaling tried, without a
+    certificate either way. ``gamma_lower`` and ``gamma_upper`` bracket the
+    optimum as far as it is known (``gamma_upper`` is ``inf`` when no level was
+    proved feasible).
+    """
+
+    def __init__(self, message: str, gamma_lower: float = 0.0,
+                 gamma_upper: float = float("inf")) -> None:
+        super().__init__(message)
+        self.gamma_lower = gamma_lower
+        self.gamma_upper = gamma_upper
 
 
 class ConvergenceError(CLTRError):

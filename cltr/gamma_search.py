@@ -1,47 +1,111 @@
-"""Bisection on the H∞ level γ, shared by the DGKF and the state-feedback syntheses.
+"""The search on the H∞ level γ, shared by the DGKF and the state-feedback syntheses.
 
 The thesis searches γ by hand (section 2.5.5.2; steps (1)–(5) of section
-2.6.2). Here a feasibility test at one γ is bracketed — doubling up from a
-start value until it succeeds, halving down until it fails or reaches the
-lower bound — and then bisected geometrically until the bracket's relative
-width is below ``tol``. Every γ tried is logged with why it passed or failed.
-The bisection may use a cheaper test than the final design needs (the
-syntheses take ‖T‖∞ < γ from their theorems); :func:`confirm_gamma` then
-verifies the result exactly.
+2.6.2). Here a test at one γ is bracketed — quadrupling up from a start value
+until it succeeds, dividing by four until it fails or reaches the lower bound —
+and then bisected geometrically until the bracket's relative width is below
+``tol``. Every γ tried is logged with its outcome and why.
+
+A test has three outcomes, and only proofs are conclusions:
+
+- *feasible*: the attempt returned a design (a verified solution);
+- *infeasible*: it raised :class:`~cltr.errors.InfeasibleGammaError`, which the
+  syntheses raise only with a certificate clear of round-off;
+- *undecided*: any other :class:`~cltr.errors.CLTRError` (a solver failure).
+
+An undecided γ moves the bisection up like an infeasible one, so the returned γ
+is always one at which a design was verified, but only certified trials raise
+the proved lower end of the bracket, :attr:`GammaSearch.gamma_lower`. The
+bisection may use a cheaper test than the final design needs (the syntheses
+take ‖T‖∞ < γ from their theorems); :func:`confirm_gamma` then verifies the
+result exactly.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Generic, TypeVar
+from typing import Generic, Literal, TypeVar
 
 import numpy as np
 
-from cltr.errors import CLTRError, ConvergenceError, InfeasibleGammaError
+from cltr.errors import (
+    CLTRError,
+    ConvergenceError,
+    InfeasibleGammaError,
+    ParameterError,
+    UndecidedGammaError,
+)
 
-__all__ = ["GammaSearch", "GammaTrial", "bisect_gamma", "confirm_gamma"]
+__all__ = ["GammaSearch", "GammaTrial", "Outcome", "bisect_gamma", "check_gamma",
+           "confirm_gamma"]
 
 Result = TypeVar("Result")
+Outcome = Literal["feasible", "infeasible", "undecided"]
+#: The largest level a search tries, relative to max(1, lower bound).
+GAMMA_CEILING = 1e12
 
 
 @dataclass(frozen=True)
 class GammaTrial:
-    """One γ tried: whether a controller achieving ‖T_zw‖∞ < γ was found, and why (not)."""
+    """One γ tried: its outcome (feasible, infeasible by a certificate, undecided) and why."""
 
     gamma: float
-    feasible: bool
+    outcome: Outcome
     reason: str
+
+    @property
+    def feasible(self) -> bool:
+        """Whether a design achieving ‖T_zw‖∞ < γ was verified at this γ."""
+        return self.outcome == "feasible"
 
 
 @dataclass(frozen=True)
 class GammaSearch(Generic[Result]):
-    """The smallest feasible γ found, the design at that γ, and every trial."""
+    """The smallest γ proved feasible, its design, every trial, and the proved bracket.
+
+    ``lower`` is the a-priori bound the search started from; ``gamma_lower`` the
+    largest γ proved infeasible (at least ``lower``): the optimum lies in
+    [``gamma_lower``, ``gamma``].
+    """
 
     gamma: float
     result: Result
     trials: tuple[GammaTrial, ...]
     lower: float
+    gamma_lower: float
+
+
+def check_gamma(gamma: object, name: str = "gamma") -> float:
+    """Return γ as a float after checking it is real, finite, positive and γ² representable.
+
+    Examples
+    --------
+    >>> check_gamma(2)
+    2.0
+    >>> check_gamma(1j)
+    Traceback (most recent call last):
+    ...
+    cltr.errors.ParameterError: gamma must be a real number, got 1j
+    """
+    if isinstance(gamma, complex) or np.iscomplexobj(gamma):
+        raise ParameterError(f"{name} must be a real number, got {gamma!r}")
+    try:
+        value = float(gamma)  # type: ignore[arg-type]
+    except (TypeError, ValueError) as exc:
+        raise ParameterError(f"{name} must be a real number, got {gamma!r}") from exc
+    if not np.isfinite(value) or not value > 0:
+        raise ParameterError(f"{name} must be finite and positive, got {value}")
+    if not np.isfinite(value * value) or value > 1e150:
+        raise ParameterError(f"{name} = {value:.3g} is too large: γ² overflows the equations")
+    return value
+
+
+def _check_tol(tol: float) -> float:
+    value = float(tol)
+    if not np.isfinite(value) or not 0 < value < 1:
+        raise ParameterError(f"tol must be a relative tolerance in (0, 1), got {tol}")
+    return value
 
 
 def bisect_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float,
@@ -49,9 +113,18 @@ def bisect_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
                  describe: Callable[[Result], str] | None = None) -> GammaSearch[Result]:
     """Find the smallest γ > ``lower`` at which ``attempt(γ)`` succeeds, to relative ``tol``.
 
-    ``attempt`` returns a design or raises a :class:`~cltr.errors.CLTRError`
-    whose message is recorded as the reason for infeasibility; ``describe``
-    turns a design into the reason recorded for a feasible γ.
+    ``attempt`` returns a design, raises :class:`~cltr.errors.InfeasibleGammaError`
+    with a certificate, or raises another :class:`~cltr.errors.CLTRError`
+    (undecided); the message is recorded as the reason. ``describe`` turns a
+    design into the reason recorded for a feasible γ.
+
+    Raises
+    ------
+    InfeasibleGammaError
+        If every γ up to 10¹²·max(1, lower) is proved infeasible.
+    UndecidedGammaError
+        If no γ up to that ceiling is feasible and some were undecided; it
+        carries the proved lower bound.
 
     Examples
     --------
@@ -60,37 +133,50 @@ def bisect_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
     ...         raise InfeasibleGammaError("too small")
     ...     return gamma
     >>> search = bisect_gamma(attempt, lower=0.0, tol=1e-6)
-    >>> round(search.gamma, 5), search.trials[-1].feasible in (True, False)
-    (2.0, True)
+    >>> round(search.gamma, 5), round(search.gamma_lower, 5)
+    (2.0, 2.0)
     """
-    if not tol > 0:
-        raise ConvergenceError(f"tol must be positive, got {tol}")
+    tol = _check_tol(tol)
     trials: list[GammaTrial] = []
+    proved = [float(lower)]
 
     def run(gamma: float) -> Result | None:
         if len(trials) >= max_trials:
             raise ConvergenceError(f"γ search used {max_trials} trials without converging")
         try:
             result = attempt(gamma)
-        except CLTRError as exc:
-            trials.append(GammaTrial(gamma, False, str(exc)))
+        except InfeasibleGammaError as exc:
+            trials.append(GammaTrial(gamma, "infeasible", str(exc)))
+            proved.append(gamma)
             return None
-        trials.append(GammaTrial(gamma, True, describe(result) if describe else "feasible"))
+        except CLTRError as exc:
+            trials.append(GammaTrial(gamma, "undecided", str(exc)))
+            return None
+        trials.append(GammaTrial(gamma, "feasible", describe(result) if describe else "feasible"))
         return result
 
     high = start if start is not None else max(1.0, 2.0 * lower)
     best = run(high)
     low = lower
-    if best is None:                       # bracket upwards: high was infeasible
+    if best is None:                       # bracket upwards: high was not feasible
         while best is None:
-            if high > 1e12 * max(1.0, lower):
+            if high > GAMMA_CEILING * max(1.0, lower):
+                undecided = [t for t in trials if t.outcome == "undecided"]
+                if undecided:
+                    raise UndecidedGammaError(
+                        f"no γ up to {GAMMA_CEILING:.0e} was proved feasible and "
+                        f"{len(undecided)} levels were undecided (solver failures, not proofs); "
+                        f"γ is proved above {max(proved):.6g}; last reason: {undecided[-1].reason}",
+                        gamma_lower=max(proved))
                 raise InfeasibleGammaError(
-                    "no γ up to 1e12 is feasible; last reason: " + trials[-1].reason)
+                    f"every γ up to {GAMMA_CEILING:.0e} is proved infeasible; last reason: "
+                    + trials[-1].reason)
             low, high = high, high * 4.0
             best = run(high)
     else:                                  # bracket downwards: high was feasible
+        floor = 1e-12 * high               # an optimum γ = 0 ends the bracket here
         probe = high / 4.0
-        while probe > lower * (1 + tol) and probe > 1e-12 * high:
+        while probe > lower * (1 + tol) and probe > floor:
             candidate = run(probe)
             if candidate is None:
                 low = probe
@@ -105,7 +191,8 @@ def bisect_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
             low = middle
         else:
             high, best = middle, candidate
-    return GammaSearch(gamma=high, result=best, trials=tuple(trials), lower=lower)
+    return GammaSearch(gamma=high, result=best, trials=tuple(trials), lower=lower,
+                       gamma_lower=max(proved))
 
 
 def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result], tol: float,
@@ -117,7 +204,8 @@ def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result
     levels up, by factors (1 + tol), usually pass. If ``steps`` of them fail,
     the cheaper test was wrong by more than round-off, and the search is
     resumed above the last failure with the exact test alone. The returned
-    search reports the confirmed γ, its design and every trial.
+    search reports the confirmed γ, its design, every trial and the proved
+    lower bound.
 
     Examples
     --------
@@ -125,23 +213,31 @@ def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result
     ...     if gamma < 2.0:
     ...         raise InfeasibleGammaError("too small")
     ...     return gamma
-    >>> confirmed = confirm_gamma(exact, GammaSearch(1.999, 1.999, (), 0.0), tol=1e-3)
+    >>> confirmed = confirm_gamma(exact, GammaSearch(1.999, 1.999, (), 0.0, 0.0), tol=1e-3)
     >>> round(confirmed.gamma, 4)
     2.001
-    >>> round(confirm_gamma(exact, GammaSearch(1.5, 1.5, (), 0.0), tol=1e-3).gamma, 2)
+    >>> round(confirm_gamma(exact, GammaSearch(1.5, 1.5, (), 0.0, 0.0), tol=1e-3).gamma, 2)
     2.0
     """
     trials = list(search.trials)
     gamma = search.gamma
+    proved = search.gamma_lower
     for _ in range(steps):
         try:
             result = attempt(gamma)
         except CLTRError as exc:
-            trials.append(GammaTrial(gamma, False, f"exact check: {exc}"))
+            certified = isinstance(exc, InfeasibleGammaError)
+            if certified:
+                proved = max(proved, gamma)
+            trials.append(GammaTrial(gamma, "infeasible" if certified else "undecided",
+                                     f"exact check: {exc}"))
             gamma *= 1.0 + tol
             continue
-        trials.append(GammaTrial(gamma, True, "exact check passed"))
-        return GammaSearch(gamma=gamma, result=result, trials=tuple(trials), lower=search.lower)
+        trials.append(GammaTrial(gamma, "feasible", "exact check passed"))
+        return GammaSearch(gamma=gamma, result=result, trials=tuple(trials), lower=search.lower,
+                           gamma_lower=proved)
     resumed = bisect_gamma(attempt, lower=gamma / (1.0 + tol), tol=tol, start=gamma)
+    proved_resumed = max([proved] + [t.gamma for t in resumed.trials if t.outcome == "infeasible"])
     return GammaSearch(gamma=resumed.gamma, result=resumed.result,
-                       trials=(*trials, *resumed.trials), lower=search.lower)
+                       trials=(*trials, *resumed.trials), lower=search.lower,
+                       gamma_lower=proved_resumed)

@@ -21,10 +21,63 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cltr.errors import DimensionError, PlantAssumptionError, TimeDomainError
+from cltr.realization import balancing_factors
 from cltr.validation import SystemLike, as_matrix, as_statespace
 from cltr.weights import Weight, realize_weight
 
-__all__ = ["GeneralizedPlant", "augment"]
+__all__ = ["GeneralizedPlant", "PlantScaling", "augment"]
+
+
+def _power_of_two(value: float) -> float:
+    """The power of two nearest to ``value`` (1 for 0), so that scaling by it is exact."""
+    return float(2.0 ** np.round(np.log2(value))) if value > 0 and np.isfinite(value) else 1.0
+
+
+def _column_scales(*blocks: NDArray) -> NDArray:
+    """Powers of two nearest to the norms of the columns of the stacked blocks."""
+    stacked = np.vstack([b for b in blocks if b is not None and b.size])
+    return np.array([_power_of_two(float(v)) for v in np.linalg.norm(stacked, axis=0)])
+
+
+@dataclass(frozen=True)
+class PlantScaling:
+    """How :meth:`GeneralizedPlant.balanced` rescaled a plant, to undo it afterwards.
+
+    In the balanced plant P̃: x = diag(``states``) x̃, u = diag(``u``) ũ,
+    y = diag(``y``) ỹ, z = ``z`` z̃ and w = ``w`` w̃, every factor a power of two
+    (so the scaling is exact). z and w are scaled uniformly, since only a common
+    factor keeps the H∞ problem the same: T̃_z̃w̃ = (``w``/``z``) T_zw, so a level
+    γ̃ of P̃ is the level γ = γ̃·``z``/``w`` of P.
+    """
+
+    states: NDArray[np.float64]
+    u: NDArray[np.float64]
+    y: NDArray[np.float64]
+    z: float
+    w: float
+
+    @classmethod
+    def identity(cls, P: GeneralizedPlant) -> PlantScaling:
+        """No scaling at all, for a plant solved in its own coordinates."""
+        return cls(states=np.ones(P.n), u=np.ones(P.nu), y=np.ones(P.ny), z=1.0, w=1.0)
+
+    def gamma(self, scaled_gamma: float) -> float:
+        """The level of the original plant that a level γ̃ of the balanced plant means."""
+        return scaled_gamma * self.z / self.w
+
+    def scaled_gamma(self, gamma: float) -> float:
+        """The level γ̃ of the balanced plant that a level γ of the original plant means."""
+        return gamma * self.w / self.z
+
+    def state_gain(self, scaled_gain: NDArray) -> NDArray:
+        """K_c of u = −K_c x from K̃_c of ũ = −K̃_c x̃: K_c = diag(u) K̃_c diag(states)⁻¹."""
+        return self.u[:, None] * scaled_gain / self.states[None, :]
+
+    def controller(self, scaled: ct.StateSpace) -> ct.StateSpace:
+        """K(s) of u = K y from K̃(s) of ũ = K̃ ỹ: K = diag(u) K̃ diag(y)⁻¹."""
+        left, right = np.diag(self.u), np.diag(1.0 / self.y)
+        return ct.ss(scaled.A, scaled.B @ right, left @ scaled.C, left @ scaled.D @ right,
+                     scaled.dt)
 
 
 @dataclass(frozen=True)
@@ -104,6 +157,48 @@ class GeneralizedPlant:
         return cls(A=G.A, B1=G.B[:, :nw], B2=G.B[:, nw:], C1=G.C[:nz], D11=G.D[:nz, :nw],
                    D12=G.D[:nz, nw:], C2=G.C[nz:], D21=G.D[nz:, :nw], D22=G.D[nz:, nw:],
                    dt=float(G.dt or 0.0))
+
+    def balanced(self) -> tuple[GeneralizedPlant, PlantScaling]:
+        """The plant in balanced units, and the scaling that undoes it.
+
+        The columns of [B₂; D₁₂; D₂₂] and the rows of [C₂ D₂₁ D₂₂] are brought to
+        unit norm (u and y scalings, which a controller absorbs), the states are
+        balanced by Osborne's iteration on the whole system matrix
+        (:func:`cltr.realization.balancing_factors`), and z and w by one common
+        factor each so that [C₁ D₁₁ D₁₂] and [B₁; D₁₁; D₂₁] have unit norm. Every
+        factor is a power of two. The syntheses solve the balanced plant, so that
+        their results do not depend on the units or the realization.
+
+        Examples
+        --------
+        >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1e-6]], B2=[[1e6]], C1=[[1e8], [0.0]],
+        ...                      D12=[[0.0], [1.0]])
+        >>> scaled, scaling = P.balanced()
+        >>> bool(abs(np.log2(scaling.gamma(1.0))) > 40)      # γ̃ = 1 means γ ≈ 10¹⁴
+        True
+        """
+        su = _column_scales(self.B2, self.D12, self.D22)
+        sy = (_column_scales(self.C2.T, self.D21.T, self.D22.T) if self.C2 is not None
+              else np.ones(0))
+        B2, D12 = self.B2 * su[None, :], self.D12 * su[None, :]
+        C2 = D21 = D22 = None
+        if self.C2 is not None:
+            C2, D21 = self.C2 / sy[:, None], self.D21 / sy[:, None]
+            D22 = self.D22 * su[None, :] / sy[:, None]
+        outputs = self.C1 if C2 is None else np.vstack([self.C1, C2])
+        t = balancing_factors(self.A, np.hstack([self.B1, B2]), outputs)
+        A = self.A * t[None, :] / t[:, None]
+        B1, B2 = self.B1 / t[:, None], B2 / t[:, None]
+        C1 = self.C1 * t[None, :]
+        if C2 is not None:
+            C2 = C2 * t[None, :]
+        sz = _power_of_two(float(np.linalg.norm(np.hstack([C1, self.D11, D12]), 2)))
+        w_blocks = [B1, self.D11] + ([] if D21 is None else [D21])
+        sw = _power_of_two(float(np.linalg.norm(np.vstack(w_blocks), 2)))
+        scaled = GeneralizedPlant(
+            A=A, B1=B1 * sw, B2=B2, C1=C1 / sz, D11=self.D11 * sw / sz, D12=D12 / sz,
+            C2=C2, D21=None if D21 is None else D21 * sw, D22=D22, dt=self.dt)
+        return scaled, PlantScaling(states=t, u=su, y=sy, z=sz, w=sw)
 
     @staticmethod
     def _block(name: str, value: ArrayLike | None, rows: int, cols: int) -> NDArray[np.float64]:

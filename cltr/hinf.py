@@ -18,6 +18,7 @@ loop shift. The controller is used as u = K(s)y.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import control as ct
@@ -28,9 +29,11 @@ from cltr.errors import (
     InfeasibleGammaError,
     PlantAssumptionError,
     RiccatiError,
+    RiccatiNoSolutionError,
+    UndecidedGammaError,
 )
-from cltr.gamma_search import GammaTrial, bisect_gamma, confirm_gamma
-from cltr.generalized import GeneralizedPlant
+from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
+from cltr.generalized import GeneralizedPlant, PlantScaling
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import RiccatiSolution, solve_care
@@ -46,22 +49,27 @@ class HinfDesign:
     Attributes
     ----------
     gamma
-        The level γ the controller was built for (the smallest feasible γ
-        found when searching).
+        The level γ the controller was built for (the smallest γ proved
+        feasible when searching).
     controller
         The central controller K(s), used as u = K(s)y.
     X
-        Verified solution of the control Riccati equation (2.5.5.2-1).
+        Verified solution of the control Riccati equation (2.5.5.2-1), for the
+        balanced plant (:meth:`~cltr.generalized.GeneralizedPlant.balanced`).
     Y
-        Verified solution of the filter Riccati equation (2.5.5.2-2).
+        Verified solution of the filter Riccati equation (2.5.5.2-2), likewise.
     spectral_radius
-        ρ(XY), below γ².
+        ρ(XY) of the balanced plant, below its γ̃² (γ̃ = γ·w/z of the scaling).
     closed_loop
         T_zw with the controller in place.
     closed_loop_norm
         ‖T_zw‖∞, computed exactly; below γ.
     trials
-        Every γ tried, with why it passed or failed.
+        Every γ tried, its outcome (feasible, infeasible by a certificate,
+        undecided) and why.
+    gamma_lower
+        The largest γ proved infeasible, or the a-priori feedthrough bound: the
+        optimum lies in [``gamma_lower``, ``gamma``].
     """
 
     gamma: float
@@ -72,6 +80,7 @@ class HinfDesign:
     closed_loop: ct.StateSpace
     closed_loop_norm: float
     trials: tuple[GammaTrial, ...]
+    gamma_lower: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -114,9 +123,24 @@ def _normalize(P: GeneralizedPlant) -> _Normalized:
         u_scale=u_scale, y_scale=y_scale)
 
 
-def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int
+def _verdict(name: str, solve: Callable[[], RiccatiSolution]) -> RiccatiSolution:
+    """A Riccati solution, or the γ verdict its failure supports: proved or undecided."""
+    try:
+        return solve()
+    except RiccatiNoSolutionError as exc:
+        raise InfeasibleGammaError(f"{name} has no solution ≥ 0 (proved): {exc}") from exc
+    except RiccatiError as exc:
+        raise UndecidedGammaError(f"{name}: {exc}") from exc
+
+
+def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
+                        guesses: tuple[NDArray, NDArray] | None = None
                         ) -> tuple[ct.StateSpace, RiccatiSolution, RiccatiSolution, float]:
-    """Glover–Doyle central controller at level γ for a normalized plant, D₂₂ = 0."""
+    """Glover–Doyle central controller at level γ for a normalized plant, D₂₂ = 0.
+
+    ``guesses`` are X and Y at a neighbouring γ, Newton's starting points when the
+    direct solvers give no verified answer.
+    """
     n, nw, nz = N.A.shape[0], N.B1.shape[1], N.C1.shape[0]
     D11 = N.D11
     D1111, D1112 = D11[:nz - nu, :nw - ny], D11[:nz - nu, nw - ny:]
@@ -134,17 +158,22 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int
     C = np.vstack([N.C1, N.C2])
     R = D1dot.T @ D1dot - np.diag(np.r_[np.full(nw, gamma**2), np.zeros(nu)])
     Rt = Ddot1 @ Ddot1.T - np.diag(np.r_[np.full(nz, gamma**2), np.zeros(ny)])
-    try:
-        X = solve_care(N.A, B, N.C1.T @ N.C1, R, S=N.C1.T @ D1dot)
-    except RiccatiError as exc:
-        raise InfeasibleGammaError(f"X (2.5.5.2-1) fails: {exc}") from exc
-    try:
-        Y = solve_care(N.A.T, C.T, N.B1 @ N.B1.T, Rt, S=N.B1 @ Ddot1.T)
-    except RiccatiError as exc:
-        raise InfeasibleGammaError(f"Y (2.5.5.2-2) fails: {exc}") from exc
+    X = _verdict("X (2.5.5.2-1)", lambda: solve_care(
+        N.A, B, N.C1.T @ N.C1, R, S=N.C1.T @ D1dot,
+        initial=None if guesses is None else guesses[0]))
+    Y = _verdict("Y (2.5.5.2-2)", lambda: solve_care(
+        N.A.T, C.T, N.B1 @ N.B1.T, Rt, S=N.B1 @ Ddot1.T,
+        initial=None if guesses is None else guesses[1]))
     radius = float(np.max(np.abs(np.linalg.eigvals(X.X @ Y.X))))
     if not radius < gamma**2:
-        raise InfeasibleGammaError(f"ρ(XY) = {radius:.6g} is not below γ² = {gamma**2:.6g}")
+        # ρ(XY) is certified ≥ γ² only beyond the relative errors of X and Y.
+        error = sum(S.forward_error / max(float(np.linalg.norm(S.X, 2)), np.finfo(float).tiny)
+                    for S in (X, Y))
+        margin = 10.0 * error + 1e-10
+        message = f"ρ(XY) = {radius:.6g} is not below γ² = {gamma**2:.6g}"
+        if radius >= gamma**2 * (1.0 + margin):
+            raise InfeasibleGammaError(message + f" (beyond the relative error {margin:.1e})")
+        raise UndecidedGammaError(message + f" but within the relative error {margin:.1e}")
     F = -X.gain                                   # (nw + nu) × n
     L = -Y.gain.T                                 # n × (nz + ny)
     F12, F2 = F[nw - ny:nw], F[nw:]
@@ -171,8 +200,8 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int
     return ct.ss(A_hat, B1_hat, C1_hat, D11_hat), X, Y, radius
 
 
-def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4
-              ) -> HinfDesign:
+def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
+              balance: bool = True) -> HinfDesign:
     """Two-Riccati H∞ output feedback: the central controller, or the optimal γ by bisection.
 
     Parameters
@@ -185,6 +214,11 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         tolerance ``tol`` and records every trial.
     tol
         Relative tolerance of the γ search.
+    balance
+        Solve for the balanced plant
+        (:meth:`~cltr.generalized.GeneralizedPlant.balanced`) and map the
+        controller back (default), so that the result does not depend on units
+        or realization; ``False`` solves in the plant's own coordinates.
 
     Raises
     ------
@@ -193,8 +227,10 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     StabilizabilityError
         If (A, B₂) is not stabilizable or (A, C₂) not detectable.
     InfeasibleGammaError
-        If an explicitly given γ fails an existence condition (the message says
-        which) or the controller does not achieve ‖T_zw‖∞ < γ.
+        If an explicitly given γ provably fails an existence condition (the
+        message says which, with its certificate).
+    UndecidedGammaError
+        If an explicitly given γ could neither be verified nor refuted.
 
     Examples
     --------
@@ -208,22 +244,32 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     P.require_measurement()
     require_stabilizable(P.A, P.B2, names=("A", "B2"))
     require_detectable(P.A, P.C2, names=("A", "C2"))
-    normalized = _normalize(P)
+    # Solve in balanced units (states, u, y, and one factor each for z and w) and map
+    # the controller back, so that the result does not depend on units or realization.
+    scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))
+    normalized = _normalize(scaled)
+
+    neighbour: list[tuple[NDArray, NDArray]] = []
 
     def attempt(level: float, exact: bool = False) -> HinfDesign:
-        controller, X, Y, radius = _central_controller(normalized, level, P.nu, P.ny)
+        controller, X, Y, radius = _central_controller(
+            normalized, scaling.scaled_gamma(level), P.nu, P.ny,
+            neighbour[-1] if neighbour else None)
+        neighbour.append((X.X, Y.X))
         if np.any(normalized.D22):
             controller = ct.feedback(controller, ct.ss([], [], [], normalized.D22))
-        controller = ct.ss(controller.A, controller.B @ normalized.y_scale,
-                           normalized.u_scale @ controller.C,
-                           normalized.u_scale @ controller.D @ normalized.y_scale)
+        controller = scaling.controller(ct.ss(
+            controller.A, controller.B @ normalized.y_scale, normalized.u_scale @ controller.C,
+            normalized.u_scale @ controller.D @ normalized.y_scale))
         closed = P.closed_loop(controller)
+        # With X, Y verified and ρ(XY) < γ² the theorem makes the loop stable and
+        # ‖T_zw‖∞ < γ: a failure of either here is round-off, not a proof.
         if not is_stable(closed):
-            raise InfeasibleGammaError(f"γ = {level:.6g}: the closed loop is not stable")
+            raise UndecidedGammaError(f"γ = {level:.6g}: the closed loop is not stable")
         if exact:
             norm = hinf_norm(closed).norm
             if not norm < level:
-                raise InfeasibleGammaError(
+                raise UndecidedGammaError(
                     f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not below γ")
         else:
             # X, Y > 0 beyond their error estimates and ρ(XY) < γ²: the theorem gives
@@ -231,18 +277,20 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
             definite = "positive definite"
             if (X.definiteness != definite or Y.definiteness != definite) and not (
                     hinf_norm_below(closed, level)):
-                raise InfeasibleGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ is not below γ")
+                raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ is not below γ")
             norm = float("nan")
         return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
                           closed_loop=closed, closed_loop_norm=norm, trials=())
 
+    lower = scaling.gamma(_feedthrough_bound(normalized.D11, P.nu, P.ny))
     if gamma is not None:
-        design = attempt(float(gamma), exact=True)
-        return replace(design, trials=(GammaTrial(float(gamma), True, "feasible"),))
-    search = bisect_gamma(attempt, lower=_feedthrough_bound(normalized.D11, P.nu, P.ny),
-                          tol=tol)
+        level = check_gamma(gamma)
+        design = attempt(level, exact=True)
+        return replace(design, trials=(GammaTrial(level, "feasible", "feasible"),),
+                       gamma_lower=lower)
+    search = bisect_gamma(attempt, lower=lower, tol=tol)
     confirmed = confirm_gamma(lambda level: attempt(level, exact=True), search, tol)
-    return replace(confirmed.result, trials=confirmed.trials)
+    return replace(confirmed.result, trials=confirmed.trials, gamma_lower=confirmed.gamma_lower)
 
 
 def _feedthrough_bound(D11: NDArray, nu: int, ny: int) -> float:

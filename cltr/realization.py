@@ -8,27 +8,23 @@ from numpy.typing import NDArray
 
 from cltr.validation import SystemLike, as_statespace
 
-__all__ = ["balance_states", "minimal_realization"]
+__all__ = ["balance_states", "balancing_factors", "minimal_realization"]
 
 
-def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60
-                   ) -> tuple[NDArray, NDArray, NDArray]:
-    """Diagonal state scaling (A, B, C) → (T⁻¹AT, T⁻¹B, CT) that balances rows and columns.
+def balancing_factors(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60) -> NDArray:
+    """The diagonal T = diag(t) (powers of two) that balances the states of (A, B, C).
 
-    Osborne's iteration on the system matrix [[A, B], [C, 0]] with the
-    scaling restricted to the states (inputs and outputs keep their units, so
-    the transfer function is unchanged) and powers of two as factors (so the
-    scaling itself is exact). The high-gain compensators of the thesis
-    (gains of 10⁸–10¹⁰) otherwise give Hamiltonians of norm 10¹⁸ whose
-    imaginary eigenvalues are lost in round-off.
+    Osborne's iteration on the system matrix [[A, B], [C, 0]] with the scaling
+    restricted to the states: in x = T x̃ the realization becomes
+    (T⁻¹AT, T⁻¹B, CT), whose rows and columns have balanced norms.
 
     Examples
     --------
-    >>> A, B, C = balance_states(np.array([[-1.0]]), np.array([[1e8]]), np.array([[1e-8]]))
-    >>> round(float(B[0, 0]), 3), round(float(C[0, 0]), 3)      # scaled by 2⁻²⁷ and 2²⁷
-    (0.745, 1.342)
+    >>> balancing_factors(np.array([[-1.0]]), np.array([[1e8]]), np.array([[1e-8]]))
+    array([1.34217728e+08])
     """
     A, B, C = A.copy(), B.copy(), C.copy()
+    total = np.zeros(A.shape[0])
     for _ in range(sweeps):
         off_diagonal = A * A
         np.fill_diagonal(off_diagonal, 0.0)
@@ -45,7 +41,28 @@ def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60
         A *= factor[None, :] / factor[:, None]
         C *= factor[None, :]
         B /= factor[:, None]
-    return A, B, C
+        total += exponent
+    return 2.0 ** total
+
+
+def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60
+                   ) -> tuple[NDArray, NDArray, NDArray]:
+    """Diagonal state scaling (A, B, C) → (T⁻¹AT, T⁻¹B, CT) that balances rows and columns.
+
+    T is :func:`balancing_factors`: the scaling is restricted to the states
+    (inputs and outputs keep their units, so the transfer function is unchanged)
+    and made of powers of two (so the scaling itself is exact). The high-gain
+    compensators of the thesis (gains of 10⁸–10¹⁰) otherwise give Hamiltonians of
+    norm 10¹⁸ whose imaginary eigenvalues are lost in round-off.
+
+    Examples
+    --------
+    >>> A, B, C = balance_states(np.array([[-1.0]]), np.array([[1e8]]), np.array([[1e-8]]))
+    >>> round(float(B[0, 0]), 3), round(float(C[0, 0]), 3)      # scaled by 2⁻²⁷ and 2²⁷
+    (0.745, 1.342)
+    """
+    t = balancing_factors(A, B, C, sweeps)
+    return A * t[None, :] / t[:, None], B / t[:, None], C * t[None, :]
 
 
 def minimal_realization(sys: SystemLike, rtol: float = 1e-9) -> ct.StateSpace:

@@ -88,6 +88,11 @@ class HinfCLTRDesign:
     state_feedback: HinfStateFeedback
     observer_gain_design: MinimumNormGain | None
 
+    @property
+    def gamma_lower(self) -> float:
+        """The largest state-feedback level γ proved infeasible: the bracket is [this, γ]."""
+        return self.state_feedback.gamma_lower
+
 
 def observer_compensator(P: GeneralizedPlant, Kc: NDArray, Kf: NDArray) -> ct.StateSpace:
     """K(s) = −K_c(sI − A + B₂K_c + K_fC₂ − K_fD₂₂K_c)⁻¹K_f from (2.6.1-2), (2.6.1-3).
@@ -145,7 +150,8 @@ def _origin_projector(M: NDArray, tol: float) -> NDArray:
 
 
 def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
-              origin_shift: float = -1e-3, observer_margin: float = 1.0) -> HinfCLTRDesign:
+              origin_shift: float = -1e-3, observer_margin: float = 1.0,
+              balance: bool = True) -> HinfCLTRDesign:
     """Design an H∞/CLTR controller: H∞ state feedback, then closed-loop transfer recovery.
 
     Parameters
@@ -166,6 +172,10 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         attained (it is approached as those poles reach the imaginary axis,
         see appendix A), and slow observer poles make the recovery error large
         at low frequency, so the margin trades ‖ΔK‖_F against ‖T_c − T_cs‖∞.
+    balance
+        Passed to :func:`cltr.state_feedback.hinf_state_feedback`: solve step 1
+        in balanced units (default) or in the plant's own coordinates, where ε
+        and Q = I mean what the thesis says.
 
     Raises
     ------
@@ -209,7 +219,7 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
             recovery = "approximate"
             gain_design = minimum_norm_observer_gain(error_dynamics, P.C2, observer_margin)
             Kf = recovering_gain + gain_design.gain
-    state_feedback = hinf_state_feedback(design_plant, gamma, tol=tol)
+    state_feedback = hinf_state_feedback(design_plant, gamma, tol=tol, balance=balance)
     Kc = state_feedback.Kc
     controller = observer_compensator(design_plant, Kc, Kf)
     closed = P.closed_loop(controller)       # its state matrix is the loop's: plant + observer

@@ -7,6 +7,15 @@ step), which matters for the ill-conditioned high-gain equations of LTR. Every
 solution comes back as a :class:`RiccatiSolution` with
 its residual, whether it stabilizes, and its sign-definiteness; a solution that
 fails any requested check raises :class:`~cltr.errors.RiccatiError`.
+
+A failure of scipy's solver is not taken as a verdict. When it refuses, or its
+solution fails verification, the continuous equation is solved again from the
+stable deflating subspace of its state-balanced extended Hamiltonian pencil,
+with every eigenvalue's first-order error bound (:func:`hamiltonian_spectrum`).
+Only a certificate raises :class:`~cltr.errors.RiccatiNoSolutionError`: an
+eigenvalue on the imaginary axis beyond its error bound, or a verified solution
+negative definite in some direction by more than its error estimate. Any other
+failure is a plain :class:`~cltr.errors.RiccatiError` (undecided).
 """
 
 from __future__ import annotations
@@ -20,10 +29,12 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.errors import DimensionError, RiccatiAccuracyError, RiccatiError
+from cltr.errors import DimensionError, RiccatiAccuracyError, RiccatiError, RiccatiNoSolutionError
+from cltr.realization import balancing_factors
 from cltr.validation import Domain, as_matrix, unstable_region
 
-__all__ = ["RiccatiSolution", "definiteness", "solve_care", "solve_dare"]
+__all__ = ["HamiltonianSpectrum", "RiccatiSolution", "certified_stable", "definiteness",
+           "hamiltonian_spectrum", "solve_care", "solve_dare", "stability_margins"]
 
 Definiteness = Literal["positive definite", "positive semidefinite", "negative semidefinite",
                        "negative definite", "indefinite"]
@@ -34,6 +45,68 @@ RESIDUAL_RTOL = 1e-8
 #: Eigenvalues of X below this fraction of X's natural scale (‖terms‖/‖A_cl‖)
 #: count as zero when classifying definiteness.
 ZERO_RTOL = 1e-10
+#: Safety factor on first-order eigenvalue error bounds (unit round-off times
+#: the norm of the matrix times the eigenvalue's condition number).
+EIGENVALUE_SAFETY = 100.0
+#: A negative eigenvalue of X certifies "not ≥ 0" only beyond this many times
+#: its error estimate; between one and this many, the sign is undecided.
+DEFINITENESS_SAFETY = 10.0
+
+
+def _eigenvalue_radii(eigenvalues: NDArray[np.complex128], left: NDArray, right: NDArray,
+                      M: NDArray, N: NDArray | None = None) -> NDArray[np.float64]:
+    """First-order error bounds of the eigenvalues of M − λN (N = I when ``None``).
+
+    |δλ| ≤ u·(‖M‖ + |λ|‖N‖)·‖x‖‖y‖/|yᴴNx| for a backward error of u relative to
+    the pencil, times :data:`EIGENVALUE_SAFETY`.
+    """
+    unit = np.finfo(float).eps
+    norm_n = float(np.linalg.norm(N, "fro")) if N is not None else 1.0
+    Nx = right if N is None else N @ right
+    overlap = np.abs(np.sum(left.conj() * Nx, axis=0))
+    size = np.linalg.norm(left, axis=0) * np.linalg.norm(right, axis=0)
+    scale = float(np.linalg.norm(M, "fro")) + np.abs(eigenvalues) * norm_n
+    with np.errstate(divide="ignore"):
+        condition = np.where(overlap > 0, size / np.maximum(overlap, np.finfo(float).tiny), np.inf)
+    return EIGENVALUE_SAFETY * unit * scale * condition
+
+
+def certified_stable(A: ArrayLike, domain: Domain = "continuous") -> bool:
+    """Whether every eigenvalue of A lies inside the stability region beyond its error bound.
+
+    An eigenvalue at ±j (or on the unit circle) computed as −10⁻¹⁷ ± j does not
+    count as stable: its first-order error bound (unit round-off times ‖A‖ times
+    its condition number) reaches the axis.
+
+    Examples
+    --------
+    >>> certified_stable([[0.0, 1.0], [-1.0, 0.0]]), certified_stable([[-1e-6]])
+    (False, True)
+    """
+    return bool(np.all(stability_margins(A, domain) > 0))
+
+
+def stability_margins(A: ArrayLike, domain: Domain = "continuous") -> NDArray[np.float64]:
+    """Distance of each eigenvalue of A inside the stability boundary, minus its error bound.
+
+    Positive entries are eigenvalues certified stable. A is balanced first (a
+    diagonal similarity, which changes no eigenvalue), so that the bound uses the
+    balanced norm: the high-gain closed loops of the thesis have ‖A‖ ≈ 10¹² but
+    balanced norms of 10⁶.
+
+    Examples
+    --------
+    >>> stability_margins([[-1.0]]).round(6)
+    array([1.])
+    """
+    A = as_matrix("A", A)
+    if A.size == 0:
+        return np.zeros(0)
+    balanced, _ = sla.matrix_balance(A)
+    eigenvalues, left, right = sla.eig(balanced, left=True, right=True)
+    radius = _eigenvalue_radii(eigenvalues, left, right, balanced)
+    inside = -eigenvalues.real if domain == "continuous" else 1.0 - np.abs(eigenvalues)
+    return inside - radius
 
 
 @dataclass(frozen=True)
@@ -56,7 +129,10 @@ class RiccatiSolution:
     forward_error
         Estimated error of X: the Frobenius norm of the last Newton correction.
     stabilizing
-        Whether A − BK is Hurwitz (continuous) or Schur (discrete).
+        Whether A − BK is Hurwitz (continuous) or Schur (discrete) beyond the
+        error bounds of its eigenvalues (:func:`certified_stable`). Only a
+        solver called with ``certify_stability=False`` returns a solution for
+        which this is ``False`` (its computed eigenvalues are then still stable).
     definiteness
         The sign-definiteness of X, e.g. ``"positive semidefinite"``.
     min_eigenvalue
@@ -171,14 +247,40 @@ def _refine(X: NDArray[np.float64], evaluate: Evaluator, correct: Corrector,
     return X, current, float(error)
 
 
+def _newton(X: NDArray[np.float64], evaluate: Evaluator, correct: Corrector,
+            max_steps: int = 60) -> NDArray[np.float64]:
+    """Newton's iteration from a starting guess, without the monotone safeguard of _refine.
+
+    Used only when the direct solvers give no verified answer: from a neighbouring
+    solution (the previous γ of a search) or from X = 0 when its closed loop is
+    stable. The result is verified afterwards like any other candidate.
+    """
+    X = (X + X.T) / 2
+    for _ in range(max_steps):
+        current = evaluate(X)
+        scale = sum(float(np.linalg.norm(term, "fro")) for term in current.terms)
+        if float(np.linalg.norm(current.residual, "fro")) <= 1e-14 * max(scale, 1e-300):
+            break
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", RuntimeWarning)
+                delta = correct(current.closed_loop, current.residual)
+        except (np.linalg.LinAlgError, ValueError, RuntimeWarning) as exc:
+            raise RiccatiError(f"Newton's iteration broke down ({exc})") from exc
+        X = X + (delta + delta.T) / 2
+        if not np.all(np.isfinite(X)):
+            raise RiccatiError("Newton's iteration diverged")
+    return X
+
+
 def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, domain: Domain,
-            require: Requirement, rtol: float) -> RiccatiSolution:
+            require: Requirement, rtol: float, certify: bool = True) -> RiccatiSolution:
     """Check a refined solution and package it, raising where a check fails."""
     norm = float(np.linalg.norm(current.residual, "fro"))
     scale = sum(float(np.linalg.norm(t, "fro")) for t in current.terms)
     relative = norm / scale if scale > 0 else norm
     eigenvalues = np.linalg.eigvals(current.closed_loop)
-    stabilizing = not bool(unstable_region(eigenvalues, domain).any())
+    stabilizing = certified_stable(current.closed_loop, domain)
     if not np.isfinite(forward_error):
         forward_error = 0.0
     # Zero threshold for eigenvalues, relative to the natural scale of X, the size it
@@ -195,17 +297,24 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
     if not relative <= rtol:
         raise RiccatiAccuracyError(
             f"{domain} ARE residual too large: relative residual {relative:.3e} > {rtol:.1e}")
-    if not stabilizing:
-        worst = eigenvalues[unstable_region(eigenvalues, domain)][0]
+    if not stabilizing and (certify or unstable_region(eigenvalues, domain).any()):
+        worst = eigenvalues[int(np.argmax(eigenvalues.real if domain == "continuous"
+                                          else np.abs(eigenvalues)))]
         raise RiccatiError(
-            f"{domain} ARE solution is not stabilizing: closed-loop eigenvalue {worst:.6g}")
+            f"{domain} ARE solution is not stabilizing beyond round-off: closed-loop "
+            f"eigenvalue {worst:.6g}")
     accepted = {"psd": ("positive definite", "positive semidefinite"),
                 "pd": ("positive definite",), None: None}[require]
     if accepted is not None and kind not in accepted:
-        raise RiccatiError(
-            f"{domain} ARE solution is {kind} (smallest eigenvalue "
-            f"{solution.min_eigenvalue:.3e}, estimated forward error {forward_error:.1e}) "
-            f"but must be {' or '.join(accepted)}")
+        error = max(forward_error, floor)
+        message = (f"{domain} ARE solution is {kind} (smallest eigenvalue "
+                   f"{solution.min_eigenvalue:.3e}, estimated forward error {forward_error:.1e}) "
+                   f"but must be {' or '.join(accepted)}")
+        # The stabilizing solution is unique: a verified one that is negative in some
+        # direction by well beyond its error proves there is no solution ≥ 0.
+        if require == "psd" and solution.min_eigenvalue < -DEFINITENESS_SAFETY * error:
+            raise RiccatiNoSolutionError(message)
+        raise RiccatiError(message + " (within round-off of the boundary: undecided)")
     return solution
 
 
@@ -215,11 +324,132 @@ def _scipy_solution(solver: Callable[..., NDArray[np.float64]], A: NDArray, B: N
     try:
         return solver(A, B, Q, R, s=S)
     except (np.linalg.LinAlgError, ValueError) as exc:
-        raise RiccatiError(f"{domain} ARE has no stabilizing solution: {exc}") from exc
+        raise RiccatiError(f"{domain} ARE: scipy's solver failed ({exc})") from exc
+
+
+@dataclass(frozen=True)
+class HamiltonianSpectrum:
+    """The eigenvalues of a continuous ARE's Hamiltonian pencil, each with its error bound.
+
+    Attributes
+    ----------
+    eigenvalues
+        The 2n finite eigenvalues of the deflated extended pencil.
+    radius
+        A first-order error bound of each eigenvalue.
+    stable, unstable
+        How many lie left (right) of the imaginary axis beyond their bound.
+    on_axis
+        Eigenvalues certified to be on the imaginary axis: within their bound of
+        it, and with no other eigenvalue near their mirror image −λ̄, so that the
+        exact eigenvalue must be its own mirror image.
+    """
+
+    eigenvalues: NDArray[np.complex128]
+    radius: NDArray[np.float64]
+    stable: int
+    unstable: int
+    on_axis: NDArray[np.complex128]
+
+
+def _deflated_pencil(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArray
+                     ) -> tuple[NDArray, NDArray]:
+    """The 2n × 2n pencil left of the extended pencil [[A, 0, B], [−Q, −Aᵀ, −S], [Sᵀ, Bᵀ, R]].
+
+    Its eigenvalues are those of the Hamiltonian, but R is never inverted: the m
+    input rows are removed by an orthogonal transformation (van Dooren, 1981).
+    """
+    n, m = B.shape
+    M = np.block([[A, np.zeros((n, n)), B], [-Q, -A.T, -S], [S.T, B.T, R]])
+    q, _ = np.linalg.qr(M[:, 2 * n:], mode="complete")
+    complement = q[:, m:].T
+    return complement @ M[:, :2 * n], complement[:, :2 * n]
+
+
+def hamiltonian_spectrum(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike,
+                         S: ArrayLike | None = None) -> HamiltonianSpectrum:
+    """Classify the Hamiltonian eigenvalues of AᵀX + XA − (XB + S)R⁻¹(BᵀX + Sᵀ) + Q = 0.
+
+    A stabilizing solution exists only if no eigenvalue is on the imaginary axis
+    and n are stable. Each eigenvalue gets a first-order error bound; one within
+    its bound of the axis is *certified* on it when no other eigenvalue is close
+    enough to its mirror image −λ̄ to be that mirror (the eigenvalues of a
+    Hamiltonian pencil come in pairs λ, −λ̄). The states are balanced first.
+
+    Examples
+    --------
+    The H∞ equation −2x + 2x² + 1 = 0 (A = −1, B = 1, Q = 1, R = −½) has no real
+    solution; its Hamiltonian's eigenvalues are ±j:
+
+    >>> spectrum = hamiltonian_spectrum([[-1.0]], [[1.0]], [[1.0]], [[-0.5]])
+    >>> spectrum.stable, spectrum.on_axis.round(12)
+    (0, array([0.+1.j, 0.-1.j]))
+    """
+    A, B, Q, R, S = _weights(A, B, Q, R, S)
+    A, B, Q, S, _ = _balanced_equation(A, B, Q, S)
+    M, N = _deflated_pencil(A, B, Q, R, S)
+    eigenvalues, left, right = sla.eig(M, N, left=True, right=True)
+    finite = np.isfinite(eigenvalues)
+    eigenvalues, left, right = eigenvalues[finite], left[:, finite], right[:, finite]
+    radius = _eigenvalue_radii(eigenvalues, left, right, M, N)
+    near = np.abs(eigenvalues.real) <= radius
+    certified = []
+    for i in np.flatnonzero(near):
+        mirror_distance = 2.0 * abs(eigenvalues[i].real) + 2.0 * radius[i] + radius
+        others = np.abs(eigenvalues - eigenvalues[i]) <= mirror_distance
+        others[i] = False
+        if not others.any():
+            certified.append(eigenvalues[i])
+    return HamiltonianSpectrum(
+        eigenvalues=eigenvalues, radius=radius,
+        stable=int(np.sum(eigenvalues.real < -radius)),
+        unstable=int(np.sum(eigenvalues.real > radius)),
+        on_axis=np.array(certified, dtype=complex))
+
+
+def _balanced_equation(A: NDArray, B: NDArray, Q: NDArray, S: NDArray
+                       ) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray]:
+    """The equation in balanced states x = T x̃ (T = diag(t), powers of two), and t.
+
+    Ã = T⁻¹AT, B̃ = T⁻¹B, Q̃ = TQT, S̃ = TS; its solution is X̃ = TXT.
+    """
+    t = balancing_factors(A, np.hstack([B, S]), np.sqrt(np.abs(Q)))
+    return (A * t[None, :] / t[:, None], B / t[:, None], Q * t[:, None] * t[None, :],
+            S * t[:, None], t)
+
+
+def _subspace_solution(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArray
+                       ) -> NDArray[np.float64]:
+    """X from the stable deflating subspace of the balanced pencil, or a certified refusal."""
+    n = A.shape[0]
+    spectrum = hamiltonian_spectrum(A, B, Q, R, S)
+    if spectrum.on_axis.size:
+        raise RiccatiNoSolutionError(
+            "continuous ARE has no stabilizing solution: its Hamiltonian has eigenvalues on "
+            f"the imaginary axis ({', '.join(f'{z:.6g}' for z in spectrum.on_axis[:4])}; each "
+            "isolated from every other eigenvalue by more than its error bound)")
+    if not spectrum.stable == spectrum.unstable == n:
+        raise RiccatiError(
+            f"continuous ARE: {2 * n - spectrum.stable - spectrum.unstable} Hamiltonian "
+            "eigenvalues lie within round-off of the imaginary axis and cannot be placed "
+            "(undecided)")
+    Ab, Bb, Qb, Sb, T = _balanced_equation(A, B, Q, S)
+    M, N = _deflated_pencil(Ab, Bb, Qb, R, Sb)
+    *_, Z = sla.ordqz(M, N, sort=lambda alpha, beta: (np.abs(beta) > 0) & (
+        (alpha / np.where(beta == 0, 1.0, beta)).real < 0), output="complex")
+    U00, U10 = Z[:n, :n], Z[n:, :n]
+    if np.linalg.cond(U00) > 1.0 / np.finfo(float).eps:
+        raise RiccatiError("continuous ARE: no stabilizing solution could be formed, the stable "
+                           "subspace is not a graph (U₀₀ singular); undecided")
+    X_balanced = np.real(np.linalg.solve(U00.T, U10.T).T)
+    X = X_balanced / (T[:, None] * T[None, :])
+    return (X + X.T) / 2
 
 
 def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLike | None = None,
-               *, require: Requirement = "psd", rtol: float = RESIDUAL_RTOL) -> RiccatiSolution:
+               *, require: Requirement = "psd", rtol: float = RESIDUAL_RTOL,
+               initial: ArrayLike | None = None, certify_stability: bool = True
+               ) -> RiccatiSolution:
     """Solve and verify AᵀX + XA − (XB + S)R⁻¹(BᵀX + Sᵀ) + Q = 0.
 
     This is eq. (2.4-4) of the thesis (with S = 0, Q = HᵀH, R = ρI) and, with
@@ -234,12 +464,26 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
         accepts any sign.
     rtol
         Largest accepted relative residual.
+    initial
+        A starting guess for Newton's iteration (e.g. the solution at a
+        neighbouring γ), used only if the direct solvers give no verified answer.
+    certify_stability
+        ``True`` (default) refuses a solution whose closed loop A − BK is stable
+        only by its computed eigenvalues, not beyond their error bounds. ``False``
+        returns it with ``stabilizing=False``, for a caller that verifies what it
+        builds from X directly (the H∞ state feedback checks A − B₂K_c and
+        ‖T_cs‖∞ itself).
 
     Raises
     ------
+    RiccatiNoSolutionError
+        If there provably is no solution of the required kind: a Hamiltonian
+        eigenvalue certified on the imaginary axis, or a verified stabilizing
+        solution that is negative in some direction by well beyond its error.
     RiccatiError
-        If scipy finds no solution, or the solution is not stabilizing, has a
-        relative residual above ``rtol`` or the wrong definiteness.
+        If no solution could be verified (residual above ``rtol``, stability or
+        definiteness within round-off of the boundary) and nothing was proved:
+        undecided.
 
     Examples
     --------
@@ -251,7 +495,6 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
     (True, 'positive definite')
     """
     A, B, Q, R, S = _weights(A, B, Q, R, S)
-    X = _scipy_solution(sla.solve_continuous_are, A, B, Q, R, S, "continuous")
 
     def evaluate(X: NDArray[np.float64]) -> _Evaluation:
         gain = np.linalg.solve(R, B.T @ X + S.T)
@@ -263,8 +506,38 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
                 ) -> NDArray[np.float64]:
         return sla.solve_continuous_lyapunov(closed_loop.T, -residual)
 
-    X, current, error = _refine(X, evaluate, correct)
-    return _verify(X, current, error, "continuous", require, rtol)
+    def verified(X: NDArray[np.float64]) -> RiccatiSolution:
+        X, current, error = _refine(X, evaluate, correct)
+        return _verify(X, current, error, "continuous", require, rtol, certify_stability)
+
+    try:
+        return verified(_scipy_solution(sla.solve_continuous_are, A, B, Q, R, S, "continuous"))
+    except RiccatiNoSolutionError:
+        raise
+    except RiccatiError as first:
+        failures: list[RiccatiError] = [first]
+    # scipy's refusal (or an unverifiable answer) is not a verdict: solve again from the
+    # stable subspace of the balanced pencil, which certifies a refusal; then by Newton's
+    # iteration from the caller's guess and from X = 0 if A − BR⁻¹Sᵀ is stable.
+    try:
+        return verified(_subspace_solution(A, B, Q, R, S))
+    except RiccatiNoSolutionError:
+        raise
+    except RiccatiError as second:
+        failures.append(second)
+    guesses = [] if initial is None else [as_matrix("initial", initial, A.shape)]
+    if certified_stable(A - B @ np.linalg.solve(R, S.T)):
+        guesses.append(np.zeros_like(A))
+    for guess in guesses:
+        try:
+            return verified(_newton(guess, evaluate, correct))
+        except RiccatiNoSolutionError:
+            raise
+        except RiccatiError as exc:
+            failures.append(exc)
+    kind = RiccatiAccuracyError if all(isinstance(f, RiccatiAccuracyError) for f in failures[:2]
+                                       ) else RiccatiError
+    raise kind("; ".join(str(f) for f in failures) + " (undecided)") from failures[-1]
 
 
 def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLike | None = None,

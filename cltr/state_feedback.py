@@ -36,9 +36,15 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.errors import InfeasibleGammaError, RiccatiAccuracyError, RiccatiError
-from cltr.gamma_search import GammaTrial, bisect_gamma, confirm_gamma
-from cltr.generalized import GeneralizedPlant
+from cltr.errors import (
+    CLTRError,
+    InfeasibleGammaError,
+    ParameterError,
+    RiccatiNoSolutionError,
+    UndecidedGammaError,
+)
+from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
+from cltr.generalized import GeneralizedPlant, PlantScaling
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import RiccatiSolution, solve_care
@@ -50,12 +56,15 @@ __all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "r
 #: The ε grid of step (4) of section 2.6.2 (start at ε = 1 and decrease it until
 #: (2.6.2-1) has a positive definite solution): 1, 10⁻¹, …, 10⁻¹².
 EPSILONS = tuple(10.0 ** -k for k in range(0, 13))
-#: Grid indices probed to decide feasibility at a γ: the smallest ε, then 10⁻⁹ if the
-#: smallest fails for round-off alone (residual too large). Both ε-terms of (2.6.2-1)
-#: shrink with ε, so in exact arithmetic a γ feasible for some ε of the grid is
-#: feasible for the smallest; in floating point the smallest can fail by round-off
-#: (seen on the large space structure), which the fallback catches.
-PROBES = (len(EPSILONS) - 1, len(EPSILONS) - 4)
+#: Grid indices probed to decide feasibility at a γ: the smallest ε first, then larger
+#: ones while the answer is undecided. Both ε-terms of (2.6.2-1) shrink with ε, so in
+#: exact arithmetic a γ feasible for some ε of the grid is feasible for the smallest,
+#: and a certificate of infeasibility at the smallest ε holds for every ε of the grid.
+#: In floating point the smallest ε can fail by round-off alone (its 1/ε term reaches
+#: 10¹²: seen on the large space structure and on a benign 2×2 plant whose gains at
+#: ε = 10⁻¹² overflow the solver), so a solver failure there is not a verdict: the
+#: larger ε of the list are tried before the level is called undecided.
+PROBES = (len(EPSILONS) - 1, len(EPSILONS) - 4, len(EPSILONS) - 7, len(EPSILONS) - 10, 0)
 
 
 @dataclass(frozen=True)
@@ -81,13 +90,14 @@ class HinfStateFeedback:
     Attributes
     ----------
     gamma
-        The level γ (the smallest feasible γ found when searching).
+        The level γ (the smallest γ proved feasible when searching).
     Kc
         The gain (2.6.2-2).
     X
-        The verified solution of (2.6.2-1), positive (semi)definite.
+        The verified solution of (2.6.2-1), positive (semi)definite (for the
+        balanced plant unless ``balance=False``).
     eps
-        The ε for which (2.6.2-1) was solved.
+        The ε for which (2.6.2-1) was solved (likewise).
     closed_loop
         T_cs of eq. (2.6.2-3).
     closed_loop_norm
@@ -95,7 +105,11 @@ class HinfStateFeedback:
     data
         U, Σ₂, Φ, Ξ_H, R, A_H, … at γ.
     trials
-        Every (γ, ε) tried and why it passed or failed.
+        Every (γ, ε) tried, its outcome and why.
+    gamma_lower
+        The largest γ proved infeasible (for every ε ≥ 10⁻¹² of the grid), or the
+        a-priori bound σ̄(D₁₁): the optimum lies in [``gamma_lower``, ``gamma``].
+        Equal to ``gamma`` within ``tol`` when every trial was decided.
     """
 
     gamma: float
@@ -106,6 +120,7 @@ class HinfStateFeedback:
     closed_loop_norm: float
     data: ZhouKhargonekarData
     trials: tuple[GammaTrial, ...]
+    gamma_lower: float = 0.0
 
 
 def _psd_sqrt(M: NDArray) -> NDArray:
@@ -170,15 +185,20 @@ def riccati_matrices(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float,
 
 def solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray
              ) -> tuple[NDArray, RiccatiSolution]:
-    """Solve (2.6.2-1) at ε and return the gain (2.6.2-2) with the verified X > 0."""
+    """Solve (2.6.2-1) at ε and return the gain (2.6.2-2) with the verified X ≥ 0.
+
+    X's closed loop may be stable only by its computed eigenvalues
+    (``X.stabilizing`` is then ``False``); the synthesis then verifies A − B₂K_c
+    and ‖T_cs‖∞ < γ directly.
+    """
     H = data
-    X = solve_care(*riccati_matrices(P, data, eps, Q), require="psd")
+    X = solve_care(*riccati_matrices(P, data, eps, Q), require="psd", certify_stability=False)
     Kc = (H.Phi.T @ H.Phi / (2 * eps) + H.Xi) @ H.B_H.T @ X.X + H.Xi @ H.E_H.T @ H.C_H
     return Kc, X
 
 
 def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
-                        Q: ArrayLike | None = None) -> HinfStateFeedback:
+                        Q: ArrayLike | None = None, balance: bool = True) -> HinfStateFeedback:
     """H∞ state feedback u = −K_c x by the one-Riccati algorithm of section 2.6.2.
 
     Works for any rank of D₁₂, including D₁₂ = 0 (then Ξ_H = 0 and the gain is
@@ -210,13 +230,23 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         Relative tolerance of the γ search.
     Q
         The positive definite matrix Q of (2.6.2-1); the identity by default.
+    balance
+        Solve (2.6.2-1) for the balanced plant
+        (:meth:`~cltr.generalized.GeneralizedPlant.balanced`) and map K_c back
+        (default), so that γ does not depend on units or realization. ``False``
+        solves it in the plant's own coordinates, where ε and Q = I have the
+        meaning the thesis gives them (section 2.6.2).
 
     Raises
     ------
     StabilizabilityError
         If (A, B₂) is not stabilizable.
     InfeasibleGammaError
-        If an explicitly given γ is not achievable for any ε tried.
+        If an explicitly given γ is proved not achievable for any ε ≥ 10⁻¹² of
+        the grid (a certificate at the smallest ε), or no γ is.
+    UndecidedGammaError
+        If an explicitly given γ could neither be verified nor refuted (solver
+        failures on every ε probed).
 
     Examples
     --------
@@ -230,48 +260,60 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     require_stabilizable(P.A, P.B2, names=("A", "B2"))
     weight = np.eye(P.n) if Q is None else as_matrix("Q", Q, (P.n, P.n))
     if np.linalg.eigvalsh((weight + weight.T) / 2).min() <= 0:
-        raise InfeasibleGammaError("Q of (2.6.2-1) must be positive definite")
+        raise ParameterError("Q of (2.6.2-1) must be positive definite")
+    # Solve in balanced units (states, u, and one factor each for z and w) and map the
+    # gain back, so that the result does not depend on units or realization.
+    scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))
+
     def design_at(level: float, data: ZhouKhargonekarData, eps: float) -> HinfStateFeedback:
-        Kc, X = solve_at(P, data, eps, weight)
+        scaled_Kc, X = solve_at(scaled, data, eps, weight)
+        Kc = scaling.state_gain(scaled_Kc)
         closed = P.state_feedback_closed_loop(Kc)
+        # The theorem makes A − B2 Kc stable and ‖T_cs‖∞ < γ when X > 0; a failure of
+        # either with a verified X is round-off, not a proof.
         if not is_stable(closed):
-            raise InfeasibleGammaError("A − B2 Kc is not stable")
-        # X > 0 beyond its error estimate: the theorem gives ‖T_cs‖∞ < γ. At the optimum
-        # X is only ≥ 0 to working accuracy; then test the norm directly.
-        if X.definiteness != "positive definite" and not hinf_norm_below(closed, level):
-            raise InfeasibleGammaError("‖T_cs‖∞ is not below γ")
+            raise UndecidedGammaError("A − B2 Kc is not stable (round-off at a verified X)")
+        # X > 0 beyond its error estimate and certified stabilizing: the theorem gives
+        # ‖T_cs‖∞ < γ. At the optimum X is only ≥ 0 to working accuracy, or its closed
+        # loop only stable by its computed eigenvalues; then test the norm directly.
+        theorem = X.definiteness == "positive definite" and X.stabilizing
+        if not theorem and not hinf_norm_below(closed, level):
+            raise UndecidedGammaError("‖T_cs‖∞ is not below γ although X ≥ 0 (round-off)")
         return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=closed,
                                  closed_loop_norm=float("nan"), data=data, trials=())
 
     def attempt(level: float, exact: bool = False) -> HinfStateFeedback:
-        data = zhou_khargonekar_data(P, level)
+        data = zhou_khargonekar_data(scaled, scaling.scaled_gamma(level))
         reasons: dict[int, str] = {}
-        roundoff: set[int] = set()
 
         def feasible_at(index: int) -> HinfStateFeedback | None:
             try:
                 return design_at(level, data, EPSILONS[index])
-            except RiccatiAccuracyError as exc:
-                reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
-                roundoff.add(index)
+            except RiccatiNoSolutionError as exc:
+                reasons[index] = f"ε={EPSILONS[index]:.0e}: proved: {exc}"
+                certified.add(index)
                 return None
-            except (RiccatiError, InfeasibleGammaError) as exc:
+            except CLTRError as exc:
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
                 return None
 
+        certified: set[int] = set()
         found = None
         for index in PROBES:
             design = feasible_at(index)
             if design is not None:
                 found = (index, design)
                 break
-            if index not in roundoff:
-                break                      # a definite answer, not round-off: infeasible
+            if index in certified and index == PROBES[0]:
+                # A certificate at the smallest ε holds for every ε of the grid.
+                raise InfeasibleGammaError(
+                    f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any "
+                    f"ε ≥ {EPSILONS[index]:.0e} ({reasons[index]})")
         if found is None:
-            raise InfeasibleGammaError(
-                f"γ = {level:.6g}: (2.6.2-1) has no verified positive (semi)definite solution "
-                f"for ε = {', '.join(f'{EPSILONS[i]:.0e}' for i in PROBES)} (smallest ε: "
-                f"{reasons[PROBES[0]]})")
+            raise UndecidedGammaError(
+                f"γ = {level:.6g}: (2.6.2-1) has no verified solution X ≥ 0 for ε = "
+                f"{', '.join(f'{EPSILONS[i]:.0e}' for i in PROBES)}, and no certificate "
+                f"that none exists (smallest ε: {reasons[PROBES[0]]})")
         if not exact:
             return found[1]
         low, (high, best) = 0, found
@@ -284,18 +326,17 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                 high, best = middle, candidate
         norm = hinf_norm(best.closed_loop).norm          # the returned design: exactly
         if not norm < level:
-            raise InfeasibleGammaError(f"γ = {level:.6g}: ‖T_cs‖∞ = {norm:.6g} is not below γ")
+            raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_cs‖∞ = {norm:.6g} is not below γ")
         return replace(best, closed_loop_norm=norm)
 
     def describe(design: HinfStateFeedback) -> str:
         return f"feasible with ε = {design.eps:.0e}"
 
+    lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
     if gamma is not None:
-        design = attempt(float(gamma), exact=True)
-        trials: tuple[GammaTrial, ...] = (GammaTrial(design.gamma, True, describe(design)),)
-    else:
-        lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
-        search = confirm_gamma(lambda level: attempt(level, exact=True),
-                               bisect_gamma(attempt, lower=lower, tol=tol, describe=describe), tol)
-        design, trials = search.result, search.trials
-    return replace(design, trials=trials)
+        design = attempt(check_gamma(gamma), exact=True)
+        return replace(design, trials=(GammaTrial(design.gamma, "feasible", describe(design)),),
+                       gamma_lower=lower)
+    search = confirm_gamma(lambda level: attempt(level, exact=True),
+                           bisect_gamma(attempt, lower=lower, tol=tol, describe=describe), tol)
+    return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)

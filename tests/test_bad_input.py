@@ -83,7 +83,7 @@ REFUSALS = [
      StabilizabilityError, r"\(A, C\) is not detectable"),
     ("infeasible γ", "a level below the optimum",
      lambda: hinf_state_feedback(MIXED, gamma=0.01), InfeasibleGammaError,
-     "no verified positive"),
+     "no stabilizing solution X ≥ 0 for any ε"),
     ("D₁₂ rank", "DGKF without a control weight (D₁₂ = 0)",
      lambda: hinf_dgkf(MIXED), PlantAssumptionError, "D12 of full column rank"),
     ("D₂₁", "H∞/CLTR with D₂₁ not square",

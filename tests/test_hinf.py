@@ -136,7 +136,7 @@ def test_rank_deficient_d12_and_infeasible_gamma_are_refused():
         hinf_dgkf(P)
     Q = GeneralizedPlant(A=[[-1.0]], B1=[[1.0, 0.0]], B2=[[1.0]], C1=[[1.0], [0.0]],
                          D12=[[0.0], [1.0]], C2=[[1.0]], D21=[[0.0, 1.0]])
-    with pytest.raises(InfeasibleGammaError, match=r"X \(2.5.5.2-1\) fails"):
+    with pytest.raises(InfeasibleGammaError, match=r"X \(2.5.5.2-1\) has no solution ≥ 0"):
         hinf_dgkf(Q, gamma=0.5)
     assert hinf_dgkf(Q, gamma=0.8).closed_loop_norm < 0.8
     with pytest.raises(StabilizabilityError, match=r"\(A, B2\) is not stabilizable"):

@@ -116,7 +116,7 @@ def test_bad_input_is_refused():
         hinf_state_feedback(P, gamma=1.5)
     Q = GeneralizedPlant(A=[[-1.0]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0], [0.0]],
                          D12=[[0.0], [1.0]])
-    with pytest.raises(InfeasibleGammaError, match="no verified positive"):
+    with pytest.raises(InfeasibleGammaError, match="no stabilizing solution X ≥ 0 for any ε"):
         hinf_state_feedback(Q, gamma=0.5)
     with pytest.raises(StabilizabilityError, match=r"\(A, B2\) is not stabilizable"):
         hinf_state_feedback(GeneralizedPlant(A=[[1.0]], B1=[[1.0]], B2=[[0.0]], C1=[[1.0]]))

@@ -213,8 +213,8 @@ def hinf_textbook() -> FigureData:
     """Section 2.5.5: augmentation and DGKF on the S/KS problem, with its γ iteration."""
     G, wp, wu = textbook_problem()
     P = augment(G, ws=wp, wks=wu)
-    search = hinf_dgkf(P, tol=SEARCH_TOL)
-    design = hinf_dgkf(P, TEXTBOOK_GAMMA)
+    search = hinf_dgkf(P, tol=SEARCH_TOL, balance=False)
+    design = hinf_dgkf(P, TEXTBOOK_GAMMA, balance=False)
     S, _ = loop_sensitivities(G, design.controller)
     w = H_OMEGA
     KS = design.controller * S
@@ -244,15 +244,16 @@ def hinf_state_feedback_examples() -> FigureData:
     tolerances: dict[str, float] = {}
     for name, P, level in (("textbook", textbook, TEXTBOOK_GAMMA),
                            ("hydraulic", hydraulic, HYDRAULIC_GAMMA)):
-        search = hinf_state_feedback(P, tol=SEARCH_TOL)
-        design = hinf_state_feedback(P, level)
+        search = hinf_state_feedback(P, tol=SEARCH_TOL, balance=False)
+        design = hinf_state_feedback(P, level, balance=False)
         arrays[f"{name}_gamma_opt"] = floats(search.gamma)
         arrays[f"{name}_sigma_Tcs"] = singular_values(design.closed_loop, w)
         arrays[f"{name}_norm"] = floats(design.closed_loop_norm)
         arrays[f"{name}_eps"] = floats(design.eps)
         arrays[f"{name}_max_abs_Kc"] = floats(np.abs(design.Kc).max())
         tolerances[f"{name}_gamma_opt"] = 2 * SEARCH_TOL
-    arrays["textbook_dgkf_gamma_opt"] = floats(hinf_dgkf(textbook, tol=SEARCH_TOL).gamma)
+    arrays["textbook_dgkf_gamma_opt"] = floats(
+        hinf_dgkf(textbook, tol=SEARCH_TOL, balance=False).gamma)
     tolerances["textbook_dgkf_gamma_opt"] = 2 * SEARCH_TOL
     return FigureData(name="ch2_hinf_state_feedback",
                       title="H∞ state feedback by one Riccati equation (section 2.6.2)",
@@ -278,7 +279,7 @@ def hinf_cltr_examples() -> FigureData:
     diagnostics: dict[str, float] = {}
     for name, G in cltr_plants().items():
         P = augment(G, ws=CLTR_WS, wt=CLTR_WT)
-        design = hinf_cltr(P, CLTR_GAMMA)
+        design = hinf_cltr(P, CLTR_GAMMA, balance=False)
         arrays[f"{name}_sigma_Tc"] = singular_values(design.closed_loop, w)
         arrays[f"{name}_sigma_Tcs"] = singular_values(design.state_feedback_loop, w)
         arrays[f"{name}_norm_Tc"] = floats(design.closed_loop_norm)

@@ -118,7 +118,7 @@ def discrete_hinf_cltr() -> FigureData:
     """Section 3.6.2: H∞/CLTR of the sampled hydraulic actuator through the w-plane."""
     Gz = ct.c2d(hydraulic_actuator(), T_HYDRAULIC)
     ws, wt = ct.tf([5.0], [1.0, 0.001]), ct.tf([9.5, 95.0], [1.0, 300.0])
-    design = hinf_cltr_discrete(Gz, ws=ws, wt=wt, gamma=0.5)
+    design = hinf_cltr_discrete(Gz, ws=ws, wt=wt, gamma=0.5, balance=False)
     w = np.logspace(-3, np.log10(0.999 * np.pi / T_HYDRAULIC), 241)
     S, T = loop_sensitivities(Gz, design.controller)
     return FigureData(

@@ -61,7 +61,8 @@ def w_plane_plant() -> GeneralizedPlant:
 def discrete_hydraulic_design() -> DiscreteHinfCLTR:
     """The section-4.4 design at the optimal level (relative tolerance 10⁻⁴)."""
     W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
-    return hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W2, tol=GAMMA_TOL)
+    return hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W2, tol=GAMMA_TOL,
+                              balance=False)
 
 
 def _discrete_weight(weight: ct.TransferFunction) -> ct.StateSpace:

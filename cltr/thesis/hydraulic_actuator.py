@@ -73,8 +73,8 @@ def hydraulic_designs() -> HydraulicDesigns:
     lqg = lqg_ltr(hydraulic_actuator_with_integrator(), HYDRAULIC_H, HYDRAULIC_RHO, HYDRAULIC_Q)
     integrator = ct.ss(ct.tf([1.0], [1.0, 0.0]))
     W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
-    hinf = hinf_dgkf(augment(Go, ws=W1, wks=HYDRAULIC_WKS, wt=W2), tol=GAMMA_TOL)
-    cltr = hinf_cltr(augment(Go, ws=W1, wt=W2), tol=GAMMA_TOL)
+    hinf = hinf_dgkf(augment(Go, ws=W1, wks=HYDRAULIC_WKS, wt=W2), tol=GAMMA_TOL, balance=False)
+    cltr = hinf_cltr(augment(Go, ws=W1, wt=W2), tol=GAMMA_TOL, balance=False)
     return HydraulicDesigns(lqg=lqg, lqg_controller=integrator * lqg.controller, hinf=hinf,
                             cltr=cltr, plant=Go)
 
@@ -228,7 +228,7 @@ def table_4_3() -> FigureData:
     """
     thesis_plant = thesis_table_4_2_plant()
     K_thesis = thesis_table_4_3_controller()
-    ours = hinf_cltr(thesis_plant, tol=GAMMA_TOL)
+    ours = hinf_cltr(thesis_plant, tol=GAMMA_TOL, balance=False)
     arrays = {}
     for label, K in (("thesis", K_thesis), ("ours", ours.controller)):
         closed = thesis_plant.closed_loop(K)
@@ -240,7 +240,8 @@ def table_4_3() -> FigureData:
     Kc_thesis = -K_thesis.C.ravel()
     rebuilt = observer_compensator(thesis_plant, Kc_thesis[None, :], thesis_plant.B1)
     arrays["thesis_rebuilt_level"] = floats(hinf_norm(thesis_plant.closed_loop(rebuilt)).norm)
-    fixed = hinf_state_feedback(thesis_plant, gamma=float(arrays["thesis_level"][0]) * 1.001)
+    fixed = hinf_state_feedback(thesis_plant, gamma=float(arrays["thesis_level"][0]) * 1.001,
+                                balance=False)
     arrays["Kc_at_thesis_level"] = fixed.Kc.ravel()
     rows = thesis_plant.A[0] - thesis_plant.B2[0, 0] * Kc_thesis
     diagnostics = {"max rel. difference of A_K row 1 and A row 1 − K_c (printed)":

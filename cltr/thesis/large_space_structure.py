@@ -97,7 +97,8 @@ def lss_designs() -> LSSDesigns:
     integrators = ct.ss(np.zeros((2, 2)), np.eye(2), np.eye(2), np.zeros((2, 2)))
     P = lss_plant()
     return LSSDesigns(lqg=lqg, lqg_controller=integrators * lqg.controller,
-                      hinf=hinf_dgkf(P, tol=GAMMA_TOL), cltr=hinf_cltr(P, tol=GAMMA_TOL),
+                      hinf=hinf_dgkf(P, tol=GAMMA_TOL, balance=False),
+                      cltr=hinf_cltr(P, tol=GAMMA_TOL, balance=False),
                       plant=G, rho=rho, q=q)
 
 
@@ -108,8 +109,8 @@ def optimal_weight_scale(method: str) -> float:
     exists", i.e. until the optimal ‖[W₁S; W₂T]‖∞ reaches one.
     """
     design = {"hinf": hinf_dgkf, "cltr": hinf_cltr}[method]
-    return float(brentq(lambda g: design(lss_plant(g), tol=GAMMA_TOL).gamma - 1.0, 1.0, 4.0,
-                        xtol=1e-4))
+    return float(brentq(lambda g: design(lss_plant(g), tol=GAMMA_TOL, balance=False).gamma - 1.0,
+                        1.0, 4.0, xtol=1e-4))
 
 
 def _sigma(sys: ct.StateSpace) -> np.ndarray:
@@ -256,7 +257,7 @@ def appendix_b() -> FigureData:
                 "Ak_largest": floats(np.abs(designs.hinf.controller.A).max()),
                 "cltr_Kc_norm": floats(np.linalg.norm(designs.cltr.Kc, 2)),
                 "cltr_Kc_norm_at_level_1": floats(np.linalg.norm(
-                    hinf_cltr(P, 1.0).Kc, 2))},
+                    hinf_cltr(P, 1.0, balance=False).Kc, 2))},
         tolerances={"Ak_largest": 1e-2, "cltr_Kc_norm": 1e-2})
 
 
