@@ -28,7 +28,11 @@ Errors
 ------
 Every refusal is a :class:`~cltr.errors.CLTRError` whose message names the
 condition that failed (dimensions, NaN, time domain, stabilizability, Riccati
-verification, ...).
+verification, ...). A numerical failure is never reported as a verdict: a γ is
+*infeasible* (:class:`~cltr.errors.InfeasibleGammaError`) only with a
+certificate clear of round-off, and *undecided*
+(:class:`~cltr.errors.UndecidedGammaError`) otherwise; every H∞ design carries
+the bracket [``gamma_lower``, ``gamma``] of what was proved.
 """
 
 from cltr.bilinear import w_to_z, z_to_w
@@ -43,16 +47,20 @@ from cltr.discrete import (
 )
 from cltr.discrete_state_feedback import DiscreteHinfStateFeedback, hinf_state_feedback_discrete
 from cltr.errors import (
+    ArgumentTypeError,
     CLTRError,
     ConvergenceError,
     DimensionError,
     InfeasibleGammaError,
     NonFiniteError,
+    ParameterError,
     PlantAssumptionError,
     RiccatiAccuracyError,
     RiccatiError,
+    RiccatiNoSolutionError,
     StabilizabilityError,
     TimeDomainError,
+    UndecidedGammaError,
     UnstableSystemError,
 )
 from cltr.generalized import GeneralizedPlant, augment
@@ -98,6 +106,7 @@ from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
 __version__ = "0.1.0"
 
 __all__ = [
+    "ArgumentTypeError",
     "CLTRError",
     "ConvergenceError",
     "DimensionError",
@@ -115,13 +124,16 @@ __all__ = [
     "LQRDesign",
     "LuenbergerObserver",
     "NonFiniteError",
+    "ParameterError",
     "PlantAssumptionError",
     "RiccatiAccuracyError",
     "RiccatiError",
+    "RiccatiNoSolutionError",
     "RiccatiSolution",
     "StabilizabilityError",
     "SystemComparison",
     "TimeDomainError",
+    "UndecidedGammaError",
     "UnstableSystemError",
     "appendix_a_observer",
     "augment",

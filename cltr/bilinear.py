@@ -68,8 +68,11 @@ def z_to_w(Gz: SystemLike, alpha: float | None = None) -> ct.StateSpace:
     return ct.ss(A, B, C, D)
 
 
-def w_to_z(Gw: SystemLike, alpha: float, dt: float | bool = True) -> ct.StateSpace:
+def w_to_z(Gw: SystemLike, alpha: float, dt: float | None = None) -> ct.StateSpace:
     """Map a w-plane (continuous) system back to the z-plane with sampling period ``dt``.
+
+    ``dt`` defaults to T = 2α, the period that α = T/2 of the transformation
+    w = (1/α)(z − 1)/(z + 1) fixes; give it explicitly for a prewarped α.
 
     Raises
     ------
@@ -83,9 +86,12 @@ def w_to_z(Gw: SystemLike, alpha: float, dt: float | bool = True) -> ct.StateSpa
     >>> Gz = w_to_z(Gw, 0.05, 0.1)
     >>> round(float(Gz.dcgain()), 12)
     1.0
+    >>> w_to_z(Gw, 0.05).dt                 # T = 2α
+    0.1
     """
     G = as_statespace(Gw, name="Gw", domain="continuous")
     a = _alpha(alpha, 1.0)
+    dt = 2.0 * a if dt is None else as_positive("dt", dt)
     n = G.nstates
     shifted = np.eye(n) - a * G.A
     if n and np.linalg.cond(shifted) > 1e12:

@@ -39,11 +39,10 @@ from cltr.errors import (
     UndecidedGammaError,
 )
 from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
-from cltr.generalized import GeneralizedPlant
+from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm
 from cltr.riccati import RiccatiSolution, solve_dare
-from cltr.validation import require_stabilizable
 
 __all__ = ["DiscreteHinfStateFeedback", "hinf_state_feedback_discrete"]
 
@@ -151,8 +150,9 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
     >>> bool(design.closed_loop_norm < design.gamma), round(design.gamma, 4)   # √5/2, K_c = ½
     (True, 1.118)
     """
+    P = require_generalized(P, "hinf_state_feedback_discrete")
     P.require_domain("discrete", "hinf_state_feedback_discrete")
-    require_stabilizable(P.A, P.B2, names=("A", "B2"), domain="discrete")
+    P.require_hinf_assumptions("hinf_state_feedback_discrete", measured=False)
     B = np.hstack([P.B1, P.B2])
     D = np.hstack([P.D11, P.D12])
 

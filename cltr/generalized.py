@@ -14,18 +14,94 @@ is the same u = K(s)e convention as every other controller of :mod:`cltr`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import control as ct
 import numpy as np
+import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.errors import DimensionError, PlantAssumptionError, TimeDomainError
+from cltr.errors import (
+    ArgumentTypeError,
+    DimensionError,
+    PlantAssumptionError,
+    StabilizabilityError,
+    TimeDomainError,
+)
 from cltr.realization import balancing_factors
-from cltr.validation import SystemLike, as_matrix, as_statespace
+from cltr.validation import (
+    SystemLike,
+    as_matrix,
+    as_statespace,
+    require_detectable,
+    require_stabilizable,
+)
 from cltr.weights import Weight, realize_weight
 
-__all__ = ["GeneralizedPlant", "PlantScaling", "augment"]
+__all__ = ["GeneralizedPlant", "PlantScaling", "augment", "axis_zeros", "require_generalized"]
+
+#: A zero counts as on the imaginary axis when its real part, and the smallest singular
+#: value of the system matrix at its frequency, are below this fraction of the norm of
+#: the system matrix: a weight pole at −5·10⁻⁷ beside entries of 200 is not on the axis.
+AXIS_ZERO_RTOL = 1e-10
+
+
+def axis_zeros(A: NDArray, B: NDArray, C: NDArray, D: NDArray) -> NDArray[np.complex128]:
+    """Zeros on the imaginary axis of a tall or square system: where [A − sI, B; C, D] drops rank.
+
+    Candidates are the finite zeros of a square-down (C, D rows combined by a
+    fixed random matrix), which contain every zero of the tall system; each
+    candidate near the axis is confirmed by the rank of the full system matrix.
+
+    Examples
+    --------
+    >>> axis_zeros(np.array([[-1.0]]), np.array([[1.0]]), np.array([[0.0], [1.0]]),
+    ...            np.array([[0.0], [-1.0]])).round(9)      # −s/(s + 1) on the second row
+    array([0.+0.j])
+    """
+    n, m = B.shape
+    p = C.shape[0]
+    if p < m or n == 0:
+        return np.zeros(0, dtype=complex)
+    mix = np.random.default_rng(12345).standard_normal((m, p)) if p > m else np.eye(m)
+    M = np.block([[A, B], [mix @ C, mix @ D]])
+    N = sla.block_diag(np.eye(n), np.zeros((m, m)))
+    candidates = sla.eigvals(M, N)
+    candidates = candidates[np.isfinite(candidates)]
+    scale = max(float(np.linalg.norm(np.block([[A, B], [C, D]]), 2)), 1.0)
+    near = candidates[np.abs(candidates.real) <= AXIS_ZERO_RTOL * np.maximum(
+        scale, np.abs(candidates))]
+    confirmed = []
+    for z in near:
+        system = np.block([[A - 1j * z.imag * np.eye(n), B], [C, D]])
+        if np.linalg.svd(system, compute_uv=False)[-1] <= AXIS_ZERO_RTOL * scale:
+            confirmed.append(1j * z.imag)
+    return np.array(confirmed, dtype=complex)
+
+
+def require_generalized(P: object, method: str) -> GeneralizedPlant:
+    """Return P if it is a :class:`GeneralizedPlant` with w, z, u and states, else say what to do.
+
+    Raises
+    ------
+    ArgumentTypeError
+        If P is a plain plant (a ``StateSpace``, ``TransferFunction`` or tuple):
+        the H∞ syntheses need the generalized plant of the weighted problem.
+    DimensionError
+        If P has no states, no exogenous input w, no error z or no control u.
+    """
+    if not isinstance(P, GeneralizedPlant):
+        raise ArgumentTypeError(
+            f"{method} needs a GeneralizedPlant, got {type(P).__name__}: build it from your "
+            "plant with cltr.augment(G, ws=..., wks=..., wt=...) for a mixed-sensitivity "
+            "problem, or GeneralizedPlant.from_statespace(P, nw, nu, ny) for a plant with "
+            "inputs [w; u] and outputs [z; y]")
+    for size, what in ((P.n, "states"), (P.nw, "exogenous inputs w (B1 has no columns)"),
+                       (P.nz, "errors z (C1 has no rows)"), (P.nu, "controls u")):
+        if size == 0:
+            raise DimensionError(f"{method}: the generalized plant has no {what}; the H∞ "
+                                 "problem needs at least one of each")
+    return P
 
 
 def _power_of_two(value: float) -> float:
@@ -55,11 +131,28 @@ class PlantScaling:
     y: NDArray[np.float64]
     z: float
     w: float
+    unit_level: bool = True
 
     @classmethod
     def identity(cls, P: GeneralizedPlant) -> PlantScaling:
-        """No scaling at all, for a plant solved in its own coordinates."""
-        return cls(states=np.ones(P.n), u=np.ones(P.nu), y=np.ones(P.ny), z=1.0, w=1.0)
+        """No scaling at all, for a plant solved in its own coordinates and levels."""
+        return cls(states=np.ones(P.n), u=np.ones(P.nu), y=np.ones(P.ny), z=1.0, w=1.0,
+                   unit_level=False)
+
+    def level_problem(self, scaled: GeneralizedPlant, gamma: float
+                      ) -> tuple[GeneralizedPlant, float]:
+        """The problem "‖T_zw‖∞ < γ for P" as it is solved: a plant and a level.
+
+        For a balanced plant the level is brought to one by dividing z by γ̃ (the
+        convention of the Robust-Control Toolbox, which fixes the H∞ level at 1), so
+        the equations are solved at the same scale whatever γ and the units are;
+        ``identity()`` keeps the plant and the level as given.
+        """
+        level = self.scaled_gamma(gamma)
+        if not self.unit_level:
+            return scaled, level
+        return replace(scaled, C1=scaled.C1 / level, D11=scaled.D11 / level,
+                       D12=scaled.D12 / level), 1.0
 
     def gamma(self, scaled_gamma: float) -> float:
         """The level of the original plant that a level γ̃ of the balanced plant means."""
@@ -154,6 +247,10 @@ class GeneralizedPlant:
             raise DimensionError(f"P has {G.ninputs} inputs and {G.noutputs} outputs, which "
                                  f"nw = {nw}, nu = {nu}, ny = {ny} do not split")
         nz = G.noutputs - ny
+        if G.dt is True:
+            raise TimeDomainError(
+                "P is discrete with an unspecified sampling period (dt=True); give the period, "
+                "e.g. ct.ss(A, B, C, D, T)")
         return cls(A=G.A, B1=G.B[:, :nw], B2=G.B[:, nw:], C1=G.C[:nz], D11=G.D[:nz, :nw],
                    D12=G.D[:nz, nw:], C2=G.C[nz:], D21=G.D[nz:, :nw], D22=G.D[nz:, nw:],
                    dt=float(G.dt or 0.0))
@@ -161,8 +258,8 @@ class GeneralizedPlant:
     def balanced(self) -> tuple[GeneralizedPlant, PlantScaling]:
         """The plant in balanced units, and the scaling that undoes it.
 
-        The columns of [B₂; D₁₂; D₂₂] and the rows of [C₂ D₂₁ D₂₂] are brought to
-        unit norm (u and y scalings, which a controller absorbs), the states are
+        The columns of B₂ and the rows of C₂ are brought to unit norm (u and y
+        scalings, which a controller absorbs), the states are
         balanced by Osborne's iteration on the whole system matrix
         (:func:`cltr.realization.balancing_factors`), and z and w by one common
         factor each so that [C₁ D₁₁ D₁₂] and [B₁; D₁₁; D₂₁] have unit norm. Every
@@ -174,30 +271,43 @@ class GeneralizedPlant:
         >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1e-6]], B2=[[1e6]], C1=[[1e8], [0.0]],
         ...                      D12=[[0.0], [1.0]])
         >>> scaled, scaling = P.balanced()
-        >>> bool(abs(np.log2(scaling.gamma(1.0))) > 40)      # γ̃ = 1 means γ ≈ 10¹⁴
-        True
+        >>> round(float(np.log10(scaling.gamma(1.0))))     # γ̃ = 1 means γ ≈ 10²
+        2
         """
-        su = _column_scales(self.B2, self.D12, self.D22)
-        sy = (_column_scales(self.C2.T, self.D21.T, self.D22.T) if self.C2 is not None
-              else np.ones(0))
+        # u and y by their effect on the states (B₂, C₂), not on z: the units of z must
+        # not change the scaling of u (a z scaled by 10⁸ scales D₁₂ too).
+        su = 1.0 / _column_scales(self.B2 if np.all(np.any(self.B2, axis=0)) else
+                                  np.vstack([self.B2, self.D12]))
+        sy = (_column_scales((self.C2 if np.all(np.any(self.C2, axis=1)) else
+                              np.hstack([self.C2, self.D21])).T)
+              if self.C2 is not None else np.ones(0))
+        A, B1, C1, D11 = self.A, self.B1, self.C1, self.D11
         B2, D12 = self.B2 * su[None, :], self.D12 * su[None, :]
         C2 = D21 = D22 = None
         if self.C2 is not None:
             C2, D21 = self.C2 / sy[:, None], self.D21 / sy[:, None]
             D22 = self.D22 * su[None, :] / sy[:, None]
-        outputs = self.C1 if C2 is None else np.vstack([self.C1, C2])
-        t = balancing_factors(self.A, np.hstack([self.B1, B2]), outputs)
-        A = self.A * t[None, :] / t[:, None]
-        B1, B2 = self.B1 / t[:, None], B2 / t[:, None]
-        C1 = self.C1 * t[None, :]
-        if C2 is not None:
-            C2 = C2 * t[None, :]
-        sz = _power_of_two(float(np.linalg.norm(np.hstack([C1, self.D11, D12]), 2)))
-        w_blocks = [B1, self.D11] + ([] if D21 is None else [D21])
-        sw = _power_of_two(float(np.linalg.norm(np.vstack(w_blocks), 2)))
-        scaled = GeneralizedPlant(
-            A=A, B1=B1 * sw, B2=B2, C1=C1 / sz, D11=self.D11 * sw / sz, D12=D12 / sz,
-            C2=C2, D21=None if D21 is None else D21 * sw, D22=D22, dt=self.dt)
+        t = np.ones(self.n)
+        sz = sw = 1.0
+        # z and w first (so that the state balancing sees the same matrices whatever
+        # their units), then the states, then z and w again for what the states moved.
+        for states in (False, True):
+            if states:
+                step = balancing_factors(A, np.hstack([B1, B2]),
+                                         C1 if C2 is None else np.vstack([C1, C2]))
+                A = A * step[None, :] / step[:, None]
+                B1, B2, C1 = B1 / step[:, None], B2 / step[:, None], C1 * step[None, :]
+                C2 = None if C2 is None else C2 * step[None, :]
+                t = t * step
+            z_step = _power_of_two(float(np.linalg.norm(np.hstack([C1, D11, D12]), 2)))
+            w_blocks = [B1, D11] + ([] if D21 is None else [D21])
+            w_step = 1.0 / _power_of_two(float(np.linalg.norm(np.vstack(w_blocks), 2)))
+            C1, D12, D11 = C1 / z_step, D12 / z_step, D11 * w_step / z_step
+            B1 = B1 * w_step
+            D21 = None if D21 is None else D21 * w_step
+            sz, sw = sz * z_step, sw * w_step
+        scaled = GeneralizedPlant(A=A, B1=B1, B2=B2, C1=C1, D11=D11, D12=D12, C2=C2, D21=D21,
+                                  D22=D22, dt=self.dt)
         return scaled, PlantScaling(states=t, u=su, y=sy, z=sz, w=sw)
 
     @staticmethod
@@ -254,6 +364,45 @@ class GeneralizedPlant:
                 "the continuous syntheses")
             raise TimeDomainError(f"{method} needs a {domain} generalized plant; this one is "
                                   f"{self.domain} (dt = {self.dt}); see {other}")
+
+    def require_hinf_assumptions(self, method: str, *, measured: bool,
+                                 p21_zeros: bool = True) -> None:
+        """Check what an H∞ synthesis needs of P, naming the failure and what handles it.
+
+        (A, B₂) stabilizable; with ``measured``, (A, C₂) detectable too. No zero of
+        P₁₂ = (A, B₂, C₁, D₁₂) on the imaginary axis when D₁₂ has full column rank
+        and, with ``measured``, none of P₂₁ = (A, B₁, C₂, D₂₁) when D₂₁ has full
+        row rank: the Riccati equations then have no stabilizing solution at any
+        γ, and a search would end in "no γ feasible" without saying why.
+        ``p21_zeros=False`` skips P₂₁'s zeros, for H∞/CLTR, which moves those at
+        the origin itself.
+        """
+        hint = (" A weight's pole on the imaginary axis or right of it (an integrator in ws) "
+                "is neither moved by u nor seen by y: put it at s = −ε (e.g. 1/(s + 1e-3) "
+                "for 1/s).")
+        try:
+            require_stabilizable(self.A, self.B2, names=("A", "B2"), domain=self.domain)
+            if measured:
+                require_detectable(self.A, self.C2, names=("A", "C2"), domain=self.domain)
+        except StabilizabilityError as exc:
+            raise StabilizabilityError(f"{method}: {exc}." + hint) from exc
+        if self.domain != "continuous":
+            return
+        blocks = [("P12 = (A, B2, C1, D12)", self.A, self.B2, self.C1, self.D12)]
+        if measured and p21_zeros:
+            blocks.append(("P21 = (A, B1, C2, D21)ᵀ", self.A.T, self.C2.T, self.B1.T,
+                           self.D21.T))
+        for name, A, B, C, D in blocks:
+            if np.linalg.matrix_rank(D) < D.shape[1]:
+                continue                     # a singular problem: the ε form handles it
+            zeros = axis_zeros(A, B, C, D)
+            if zeros.size:
+                raise PlantAssumptionError(
+                    f"{method}: {name} has a zero at s = {zeros[0]:.6g} on the imaginary axis, "
+                    "so the H∞ Riccati equations have no stabilizing solution at any γ. "
+                    "The usual cause is an integrator or a zero on the axis in the plant or a "
+                    "weight: move it to s = −ε; hinf_cltr moves eigenvalues of A − B1 D21⁻¹ C2 "
+                    "at the origin itself (origin_shift)")
 
     def require_measurement(self) -> None:
         """Raise unless the plant has a measured output (C₂ given)."""

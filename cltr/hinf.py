@@ -33,11 +33,10 @@ from cltr.errors import (
     UndecidedGammaError,
 )
 from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
-from cltr.generalized import GeneralizedPlant, PlantScaling
+from cltr.generalized import GeneralizedPlant, PlantScaling, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import RiccatiSolution, solve_care
-from cltr.validation import require_detectable, require_stabilizable
 
 __all__ = ["HinfDesign", "hinf_dgkf"]
 
@@ -98,17 +97,21 @@ class _Normalized:
     y_scale: NDArray   # ỹ = y_scale y
 
 
-def _normalize(P: GeneralizedPlant) -> _Normalized:
-    """Rotate and scale P so that D₁₂ = [0; I] and D₂₁ = [0 I] (full rank required)."""
+def _normalize(P: GeneralizedPlant, check: bool = True) -> _Normalized:
+    """Rotate and scale P so that D₁₂ = [0; I] and D₂₁ = [0 I] (full rank required).
+
+    ``check=False`` skips the rank tests, for a rescaled copy of a plant whose
+    ranks were checked in its own units.
+    """
     nz, nu, nw, ny = P.nz, P.nu, P.nw, P.ny
     U12, s12, V12t = np.linalg.svd(P.D12)
-    if nu > nz or s12.size < nu or s12[-1] <= 1e-12 * max(1.0, s12[0]):
+    if check and (nu > nz or s12.size < nu or s12[-1] <= 1e-12 * max(1.0, s12[0])):
         raise PlantAssumptionError(
             f"DGKF needs D12 of full column rank {nu}; its singular values are "
             f"{np.array2string(s12, precision=3)}. Add a control weight (augment(..., wks=...)) "
             "or use hinf_state_feedback, which handles any rank of D12")
     U21, s21, V21t = np.linalg.svd(P.D21)
-    if ny > nw or s21.size < ny or s21[-1] <= 1e-12 * max(1.0, s21[0]):
+    if check and (ny > nw or s21.size < ny or s21[-1] <= 1e-12 * max(1.0, s21[0])):
         raise PlantAssumptionError(
             f"DGKF needs D21 of full row rank {ny}; its singular values are "
             f"{np.array2string(s21, precision=3)}")
@@ -240,27 +243,28 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     >>> bool(design.closed_loop_norm < design.gamma), round(design.gamma, 4)
     (True, 0.7321)
     """
+    P = require_generalized(P, "hinf_dgkf")
     P.require_domain("continuous", "hinf_dgkf")
     P.require_measurement()
-    require_stabilizable(P.A, P.B2, names=("A", "B2"))
-    require_detectable(P.A, P.C2, names=("A", "C2"))
+    P.require_hinf_assumptions("hinf_dgkf", measured=True)
     # Solve in balanced units (states, u, y, and one factor each for z and w) and map
     # the controller back, so that the result does not depend on units or realization.
+    normalized = _normalize(P)         # the rank tests, in the plant's own units
     scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))
-    normalized = _normalize(scaled)
 
     neighbour: list[tuple[NDArray, NDArray]] = []
 
     def attempt(level: float, exact: bool = False) -> HinfDesign:
+        plant, unit = scaling.level_problem(scaled, level)
+        at_level = _normalize(plant, check=False)
         controller, X, Y, radius = _central_controller(
-            normalized, scaling.scaled_gamma(level), P.nu, P.ny,
-            neighbour[-1] if neighbour else None)
+            at_level, unit, P.nu, P.ny, neighbour[-1] if neighbour else None)
         neighbour.append((X.X, Y.X))
-        if np.any(normalized.D22):
-            controller = ct.feedback(controller, ct.ss([], [], [], normalized.D22))
+        if np.any(at_level.D22):
+            controller = ct.feedback(controller, ct.ss([], [], [], at_level.D22))
         controller = scaling.controller(ct.ss(
-            controller.A, controller.B @ normalized.y_scale, normalized.u_scale @ controller.C,
-            normalized.u_scale @ controller.D @ normalized.y_scale))
+            controller.A, controller.B @ at_level.y_scale, at_level.u_scale @ controller.C,
+            at_level.u_scale @ controller.D @ at_level.y_scale))
         closed = P.closed_loop(controller)
         # With X, Y verified and ρ(XY) < γ² the theorem makes the loop stable and
         # ‖T_zw‖∞ < γ: a failure of either here is round-off, not a proof.
@@ -282,7 +286,7 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
                           closed_loop=closed, closed_loop_norm=norm, trials=())
 
-    lower = scaling.gamma(_feedthrough_bound(normalized.D11, P.nu, P.ny))
+    lower = _feedthrough_bound(normalized.D11, P.nu, P.ny)
     if gamma is not None:
         level = check_gamma(gamma)
         design = attempt(level, exact=True)

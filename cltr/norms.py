@@ -149,23 +149,54 @@ def _hamiltonian_pencil(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: f
     return M, N
 
 
-def _crossings(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float) -> NDArray:
-    """Frequencies ω ≥ 0 where γ is a singular value of G(jω) (imaginary pencil eigenvalues)."""
+#: Pencil eigenvalues with |Re λ| up to this fraction of |λ| give candidate crossing
+#: frequencies. Near a high, lightly damped peak the true (imaginary) eigenvalues come
+#: in close pairs computed off the axis by far more than round-off; a candidate that is
+#: not a crossing costs only one evaluation of σ̄, a missed one under-reports the norm.
+CANDIDATE_RTOL = 1e-3
+
+
+def _candidate_frequencies(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float
+                           ) -> NDArray:
+    """Frequencies ω ≥ 0 where γ may be a singular value of G(jω) (near-imaginary eigenvalues)."""
     M, N = _hamiltonian_pencil(A, B, C, D, gamma)
     eigenvalues = sla.eigvals(M, N, check_finite=False)
     eigenvalues = eigenvalues[np.isfinite(eigenvalues)]
-    threshold = 1e-6 * np.abs(eigenvalues) + 1e-12 * np.linalg.norm(M, 1)
-    imaginary = np.abs(eigenvalues.real) <= threshold
-    return np.unique(np.abs(eigenvalues[imaginary].imag))
+    threshold = CANDIDATE_RTOL * np.abs(eigenvalues) + 1e-10 * np.linalg.norm(M, 1)
+    near = np.abs(eigenvalues.real) <= threshold
+    return np.unique(np.abs(eigenvalues[near].imag))
+
+
+def _above(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float
+           ) -> tuple[float, float, tuple[float, float]] | None:
+    """The largest σ̄ above γ at the candidate crossings and the midpoints between them.
+
+    σ̄ − γ changes sign only at crossings, and every crossing is a candidate, so if
+    σ̄ > γ anywhere, it is so at a candidate or at a midpoint between two adjacent
+    ones. Returns (value, frequency, bracket of the neighbouring points), or
+    ``None`` if σ̄ ≤ γ at every point tested.
+    """
+    edges = np.unique(np.concatenate([[0.0], _candidate_frequencies(A, B, C, D, gamma)]))
+    points = np.sort(np.concatenate([edges, (edges[:-1] + edges[1:]) / 2.0]))
+    values = np.array([_sigma_max_at(A, B, C, D, w) for w in points])
+    best = int(np.argmax(values))
+    if not values[best] > gamma:
+        return None
+    left = float(points[max(best - 1, 0)])
+    right = float(points[best + 1]) if best + 1 < points.size else 2.0 * float(points[best])
+    return float(values[best]), float(points[best]), (left, right)
 
 
 def hinf_norm_below(sys: SystemLike, level: float) -> bool:
     """Whether ‖G‖∞ < level for a stable continuous G, decided exactly by one Hamiltonian test.
 
-    σ̄(G(jω)) < level at ω = 0 and ω = ∞ and no singular value crosses the
-    level (the pencil of :func:`hinf_norm` at γ = level has no imaginary
-    eigenvalue) imply σ̄ < level at every ω. One generalized eigenvalue problem
-    instead of the iteration of :func:`hinf_norm`; the γ searches use it.
+    σ̄(G(jω)) < level at ω = ∞ and at every candidate crossing of the level
+    (near-imaginary eigenvalues of the pencil of :func:`hinf_norm` at γ = level)
+    and every midpoint between them imply σ̄ < level at every ω: σ̄ can only
+    exceed the level between two crossings. One generalized eigenvalue problem
+    instead of the iteration of :func:`hinf_norm`; the γ searches use it. A
+    lightly damped pole whose eigenvalues lie near the axis is a candidate, not
+    a crossing: σ̄ is evaluated there.
 
     Examples
     --------
@@ -181,7 +212,7 @@ def hinf_norm_below(sys: SystemLike, level: float) -> bool:
     ends = max(_sigma_max_at(A, B, C, G.D, 0.0), _sigma_max_at(A, B, C, G.D, np.inf))
     if not ends < level:
         return False
-    return A.shape[0] == 0 or _crossings(A, B, C, G.D, float(level)).size == 0
+    return A.shape[0] == 0 or _above(A, B, C, G.D, float(level)) is None
 
 
 #: How many of the least damped poles seed the H∞-norm iteration's lower bound.
@@ -206,25 +237,49 @@ def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: flo
     peak = float(candidates[int(np.argmax(values))])
     if A.shape[0] == 0 or lower == 0.0:
         return lower, peak
+    for _ in range(4):                 # a resonance sharper than the candidates' accuracy
+        lower, peak = _iterate(A, B, C, D, tol, lower, peak, max_iterations)
+        sharpened = _sharpen_resonances(A, B, C, D, poles, lower)
+        if sharpened is None or not sharpened[0] > (1.0 + 2.0 * tol) * lower:
+            break
+        lower, peak = sharpened
+    return lower, peak
+
+
+def _iterate(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: float, lower: float,
+             peak: float, max_iterations: int) -> tuple[float, float]:
+    """Raise the lower bound until no σ̄ exceeds (1 + 2·tol) times it (Bruinsma–Steinbuch)."""
     bracket: tuple[float, float] | None = None
     for _ in range(max_iterations):
-        gamma = (1.0 + 2.0 * tol) * lower
-        crossings = _crossings(A, B, C, D, gamma)
-        if crossings.size == 0:
+        found = _above(A, B, C, D, (1.0 + 2.0 * tol) * lower)
+        if found is None:
             break
-        edges = np.concatenate([[0.0], crossings])
-        midpoints = (edges[:-1] + edges[1:]) / 2.0
-        values = [_sigma_max_at(A, B, C, D, w) for w in midpoints]
-        best = int(np.argmax(values))
-        if values[best] < gamma:  # the eigenvalues flagged were not crossings of σ̄ above γ
-            break
-        lower, peak = values[best], float(midpoints[best])
-        bracket = (float(edges[best]), float(edges[best + 1]))
+        lower, peak, bracket = found
     else:
         raise ConvergenceError(f"H∞ norm bisection did not converge in {max_iterations} iterations")
     if bracket is not None:
         lower, peak = _polish_peak(A, B, C, D, bracket, lower, peak)
     return lower, peak
+
+
+def _sharpen_resonances(A: NDArray, B: NDArray, C: NDArray, D: NDArray, poles: NDArray,
+                        lower: float) -> tuple[float, float] | None:
+    """The largest σ̄ near the resonances that come within 10 % of the current bound.
+
+    A resonance of half-width |Re λ| ≪ |λ| can be narrower than the accuracy of the
+    pencil's crossing frequencies; a bounded search over [|Im λ| − 20|Re λ|,
+    |Im λ| + 20|Re λ|] finds its top directly.
+    """
+    best: tuple[float, float] | None = None
+    for pole in poles[(poles.imag > 0) & (np.abs(poles.real) < 1e-3 * np.abs(poles))]:
+        centre, width = float(pole.imag), 20.0 * abs(float(pole.real))
+        if _sigma_max_at(A, B, C, D, centre) < 0.9 * lower:
+            continue
+        bracket = (max(centre - width, 0.0), centre + width)
+        value, where = _polish_peak(A, B, C, D, bracket, 0.0, centre)
+        if best is None or value > best[0]:
+            best = (value, where)
+    return best
 
 
 def _polish_peak(A: NDArray, B: NDArray, C: NDArray, D: NDArray, bracket: tuple[float, float],

@@ -65,11 +65,26 @@ def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60
     return A * t[None, :] / t[:, None], B / t[:, None], C * t[None, :]
 
 
+#: Largest change of the frequency response, relative to its size, that a reduction
+#: may make (or 10³ times the rank tolerance asked for, if larger: a rank decision at
+#: rtol perturbs the system by about rtol times its conditioning); a reduction that
+#: changes the system more is refused.
+RESPONSE_RTOL = 1e-6
+
+
 def minimal_realization(sys: SystemLike, rtol: float = 1e-9) -> ct.StateSpace:
     """Remove uncontrollable and unobservable states by orthogonal staircase reductions.
 
-    A rank decision counts a singular value as zero below ``rtol`` times the
-    norm of [A B] (or [Aᵀ Cᵀ]). Works without slycot.
+    The states are balanced first (:func:`balance_states`, exact), then a rank
+    decision counts a singular value as zero below ``rtol`` times the norm of
+    [A B] (or [Aᵀ Cᵀ]). The result is checked against the input: their
+    frequency responses must agree to max(:data:`RESPONSE_RTOL`, 10³·``rtol``)
+    at the frequencies
+    of every pole and on a grid spanning them. A reduction that fails the check
+    (a high-gain controller whose states a relative rank test would discard) is
+    retried with tolerances 10³ and 10⁶ times tighter, and if it still fails the
+    system is returned with all its states: a minimal realization never changes
+    the system. Works without slycot.
 
     Examples
     --------
@@ -78,12 +93,70 @@ def minimal_realization(sys: SystemLike, rtol: float = 1e-9) -> ct.StateSpace:
     1
     """
     G = as_statespace(sys, name="sys")
-    A, B, C = G.A, G.B, G.C
-    V = _reachable_basis(A, B, rtol)
-    A, B, C = V.T @ A @ V, V.T @ B, C @ V
-    W = _reachable_basis(A.T, C.T, rtol)
-    A, B, C = W.T @ A @ W, W.T @ B, C @ W
-    return ct.ss(A, B, C, G.D, G.dt)
+    if G.nstates == 0:
+        return G
+    A0, B0, C0 = balance_states(G.A, G.B, G.C)
+    points = _check_points(G)
+    for tolerance in (rtol, rtol * 1e-3, rtol * 1e-6):
+        V = _reachable_basis(A0, B0, tolerance)
+        A, B, C = V.T @ A0 @ V, V.T @ B0, C0 @ V
+        W = _reachable_basis(A.T, C.T, tolerance)
+        A, B, C = W.T @ A @ W, W.T @ B, C @ W
+        if A.shape[0] == G.nstates:
+            break                        # nothing to remove: keep the given realization
+        if _same_response((G.A, G.B, G.C, G.D), (A, B, C, G.D), points,
+                          max(RESPONSE_RTOL, 1e3 * rtol)):
+            return ct.ss(A, B, C, G.D, G.dt)
+    return ct.ss(G.A, G.B, G.C, G.D, G.dt)
+
+
+def _check_points(G: ct.StateSpace) -> NDArray[np.complex128]:
+    """Points of the stability boundary (s = jω or z = e^{jωT}) where a reduction is checked.
+
+    The frequencies of every pole (|λ| and |Im λ|, or the angle of z), and a
+    logarithmic grid two decades beyond them.
+    """
+    poles = G.poles()
+    if ct.isdtime(G, strict=True):
+        angles = np.abs(np.angle(poles[np.abs(poles) > 0]))
+        points = np.exp(1j * np.concatenate([angles, np.linspace(0.0, np.pi, 41)]))
+    else:
+        magnitudes = np.concatenate([np.abs(poles), np.abs(poles.imag)])
+        positive = magnitudes[magnitudes > 0]
+        low, high = (positive.min(), positive.max()) if positive.size else (1.0, 1.0)
+        grid = np.logspace(np.log10(low) - 2, np.log10(high) + 2, 41)
+        points = 1j * np.concatenate([[0.0], magnitudes, grid])
+    # Points on top of a pole (an integrator, a cancelled Jordan block at z = 1) say
+    # nothing about the transfer function: there the realization's round-off dominates.
+    if poles.size:
+        distance = np.min(np.abs(points[:, None] - poles[None, :]), axis=1)
+        points = points[distance > 1e-6 * np.maximum(1.0, np.abs(points))]
+    return points
+
+
+def _same_response(first: tuple[NDArray, ...], second: tuple[NDArray, ...],
+                   points: NDArray[np.complex128], rtol: float) -> bool:
+    """Whether two realizations agree to ``rtol`` wherever both can be evaluated."""
+    values = []
+    for point in points:
+        pair = [_evaluate(*system, point) for system in (first, second)]
+        if pair[0] is not None and pair[1] is not None:
+            values.append(pair)
+    if not values:
+        return False
+    floor = 1e-12 * max(float(np.linalg.norm(v[0], 2)) for v in values)
+    return all(float(np.linalg.norm(a - b, 2)) <= rtol * max(
+        float(np.linalg.norm(a, 2)), floor) for a, b in values)
+
+
+def _evaluate(A: NDArray, B: NDArray, C: NDArray, D: NDArray, point: complex) -> NDArray | None:
+    """C(pI − A)⁻¹B + D, or ``None`` where pI − A is numerically singular (a pole)."""
+    if A.shape[0] == 0:
+        return D.astype(complex)
+    shifted = point * np.eye(A.shape[0]) - A
+    if np.linalg.cond(shifted) > 1e12:
+        return None
+    return C @ np.linalg.solve(shifted, B) + D
 
 
 def _reachable_basis(A: NDArray, B: NDArray, rtol: float) -> NDArray:

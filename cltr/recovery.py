@@ -33,13 +33,13 @@ import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
-from cltr.errors import PlantAssumptionError, UnstableSystemError
-from cltr.generalized import GeneralizedPlant
+from cltr.errors import ParameterError, PlantAssumptionError, UnstableSystemError
+from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm
 from cltr.observer_design import MinimumNormGain, minimum_norm_observer_gain
 from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
-from cltr.validation import require_detectable, unstable_region
+from cltr.validation import as_positive, unstable_region
 
 __all__ = ["HinfCLTRDesign", "hinf_cltr", "observer_compensator", "recovery_error_system"]
 
@@ -195,13 +195,18 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     >>> design.recovery, bool(design.recovery_error < 1e-8 * design.closed_loop_norm)
     ('perfect', True)
     """
+    P = require_generalized(P, "hinf_cltr")
     P.require_domain("continuous", "hinf_cltr")
     P.require_measurement()
+    if not (np.isfinite(origin_shift) and origin_shift < 0):
+        raise ParameterError(f"origin_shift must be a finite λ < 0 (the point the origin "
+                             f"eigenvalues move to), got {origin_shift}")
+    observer_margin = as_positive("observer_margin", observer_margin)
     if P.ny != P.nw or np.linalg.cond(P.D21) > 1e12:
         raise PlantAssumptionError(
             "H∞/CLTR needs D21 square and invertible (D21 = I for a mixed-sensitivity plant), "
             f"so that K_f D21 = B1 can recover T_cs; D21 is {P.D21.shape[0]}×{P.D21.shape[1]}")
-    require_detectable(P.A, P.C2, names=("A", "C2"))
+    P.require_hinf_assumptions("hinf_cltr", measured=True, p21_zeros=False)
     recovering_gain = P.B1 @ np.linalg.inv(P.D21)
     error_dynamics = P.A - recovering_gain @ P.C2
     eigenvalues = np.linalg.eigvals(error_dynamics)

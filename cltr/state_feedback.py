@@ -44,11 +44,11 @@ from cltr.errors import (
     UndecidedGammaError,
 )
 from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
-from cltr.generalized import GeneralizedPlant, PlantScaling
+from cltr.generalized import GeneralizedPlant, PlantScaling, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import RiccatiSolution, solve_care
-from cltr.validation import as_matrix, require_stabilizable
+from cltr.validation import as_matrix
 
 __all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "riccati_matrices",
            "solve_at", "zhou_khargonekar_data"]
@@ -256,8 +256,9 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     >>> round(design.gamma, 4), bool(design.closed_loop_norm < design.gamma)
     (0.7071, True)
     """
+    P = require_generalized(P, "hinf_state_feedback")
     P.require_domain("continuous", "hinf_state_feedback")
-    require_stabilizable(P.A, P.B2, names=("A", "B2"))
+    P.require_hinf_assumptions("hinf_state_feedback", measured=False)
     weight = np.eye(P.n) if Q is None else as_matrix("Q", Q, (P.n, P.n))
     if np.linalg.eigvalsh((weight + weight.T) / 2).min() <= 0:
         raise ParameterError("Q of (2.6.2-1) must be positive definite")
@@ -265,8 +266,9 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     # gain back, so that the result does not depend on units or realization.
     scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))
 
-    def design_at(level: float, data: ZhouKhargonekarData, eps: float) -> HinfStateFeedback:
-        scaled_Kc, X = solve_at(scaled, data, eps, weight)
+    def design_at(level: float, plant: GeneralizedPlant, data: ZhouKhargonekarData,
+                  eps: float) -> HinfStateFeedback:
+        scaled_Kc, X = solve_at(plant, data, eps, weight)
         Kc = scaling.state_gain(scaled_Kc)
         closed = P.state_feedback_closed_loop(Kc)
         # The theorem makes A − B2 Kc stable and ‖T_cs‖∞ < γ when X > 0; a failure of
@@ -283,12 +285,13 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                                  closed_loop_norm=float("nan"), data=data, trials=())
 
     def attempt(level: float, exact: bool = False) -> HinfStateFeedback:
-        data = zhou_khargonekar_data(scaled, scaling.scaled_gamma(level))
+        plant, unit = scaling.level_problem(scaled, level)
+        data = zhou_khargonekar_data(plant, unit)
         reasons: dict[int, str] = {}
 
         def feasible_at(index: int) -> HinfStateFeedback | None:
             try:
-                return design_at(level, data, EPSILONS[index])
+                return design_at(level, plant, data, EPSILONS[index])
             except RiccatiNoSolutionError as exc:
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: proved: {exc}"
                 certified.add(index)

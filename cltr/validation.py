@@ -15,8 +15,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cltr.errors import (
+    ArgumentTypeError,
     DimensionError,
     NonFiniteError,
+    ParameterError,
     StabilizabilityError,
     TimeDomainError,
 )
@@ -61,7 +63,7 @@ def as_matrix(name: str, value: ArrayLike, shape: tuple[int | None, int | None] 
     >>> as_matrix("H", [1.0, 2.0]).shape
     (1, 2)
     """
-    array = np.asarray(value, dtype=float)
+    array = _real_array(name, value)
     if array.ndim > 2:
         raise DimensionError(f"{name} must be a matrix, got an array of {array.ndim} dimensions")
     array = np.atleast_2d(array)
@@ -75,6 +77,30 @@ def as_matrix(name: str, value: ArrayLike, shape: tuple[int | None, int | None] 
     return array
 
 
+def _real_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """``value`` as a float array, refusing ragged, text and complex entries by name."""
+    try:
+        raw = np.asarray(value)
+    except ValueError as exc:                     # ragged nested lists
+        raise DimensionError(f"{name} is ragged: its rows have different lengths") from exc
+    if raw.dtype.kind in "USO" and raw.dtype != object:
+        raise ArgumentTypeError(f"{name} must hold numbers, got text entries")
+    if raw.dtype == object:
+        try:
+            raw = np.asarray(value, dtype=complex)
+        except (TypeError, ValueError) as exc:
+            raise ArgumentTypeError(f"{name} must hold numbers, got {raw.dtype} entries "
+                                    "that are not") from exc
+    if raw.dtype.kind == "c":
+        if np.any(raw.imag != 0):
+            raise ArgumentTypeError(f"{name} has complex entries; cltr works with real "
+                                    "matrices (a complex realization is not a real system)")
+        raw = raw.real
+    if raw.dtype.kind not in "biuf":
+        raise ArgumentTypeError(f"{name} must hold real numbers, got {raw.dtype} entries")
+    return raw.astype(float)
+
+
 def as_positive(name: str, value: float) -> float:
     """Return ``value`` as a float after checking it is finite and positive.
 
@@ -85,13 +111,18 @@ def as_positive(name: str, value: float) -> float:
     >>> as_positive("rho", -1.0)
     Traceback (most recent call last):
     ...
-    cltr.errors.DimensionError: rho must be positive, got -1.0
+    cltr.errors.ParameterError: rho must be positive, got -1.0
     """
-    value = float(value)
+    if isinstance(value, complex) or np.iscomplexobj(value):
+        raise ParameterError(f"{name} must be a real number, got {value!r}")
+    try:
+        value = float(value)
+    except (TypeError, ValueError) as exc:
+        raise ParameterError(f"{name} must be a real number, got {value!r}") from exc
     if not np.isfinite(value):
         raise NonFiniteError(f"{name} must be finite, got {value}")
     if value <= 0:
-        raise DimensionError(f"{name} must be positive, got {value}")
+        raise ParameterError(f"{name} must be positive, got {value}")
     return value
 
 
@@ -157,7 +188,7 @@ def as_statespace(sys: SystemLike, *, name: str = "G", domain: Domain | None = N
         sys = ct.ss(np.zeros((0, 0)), np.zeros((0, np.atleast_2d(sys).shape[1])),
                     np.zeros((np.atleast_2d(sys).shape[0], 0)), as_matrix(f"{name}.D", sys))
     elif isinstance(sys, (tuple, list)) and len(sys) == 4:
-        A, B, C, D = (np.asarray(m, dtype=float) for m in sys)
+        A, B, C, D = sys
         A = as_matrix(f"{name}.A", A)
         n = A.shape[0]
         if A.shape != (n, n):

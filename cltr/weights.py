@@ -17,7 +17,7 @@ import numpy as np
 import scipy.signal as sig
 from numpy.typing import NDArray
 
-from cltr.errors import DimensionError
+from cltr.errors import DimensionError, TimeDomainError
 from cltr.validation import as_matrix, as_statespace
 
 __all__ = ["Weight", "realize_weight"]
@@ -69,6 +69,8 @@ def realize_weight(spec: object, size: int, name: str) -> Weight:
     ------
     DimensionError
         If the weight is neither SISO nor ``size`` × ``size``.
+    TimeDomainError
+        If the weight is a discrete-time system.
 
     Examples
     --------
@@ -76,6 +78,11 @@ def realize_weight(spec: object, size: int, name: str) -> Weight:
     >>> w.proper.nstates, [float(p[0, 0]) for p in w.polynomial]
     (0, [0.0005])
     """
+    if isinstance(spec, ct.LTI) and ct.isdtime(spec, strict=True):
+        raise TimeDomainError(
+            f"{name} is a discrete-time weight (dt={spec.dt}) but the plant is continuous; "
+            "give a continuous weight (for a discrete design, weights are w-plane transfer "
+            "functions: see cltr.hinf_cltr_discrete)")
     if isinstance(spec, ct.TransferFunction):
         rows, cols = spec.noutputs, spec.ninputs
         entries = [[(spec.num[i][j], spec.den[i][j]) for j in range(cols)] for i in range(rows)]

@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from cltr import (
     DimensionError,
+    ParameterError,
     PlantAssumptionError,
     TimeDomainError,
     compare_systems,
@@ -53,7 +54,7 @@ def test_bilinear_round_trip_tustin_and_norm(seed):
 def test_bilinear_refusals():
     with pytest.raises(PlantAssumptionError, match="pole at z = −1"):
         z_to_w(ct.ss([[-1.0]], [[1.0]], [[1.0]], [[0.0]], T))
-    with pytest.raises(DimensionError, match=r"α .* must be positive"):
+    with pytest.raises(ParameterError, match=r"α .* must be positive"):
         z_to_w(ct.ss([[0.5]], [[1.0]], [[1.0]], [[0.0]], T), alpha=0.0)
     with pytest.raises(TimeDomainError, match="continuous-time system"):
         z_to_w(ct.tf([1.0], [1.0, 1.0]))

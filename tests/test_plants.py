@@ -6,7 +6,7 @@ import control as ct
 import numpy as np
 import pytest
 
-from cltr import DimensionError, NonFiniteError
+from cltr import NonFiniteError, ParameterError
 from cltr.comparison import compare_systems
 from cltr.thesis.plants import (
     companion_realization,
@@ -38,7 +38,7 @@ def test_table_4_1_realization_is_g_o_over_s():
 
 @pytest.mark.parametrize("k, b", [(0.0, 0.25), (1.5, -0.1), (float("nan"), 0.25)])
 def test_nonpositive_or_nan_parameters_are_refused(k, b):
-    with pytest.raises((DimensionError, NonFiniteError), match="must be"):
+    with pytest.raises((ParameterError, NonFiniteError), match="must be"):
         double_mass_spring(k, b)
 
 
