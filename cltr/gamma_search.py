@@ -118,10 +118,14 @@ def bisect_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
     (undecided); the message is recorded as the reason. ``describe`` turns a
     design into the reason recorded for a feasible γ.
 
+    ``start`` is the first level tried (default max(1, 2·lower)); the syntheses
+    pass the level the plant's units suggest, so that a plant whose z is in
+    units 10⁸ times larger is searched from a level 10⁸ times larger.
+
     Raises
     ------
     InfeasibleGammaError
-        If every γ up to 10¹²·max(1, lower) is proved infeasible.
+        If every γ up to 10¹² times max(1, lower, start) is proved infeasible.
     UndecidedGammaError
         If no γ up to that ceiling is feasible and some were undecided; it
         carries the proved lower bound.
@@ -155,21 +159,22 @@ def bisect_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
         trials.append(GammaTrial(gamma, "feasible", describe(result) if describe else "feasible"))
         return result
 
-    high = start if start is not None else max(1.0, 2.0 * lower)
+    high = max(start, 2.0 * lower) if start is not None else max(1.0, 2.0 * lower)
+    ceiling = GAMMA_CEILING * max(1.0, lower, high)
     best = run(high)
     low = lower
     if best is None:                       # bracket upwards: high was not feasible
         while best is None:
-            if high > GAMMA_CEILING * max(1.0, lower):
+            if high > ceiling:
                 undecided = [t for t in trials if t.outcome == "undecided"]
                 if undecided:
                     raise UndecidedGammaError(
-                        f"no γ up to {GAMMA_CEILING:.0e} was proved feasible and "
+                        f"no γ up to {ceiling:.3g} was proved feasible and "
                         f"{len(undecided)} levels were undecided (solver failures, not proofs); "
                         f"γ is proved above {max(proved):.6g}; last reason: {undecided[-1].reason}",
                         gamma_lower=max(proved))
                 raise InfeasibleGammaError(
-                    f"every γ up to {GAMMA_CEILING:.0e} is proved infeasible; last reason: "
+                    f"every γ up to {ceiling:.3g} is proved infeasible; last reason: "
                     + trials[-1].reason)
             low, high = high, high * 4.0
             best = run(high)

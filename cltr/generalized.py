@@ -28,7 +28,6 @@ from cltr.errors import (
     StabilizabilityError,
     TimeDomainError,
 )
-from cltr.realization import balancing_factors
 from cltr.validation import (
     SystemLike,
     as_matrix,
@@ -40,10 +39,13 @@ from cltr.weights import Weight, realize_weight
 
 __all__ = ["GeneralizedPlant", "PlantScaling", "augment", "axis_zeros", "require_generalized"]
 
-#: A zero counts as on the imaginary axis when its real part, and the smallest singular
-#: value of the system matrix at its frequency, are below this fraction of the norm of
-#: the system matrix: a weight pole at −5·10⁻⁷ beside entries of 200 is not on the axis.
+#: A zero counts as on the imaginary axis when its real part is below this fraction of
+#: the norm of the system matrix (a weight pole at −5·10⁻⁷ beside entries of 200 is not
+#: on the axis) ...
 AXIS_ZERO_RTOL = 1e-10
+#: ... and the smallest singular value of the system matrix at its frequency below this
+#: one (a true zero gives round-off, about 10⁻¹⁶; a point near one, far more).
+AXIS_RANK_RTOL = 1e-13
 
 
 def axis_zeros(A: NDArray, B: NDArray, C: NDArray, D: NDArray) -> NDArray[np.complex128]:
@@ -74,7 +76,7 @@ def axis_zeros(A: NDArray, B: NDArray, C: NDArray, D: NDArray) -> NDArray[np.com
     confirmed = []
     for z in near:
         system = np.block([[A - 1j * z.imag * np.eye(n), B], [C, D]])
-        if np.linalg.svd(system, compute_uv=False)[-1] <= AXIS_ZERO_RTOL * scale:
+        if np.linalg.svd(system, compute_uv=False)[-1] <= AXIS_RANK_RTOL * scale:
             confirmed.append(1j * z.imag)
     return np.array(confirmed, dtype=complex)
 
@@ -104,15 +106,46 @@ def require_generalized(P: object, method: str) -> GeneralizedPlant:
     return P
 
 
-def _power_of_two(value: float) -> float:
-    """The power of two nearest to ``value`` (1 for 0), so that scaling by it is exact."""
-    return float(2.0 ** np.round(np.log2(value))) if value > 0 and np.isfinite(value) else 1.0
+def _log_balance(P: GeneralizedPlant
+                 ) -> tuple[NDArray, NDArray, NDArray, float, float]:
+    """Factors (states t, u, y, z, w) that balance the magnitudes of P's entries.
 
-
-def _column_scales(*blocks: NDArray) -> NDArray:
-    """Powers of two nearest to the norms of the columns of the stacked blocks."""
-    stacked = np.vstack([b for b in blocks if b is not None and b.size])
-    return np.array([_power_of_two(float(v)) for v in np.linalg.norm(stacked, axis=0)])
+    With x the logarithms of the factors of the columns (states, u, w) and rows
+    (states, z, y) of the system matrix, the scaled entry m̃ = m·e^{x_col − x_row}.
+    The x minimizing Σ (log|m| + x_col − x_row)² over the nonzero entries (the
+    diagonal of A excepted, which no factor changes) solve a graph-Laplacian
+    system; the minimum-norm solution is taken where a global constant is free.
+    """
+    n, nw, nu, nz, ny = P.n, P.nw, P.nu, P.nz, P.ny
+    states, controls, w, z = np.arange(n), n + np.arange(nu), n + nu, n + nu + 1
+    measurements = n + nu + 2 + np.arange(ny)
+    size = n + nu + 2 + ny
+    blocks = [(P.A, states, states), (P.B1, states, np.full(nw, w)), (P.B2, states, controls),
+              (P.C1, np.full(nz, z), states), (P.D11, np.full(nz, z), np.full(nw, w)),
+              (P.D12, np.full(nz, z), controls)]
+    if P.C2 is not None:
+        blocks += [(P.C2, measurements, states), (P.D21, measurements, np.full(nw, w)),
+                   (P.D22, measurements, controls)]
+    rows, cols, logs = [], [], []
+    for M, row_nodes, col_nodes in blocks:
+        r, c = np.nonzero(M)
+        keep = row_nodes[r] != col_nodes[c]
+        rows.append(row_nodes[r][keep])
+        cols.append(col_nodes[c][keep])
+        logs.append(np.log(np.abs(M[r, c][keep])))
+    row, col, value = (np.concatenate(v) for v in (rows, cols, logs))
+    laplacian = np.zeros((size, size))
+    np.add.at(laplacian, (col, col), 1.0)
+    np.add.at(laplacian, (row, row), 1.0)
+    np.add.at(laplacian, (col, row), -1.0)
+    np.add.at(laplacian, (row, col), -1.0)
+    rhs = np.zeros(size)
+    np.add.at(rhs, col, -value)
+    np.add.at(rhs, row, value)
+    x = np.linalg.lstsq(laplacian, rhs, rcond=None)[0]
+    factors = np.exp(np.clip(x, -700.0, 700.0))
+    return (factors[states], factors[controls], factors[measurements], float(factors[z]),
+            float(factors[w]))
 
 
 @dataclass(frozen=True)
@@ -120,8 +153,8 @@ class PlantScaling:
     """How :meth:`GeneralizedPlant.balanced` rescaled a plant, to undo it afterwards.
 
     In the balanced plant P̃: x = diag(``states``) x̃, u = diag(``u``) ũ,
-    y = diag(``y``) ỹ, z = ``z`` z̃ and w = ``w`` w̃, every factor a power of two
-    (so the scaling is exact). z and w are scaled uniformly, since only a common
+    y = diag(``y``) ỹ, z = ``z`` z̃ and w = ``w`` w̃. z and w are scaled
+    uniformly, since only a common
     factor keeps the H∞ problem the same: T̃_z̃w̃ = (``w``/``z``) T_zw, so a level
     γ̃ of P̃ is the level γ = γ̃·``z``/``w`` of P.
     """
@@ -258,54 +291,41 @@ class GeneralizedPlant:
     def balanced(self) -> tuple[GeneralizedPlant, PlantScaling]:
         """The plant in balanced units, and the scaling that undoes it.
 
-        The columns of B₂ and the rows of C₂ are brought to unit norm (u and y
-        scalings, which a controller absorbs), the states are
-        balanced by Osborne's iteration on the whole system matrix
-        (:func:`cltr.realization.balancing_factors`), and z and w by one common
-        factor each so that [C₁ D₁₁ D₁₂] and [B₁; D₁₁; D₂₁] have unit norm. Every
-        factor is a power of two. The syntheses solve the balanced plant, so that
-        their results do not depend on the units or the realization.
+        Every state, every control u and every measurement y get a factor of its
+        own (a controller absorbs the u and y factors), and z and w one common
+        factor each (only a common factor keeps the H∞ problem the same). The
+        factors minimize the spread of the magnitudes of all nonzero entries of
+        [A B₁ B₂; C₁ D₁₁ D₁₂; C₂ D₂₁ D₂₂]: Σ (log|m̃_ij|)², a linear least-squares
+        problem in the logarithms of the factors (:func:`_log_balance`). Its
+        solution moves with any diagonal change of units, so the balanced plant is
+        the same, to round-off, whatever units the plant came in: states scaled by
+        10⁸, z by 10⁻⁸, u by 10⁵ all give it back. The syntheses solve the balanced
+        plant, so that their results do not depend on the units.
 
         Examples
         --------
-        >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1e-6]], B2=[[1e6]], C1=[[1e8], [0.0]],
+        The same plant with w in units 10⁸ and z in units 10⁻⁶ balances to the same:
+
+        >>> P = GeneralizedPlant(A=[[-1.0, 2.0], [0.0, -3.0]], B1=[[1.0], [0.5]],
+        ...                      B2=[[0.0], [1.0]], C1=[[1.0, 0.0], [0.0, 0.0]],
         ...                      D12=[[0.0], [1.0]])
-        >>> scaled, scaling = P.balanced()
-        >>> round(float(np.log10(scaling.gamma(1.0))))     # γ̃ = 1 means γ ≈ 10²
-        2
+        >>> Q = GeneralizedPlant(A=P.A, B1=1e8 * P.B1, B2=P.B2, C1=1e-6 * P.C1, D12=1e-6 * P.D12)
+        >>> (a, scale_a), (b, scale_b) = P.balanced(), Q.balanced()
+        >>> all(np.allclose(getattr(a, m), getattr(b, m)) for m in ("A", "B1", "B2", "C1", "D12"))
+        True
+        >>> round(scale_b.gamma(1.0) / scale_a.gamma(1.0), 6)     # γ of Q is 100 γ of P
+        100.0
         """
-        # u and y by their effect on the states (B₂, C₂), not on z: the units of z must
-        # not change the scaling of u (a z scaled by 10⁸ scales D₁₂ too).
-        su = 1.0 / _column_scales(self.B2 if np.all(np.any(self.B2, axis=0)) else
-                                  np.vstack([self.B2, self.D12]))
-        sy = (_column_scales((self.C2 if np.all(np.any(self.C2, axis=1)) else
-                              np.hstack([self.C2, self.D21])).T)
-              if self.C2 is not None else np.ones(0))
-        A, B1, C1, D11 = self.A, self.B1, self.C1, self.D11
-        B2, D12 = self.B2 * su[None, :], self.D12 * su[None, :]
+        t, su, sy, sz, sw = _log_balance(self)
+        A = self.A * t[None, :] / t[:, None]
+        B1, B2 = self.B1 * sw / t[:, None], self.B2 * su[None, :] / t[:, None]
+        C1 = self.C1 * t[None, :] / sz
+        D11, D12 = self.D11 * sw / sz, self.D12 * su[None, :] / sz
         C2 = D21 = D22 = None
         if self.C2 is not None:
-            C2, D21 = self.C2 / sy[:, None], self.D21 / sy[:, None]
+            C2 = self.C2 * t[None, :] / sy[:, None]
+            D21 = self.D21 * sw / sy[:, None]
             D22 = self.D22 * su[None, :] / sy[:, None]
-        t = np.ones(self.n)
-        sz = sw = 1.0
-        # z and w first (so that the state balancing sees the same matrices whatever
-        # their units), then the states, then z and w again for what the states moved.
-        for states in (False, True):
-            if states:
-                step = balancing_factors(A, np.hstack([B1, B2]),
-                                         C1 if C2 is None else np.vstack([C1, C2]))
-                A = A * step[None, :] / step[:, None]
-                B1, B2, C1 = B1 / step[:, None], B2 / step[:, None], C1 * step[None, :]
-                C2 = None if C2 is None else C2 * step[None, :]
-                t = t * step
-            z_step = _power_of_two(float(np.linalg.norm(np.hstack([C1, D11, D12]), 2)))
-            w_blocks = [B1, D11] + ([] if D21 is None else [D21])
-            w_step = 1.0 / _power_of_two(float(np.linalg.norm(np.vstack(w_blocks), 2)))
-            C1, D12, D11 = C1 / z_step, D12 / z_step, D11 * w_step / z_step
-            B1 = B1 * w_step
-            D21 = None if D21 is None else D21 * w_step
-            sz, sw = sz * z_step, sw * w_step
         scaled = GeneralizedPlant(A=A, B1=B1, B2=B2, C1=C1, D11=D11, D12=D12, C2=C2, D21=D21,
                                   D22=D22, dt=self.dt)
         return scaled, PlantScaling(states=t, u=su, y=sy, z=sz, w=sw)
@@ -388,10 +408,10 @@ class GeneralizedPlant:
             raise StabilizabilityError(f"{method}: {exc}." + hint) from exc
         if self.domain != "continuous":
             return
-        blocks = [("P12 = (A, B2, C1, D12)", self.A, self.B2, self.C1, self.D12)]
+        P = self.balanced()[0]               # zeros do not change, rank tests get units-free
+        blocks = [("P12 = (A, B2, C1, D12)", P.A, P.B2, P.C1, P.D12)]
         if measured and p21_zeros:
-            blocks.append(("P21 = (A, B1, C2, D21)ᵀ", self.A.T, self.C2.T, self.B1.T,
-                           self.D21.T))
+            blocks.append(("P21 = (A, B1, C2, D21)ᵀ", P.A.T, P.C2.T, P.B1.T, P.D21.T))
         for name, A, B, C, D in blocks:
             if np.linalg.matrix_rank(D) < D.shape[1]:
                 continue                     # a singular problem: the ε form handles it

@@ -249,8 +249,8 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     P.require_hinf_assumptions("hinf_dgkf", measured=True)
     # Solve in balanced units (states, u, y, and one factor each for z and w) and map
     # the controller back, so that the result does not depend on units or realization.
-    normalized = _normalize(P)         # the rank tests, in the plant's own units
     scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))
+    normalized = _normalize(scaled)    # the rank tests, on the units-free plant
 
     neighbour: list[tuple[NDArray, NDArray]] = []
 
@@ -286,13 +286,14 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
                           closed_loop=closed, closed_loop_norm=norm, trials=())
 
-    lower = _feedthrough_bound(normalized.D11, P.nu, P.ny)
+    lower = scaling.gamma(_feedthrough_bound(normalized.D11, P.nu, P.ny))
     if gamma is not None:
         level = check_gamma(gamma)
         design = attempt(level, exact=True)
         return replace(design, trials=(GammaTrial(level, "feasible", "feasible"),),
                        gamma_lower=lower)
-    search = bisect_gamma(attempt, lower=lower, tol=tol)
+    start = scaling.gamma(1.0) if scaling.unit_level else None
+    search = bisect_gamma(attempt, lower=lower, tol=tol, start=start)
     confirmed = confirm_gamma(lambda level: attempt(level, exact=True), search, tol)
     return replace(confirmed.result, trials=confirmed.trials, gamma_lower=confirmed.gamma_lower)
 

@@ -340,6 +340,8 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         design = attempt(check_gamma(gamma), exact=True)
         return replace(design, trials=(GammaTrial(design.gamma, "feasible", describe(design)),),
                        gamma_lower=lower)
+    start = scaling.gamma(1.0) if scaling.unit_level else None
     search = confirm_gamma(lambda level: attempt(level, exact=True),
-                           bisect_gamma(attempt, lower=lower, tol=tol, describe=describe), tol)
+                           bisect_gamma(attempt, lower=lower, tol=tol, describe=describe,
+                                        start=start), tol)
     return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)

@@ -1,0 +1,279 @@
+"""Issue 14's regressions: a solver failure is never a verdict, nothing wrong returns silently.
+
+Each test is built from a reproducer of the issue: the distillation column whose
+realization moved DGKF's γ 2–30×, the benign 2×2 plant refused outright, the
+lightly damped pole that fooled ``hinf_norm_below``, the near-axis peaks that made
+``hinf_norm`` under-report, the high-gain controllers ``minimal_realization``
+destroyed, and the unit and realization changes that moved γ.
+"""
+
+from __future__ import annotations
+
+import control as ct
+import mpmath as mp
+import numpy as np
+import pytest
+import scipy.linalg as sla
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from cltr import (
+    GeneralizedPlant,
+    InfeasibleGammaError,
+    UndecidedGammaError,
+    augment,
+    hinf_cltr,
+    hinf_dgkf,
+    hinf_norm,
+    lqg_ltr,
+    solve_care,
+)
+from cltr.gamma_search import bisect_gamma
+from cltr.lti import frequency_response
+from cltr.norms import hinf_norm_below
+from cltr.realization import minimal_realization
+from cltr.riccati import certified_stable, hamiltonian_spectrum
+from cltr.thesis.plants import TWO_BY_TWO_H, two_by_two_example
+
+TOL = 1e-4
+S = ct.tf("s")
+G0 = np.array([[87.8, -86.4], [108.2, -109.6]])
+
+
+def distillation(realization: str, A: float) -> GeneralizedPlant:
+    """The 2×2 distillation column G₀/(75s + 1) with W_S = (s/2 + .05)/(s + .05A), W_KS = 1."""
+    I = np.eye(2)
+    G = ct.ss(-I / 75, I / 75, G0, 0) if realization == "output" else ct.ss(-I / 75, G0 / 75, I, 0)
+    return augment(G, ws=(S / 2 + 0.05) / (S + 0.05 * A), wks=1)
+
+
+@pytest.mark.parametrize("A", [1e-2, 1e-3, 1e-4, 1e-5])
+def test_distillation_gamma_does_not_depend_on_the_realization(A):
+    # Reported: hinf_dgkf gave 9.31, 56.98, 4.00, 15.83 on the first realization, because
+    # scipy's refusals ("eigenvalues too close to the imaginary axis") counted as proofs.
+    designs = [hinf_dgkf(distillation(r, A), tol=TOL) for r in ("output", "input")]
+    designs.append(hinf_cltr(distillation("output", A), tol=TOL))
+    levels = [d.gamma for d in designs]
+    # What each search proved holds for the others: every γ is achieved, and above every
+    # proved lower bound. Near the optimum the DGKF central controller's norm equals γ to
+    # about six digits, so some levels there are undecided: the spread measured is 2.5e-4.
+    assert all(d.gamma >= other.gamma_lower for d in designs for other in designs)
+    assert max(levels) / min(levels) - 1 <= 5e-4
+    assert 1.74 < min(levels) and max(levels) < 1.76
+
+
+def test_benign_plant_is_not_refused():
+    # Reported: "no γ up to 1e12 is feasible" because ε = 1e-12 alone decided feasibility;
+    # mixsyn with a 1e-3 control weight reaches 0.472.
+    G = ct.ss([[-0.198734, -1.842786], [0.692267, -1.30703]],
+              [[-0.92571, -0.618457], [2.242451, -0.829952]],
+              [[-0.706027, -0.276582], [-1.022559, 1.190457]], np.zeros((2, 2)))
+    ws = (0.422331 * S + 2.135929) / (S + 0.002136)
+    wt = (S + 1.067964) / (0.01 * S + 21.35929)
+    design = hinf_cltr(augment(G, ws=ws, wt=wt), tol=TOL)
+    assert design.state_feedback.closed_loop_norm < design.gamma < 0.4721
+    assert design.recovery == "perfect"           # T_c = T_cs, to round-off
+    assert design.closed_loop_norm <= design.gamma * (1 + 1e-6)
+    assert design.gamma_lower <= design.gamma
+    with_weight = hinf_dgkf(augment(G, ws=ws, wks=1e-3, wt=wt), tol=TOL)
+    assert abs(with_weight.gamma / design.gamma - 1) < 1e-3
+
+
+def test_dgkf_at_a_huge_level_is_not_refused():
+    # Reported: "Matrix r is numerically singular" at γ = 1e8 on a plant whose optimum is 0.73.
+    P = GeneralizedPlant(A=[[-1.0]], B1=[[1.0, 0.0]], B2=[[1.0]], C1=[[1.0], [0.0]],
+                         D12=[[0.0], [1.0]], C2=[[1.0]], D21=[[0.0, 1.0]])
+    for level in (1e8, 1e12):
+        assert hinf_dgkf(P, gamma=level).closed_loop_norm < 1.0
+
+
+def test_norm_below_sees_past_a_lightly_damped_pole():
+    # Reported: "not below" at every level once a pole's damping is below about 1e-6.
+    G = ct.ss([[-1, 0, 0], [0, -1e-7, 1], [0, -1, -1e-7]], [[1], [1e-4], [0]],
+              [[1, 1e-4, 0]], [[0]])
+    assert hinf_norm_below(G, 100.0) and hinf_norm_below(G, 1.01)
+    assert not hinf_norm_below(G, 0.99)
+
+
+def resonant_system(seed: int, modes: int = 4):
+    """A random similarity of lightly damped modes (ζ from 10⁻⁷), peaks up to about 10⁹."""
+    rng = np.random.default_rng(seed)
+    blocks = []
+    for _ in range(modes):
+        w, zeta = 10 ** rng.uniform(-1, 2), 10 ** rng.uniform(-7, -2)
+        blocks.append((-zeta * w, w))
+    A = np.zeros((2 * modes, 2 * modes))
+    for k, (a, w) in enumerate(blocks):
+        A[2 * k:2 * k + 2, 2 * k:2 * k + 2] = [[a, w], [-w, a]]
+    T = rng.standard_normal(A.shape)
+    return (T @ A @ np.linalg.inv(T), rng.standard_normal((2 * modes, 2)),
+            rng.standard_normal((2, 2 * modes)), blocks)
+
+
+def slow_exact_norm(A, B, C, blocks) -> float:
+    """σ̄ in 40-digit arithmetic, maximized by golden sections over each resonance.
+
+    Slow and independent of the Hamiltonian iteration: the reference the bound is
+    tested against (the peak of a mode of damping ζ lies within 10|Re λ| of |Im λ|).
+    """
+    mp.mp.dps = 40
+    n = A.shape[0]
+    Bm, Cm = mp.matrix(B.tolist()), mp.matrix(C.tolist())
+
+    def sigma(w):
+        M = mp.matrix(n, n)
+        for i in range(n):
+            for j in range(n):
+                M[i, j] = (1j * w if i == j else 0) - mp.mpf(A[i, j])
+        X = mp.matrix(n, B.shape[1])
+        for k in range(B.shape[1]):
+            column = mp.lu_solve(M, Bm[:, k])
+            for i in range(n):
+                X[i, k] = column[i]
+        G = Cm * X
+        return mp.sqrt(max(mp.re(e) for e in mp.eig(G.H * G)[0]))
+
+    best = mp.mpf(0)
+    ratio = (mp.sqrt(5) - 1) / 2
+    for a, w in blocks:
+        low, high = mp.mpf(w) - 10 * abs(a), mp.mpf(w) + 10 * abs(a)
+        c, d = high - ratio * (high - low), low + ratio * (high - low)
+        fc, fd = sigma(c), sigma(d)
+        for _ in range(50):
+            if fc > fd:
+                high, d, fd = d, c, fc
+                c = high - ratio * (high - low)
+                fc = sigma(c)
+            else:
+                low, c, fc = c, d, fd
+                d = low + ratio * (high - low)
+                fd = sigma(d)
+        best = max(best, fc, fd)
+    return float(best)
+
+
+@pytest.mark.parametrize("seed", [0, 6])
+def test_hinf_norm_keeps_its_bound_on_sharp_high_peaks(seed):
+    # Reported: a 10.4 % under-report on a 50-state system with poles near the axis.
+    A, B, C, blocks = resonant_system(seed)
+    reference = slow_exact_norm(A, B, C, blocks)
+    tol = 1e-10
+    computed = hinf_norm(ct.ss(A, B, C, np.zeros((2, 2))), tol=tol).norm
+    # σ̄ itself is evaluated in double precision, with a relative error of about
+    # u/ζ = 2e-9 at ζ = 1e-7: the bound holds up to that evaluation error.
+    assert computed >= reference / (1 + 2 * tol) * (1 - 1e-7)
+    assert reference > 1e5                         # the systems do have sharp, high peaks
+
+
+def test_minimal_realization_never_destroys_a_high_gain_controller():
+    # Reported: a 1.8e12-gain controller came back with 0 states; LQG/LTR at q ≥ 1e6 lost two.
+    G = two_by_two_example()
+    omega = np.logspace(-3, 4, 100)
+    for q in (1e6, 1e10):
+        K = lqg_ltr(G, TWO_BY_TWO_H, 0.01, q).controller
+        for scaled in (K, ct.similarity_transform(K, np.diag([1e-6, 1.0, 1e6, 1.0]))):
+            reduced = minimal_realization(scaled)
+            assert reduced.nstates == 4
+            R1, R2 = frequency_response(scaled, omega), frequency_response(reduced, omega)
+            assert np.max(np.linalg.norm(R1 - R2, axis=(1, 2))
+                          / np.linalg.norm(R1, axis=(1, 2))) <= 1e-6
+    assert np.abs(ct.similarity_transform(K, np.diag([1e-6, 1.0, 1e6, 1.0])).B).max() > 1e12
+
+
+def test_minimal_realization_still_removes_what_is_not_there():
+    G = ct.ss([[-1.0, 0.0], [0.0, -2.0]], [[1.0], [0.0]], [[1.0, 1e12]], [[0.0]])
+    assert minimal_realization(G).nstates == 1
+
+
+def test_a_certified_stable_matrix_excludes_the_axis():
+    # Reported: solve_care on a Hamiltonian with eigenvalues at ±j reported stabilizing=True.
+    assert not certified_stable([[0.0, 1.0], [-1.0, 0.0]])
+    assert certified_stable([[-1e-6, 0.0], [0.0, -2.0]])
+    spectrum = hamiltonian_spectrum([[-1.0]], [[1.0]], [[1.0]], [[-0.5]])
+    assert spectrum.on_axis.size == 2 and spectrum.stable == 0
+
+
+def test_care_fallback_solves_what_scipy_refuses():
+    # The filter equation Y (2.5.5.2-2) of the distillation column, normalized (D₂₁ = [0 I]),
+    # at γ = 4: its solution is Y = 0, where scipy's relative symmetry test fails.
+    I, Z = np.eye(2), np.zeros((2, 2))
+    A = np.block([[-I / 75, Z], [-G0, -5e-4 * I]])
+    B1 = np.vstack([Z, I])
+    C1 = np.block([[G0 / 2, -0.04975 * I], [Z, Z]])
+    C2 = np.hstack([-G0, Z])
+    Ddot1 = np.vstack([-0.5 * I, Z, I])
+    gamma = 4.0
+    R = Ddot1 @ Ddot1.T - np.diag(np.r_[np.full(4, gamma**2), np.zeros(2)])
+    arguments = (A.T, np.vstack([C1, C2]).T, B1 @ B1.T, R, B1 @ Ddot1.T)
+    with pytest.raises(np.linalg.LinAlgError, match="too close to the imaginary axis"):
+        sla.solve_continuous_are(*arguments[:4], s=arguments[4])
+    result = solve_care(*arguments, require="psd")
+    assert result.stabilizing and result.relative_residual < 1e-8
+    assert np.abs(result.X).max() < 1e-8
+
+
+def test_search_concludes_only_from_proofs():
+    def attempt(gamma):
+        if gamma < 1.0:
+            raise InfeasibleGammaError("proved")
+        if gamma < 2.0:
+            raise UndecidedGammaError("solver failure")
+        return gamma
+    search = bisect_gamma(attempt, lower=0.0, tol=1e-6, start=8.0)
+    assert abs(search.gamma - 2.0) < 1e-5
+    assert {t.outcome for t in search.trials} == {"feasible", "infeasible", "undecided"}
+    # Undecided levels in [1, 2) moved the bisection up but proved nothing:
+    assert search.gamma_lower == max(t.gamma for t in search.trials if t.outcome == "infeasible")
+    assert search.gamma_lower < 1.0
+
+    def never(gamma):
+        raise UndecidedGammaError("solver failure")
+    with pytest.raises(UndecidedGammaError, match="undecided") as info:
+        bisect_gamma(never, lower=0.5, tol=1e-3)
+    assert info.value.gamma_lower == 0.5
+
+
+MIXED = augment(ct.ss(ct.tf([9000.0], [1.0, 30.0, 700.0, 1000.0])), ws=ct.tf([1.0], [1.0, 0.01]),
+                wks=0.1, wt=ct.tf([1.0, 1.0], [0.01, 100.0]))
+BASE = {"hinf_dgkf": hinf_dgkf(MIXED, tol=TOL), "hinf_cltr": hinf_cltr(MIXED, tol=TOL)}
+
+
+def transformed(P: GeneralizedPlant, T: np.ndarray, sz: float, sw: float, su: float, sy: float
+                ) -> GeneralizedPlant:
+    Ti = np.linalg.inv(T)
+    return GeneralizedPlant(
+        A=Ti @ P.A @ T, B1=Ti @ P.B1 * sw, B2=Ti @ P.B2 * su, C1=sz * P.C1 @ T,
+        D11=sz * P.D11 * sw, D12=sz * P.D12 * su, C2=sy * P.C2 @ T, D21=sy * P.D21 * sw,
+        D22=sy * P.D22 * su)
+
+
+@settings(max_examples=6, deadline=None)
+@given(states=st.lists(st.integers(-8, 8), min_size=5, max_size=5),
+       scales=st.lists(st.integers(-8, 8), min_size=4, max_size=4),
+       method=st.sampled_from(["hinf_dgkf", "hinf_cltr"]))
+def test_gamma_does_not_depend_on_units(states, scales, method):
+    # Reported: diag(1e8, 1, 1, 1e-8) moved the state-feedback γ from 0.433 to 4.96, z scaled
+    # by 1e±8 was refused, and DGKF with z scaled by 1e-8 returned 3.4× the optimum.
+    sz, sw, su, sy = (10.0 ** k for k in scales)
+    P = transformed(MIXED, np.diag(10.0 ** np.array(states, dtype=float)), sz, sw, su, sy)
+    design = {"hinf_dgkf": hinf_dgkf, "hinf_cltr": hinf_cltr}[method](P, tol=TOL)
+    assert abs(design.gamma / (sz * sw) / BASE[method].gamma - 1) <= 2 * TOL
+    assert design.closed_loop_norm < design.gamma
+
+
+@settings(max_examples=4, deadline=None)
+@given(seed=st.integers(0, 10_000), log_condition=st.floats(0.0, 6.0),
+       method=st.sampled_from(["hinf_dgkf", "hinf_cltr"]))
+def test_gamma_under_a_similarity_agrees_to_what_was_proved(seed, log_condition, method):
+    # A non-diagonal similarity of condition up to 1e6 cannot be undone by balancing: near
+    # the optimum some levels become undecided. What is claimed must still hold: each
+    # design's γ is achieved, and lies above the other's proved lower bound.
+    rng = np.random.default_rng(seed)
+    Q, _ = np.linalg.qr(rng.standard_normal((MIXED.n, MIXED.n)))
+    T = Q @ np.diag(np.logspace(0.0, log_condition, MIXED.n))
+    design = {"hinf_dgkf": hinf_dgkf, "hinf_cltr": hinf_cltr}[method](
+        transformed(MIXED, T, 1.0, 1.0, 1.0, 1.0), tol=TOL)
+    base = BASE[method]
+    assert design.closed_loop_norm < design.gamma
+    assert design.gamma >= base.gamma_lower and base.gamma >= design.gamma_lower
+    assert abs(design.gamma / base.gamma - 1) <= 1e-2
