@@ -15,7 +15,7 @@ A test has three outcomes, and only proofs are conclusions:
 
 An undecided γ moves the bisection up like an infeasible one, so the returned γ
 is always one at which a design was verified, but only certified trials raise
-the proved lower end of the bracket, :attr:`GammaSearch.gamma_lower`. The
+the proved lower end of the bracket, ``gamma_lower`` of :class:`GammaSearch`. The
 bisection may use a cheaper test than the final design needs (the syntheses
 take ‖T‖∞ < γ from their theorems); :func:`confirm_gamma` then verifies the
 result exactly.

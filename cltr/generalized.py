@@ -296,7 +296,7 @@ class GeneralizedPlant:
         factor each (only a common factor keeps the H∞ problem the same). The
         factors minimize the spread of the magnitudes of all nonzero entries of
         [A B₁ B₂; C₁ D₁₁ D₁₂; C₂ D₂₁ D₂₂]: Σ (log|m̃_ij|)², a linear least-squares
-        problem in the logarithms of the factors (:func:`_log_balance`). Its
+        problem in the logarithms of the factors. Its
         solution moves with any diagonal change of units, so the balanced plant is
         the same, to round-off, whatever units the plant came in: states scaled by
         10⁸, z by 10⁻⁸, u by 10⁵ all give it back. The syntheses solve the balanced
@@ -385,44 +385,46 @@ class GeneralizedPlant:
             raise TimeDomainError(f"{method} needs a {domain} generalized plant; this one is "
                                   f"{self.domain} (dt = {self.dt}); see {other}")
 
-    def require_hinf_assumptions(self, method: str, *, measured: bool,
-                                 p21_zeros: bool = True) -> None:
-        """Check what an H∞ synthesis needs of P, naming the failure and what handles it.
+    def require_hinf_assumptions(self, method: str, *, measured: bool) -> None:
+        """Raise unless (A, B₂) is stabilizable and, with ``measured``, (A, C₂) detectable.
 
-        (A, B₂) stabilizable; with ``measured``, (A, C₂) detectable too. No zero of
-        P₁₂ = (A, B₂, C₁, D₁₂) on the imaginary axis when D₁₂ has full column rank
-        and, with ``measured``, none of P₂₁ = (A, B₁, C₂, D₂₁) when D₂₁ has full
-        row rank: the Riccati equations then have no stabilizing solution at any
-        γ, and a search would end in "no γ feasible" without saying why.
-        ``p21_zeros=False`` skips P₂₁'s zeros, for H∞/CLTR, which moves those at
-        the origin itself.
+        The message names the modes and the usual cause: a weight's pole on or
+        right of the imaginary axis.
         """
         hint = (" A weight's pole on the imaginary axis or right of it (an integrator in ws) "
                 "is neither moved by u nor seen by y: put it at s = −ε (e.g. 1/(s + 1e-3) "
                 "for 1/s).")
+        # On the units-free plant: a PBH rank test relative to ‖[A B₂]‖ otherwise calls
+        # a B₂ of 0.1 beside an A of 3·10⁵ rank-deficient (COMPleib PAS).
+        P = self.balanced()[0] if self.domain == "continuous" else self
         try:
-            require_stabilizable(self.A, self.B2, names=("A", "B2"), domain=self.domain)
+            require_stabilizable(P.A, P.B2, names=("A", "B2"), domain=self.domain)
             if measured:
-                require_detectable(self.A, self.C2, names=("A", "C2"), domain=self.domain)
+                require_detectable(P.A, P.C2, names=("A", "C2"), domain=self.domain)
         except StabilizabilityError as exc:
             raise StabilizabilityError(f"{method}: {exc}." + hint) from exc
+
+    def axis_zero_findings(self, *, measured: bool) -> list[str]:
+        """The zeros on the imaginary axis of P₁₂ (and, with ``measured``, of P₂₁), in words.
+
+        Only blocks whose D (D₁₂, D₂₁) has full rank are examined; such a zero
+        leaves the two-Riccati (DGKF) equations without a stabilizing solution at
+        any γ. The rank tests run on the units-free plant (:meth:`balanced`).
+        """
         if self.domain != "continuous":
-            return
-        P = self.balanced()[0]               # zeros do not change, rank tests get units-free
+            return []
+        P = self.balanced()[0]
         blocks = [("P12 = (A, B2, C1, D12)", P.A, P.B2, P.C1, P.D12)]
-        if measured and p21_zeros:
-            blocks.append(("P21 = (A, B1, C2, D21)ᵀ", P.A.T, P.C2.T, P.B1.T, P.D21.T))
+        if measured:
+            blocks.append(("P21 = (A, B1, C2, D21)", P.A.T, P.C2.T, P.B1.T, P.D21.T))
+        findings = []
         for name, A, B, C, D in blocks:
             if np.linalg.matrix_rank(D) < D.shape[1]:
-                continue                     # a singular problem: the ε form handles it
+                continue
             zeros = axis_zeros(A, B, C, D)
             if zeros.size:
-                raise PlantAssumptionError(
-                    f"{method}: {name} has a zero at s = {zeros[0]:.6g} on the imaginary axis, "
-                    "so the H∞ Riccati equations have no stabilizing solution at any γ. "
-                    "The usual cause is an integrator or a zero on the axis in the plant or a "
-                    "weight: move it to s = −ε; hinf_cltr moves eigenvalues of A − B1 D21⁻¹ C2 "
-                    "at the origin itself (origin_shift)")
+                findings.append(f"{name} has a zero at s = {zeros[0]:.6g} on the imaginary axis")
+        return findings
 
     def require_measurement(self) -> None:
         """Raise unless the plant has a measured output (C₂ given)."""

@@ -247,6 +247,14 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     P.require_domain("continuous", "hinf_dgkf")
     P.require_measurement()
     P.require_hinf_assumptions("hinf_dgkf", measured=True)
+    findings = P.axis_zero_findings(measured=True)
+    if findings:
+        raise PlantAssumptionError(
+            f"hinf_dgkf: {'; '.join(findings)}, so the two H∞ Riccati equations have no "
+            "stabilizing solution at any γ. The usual cause is an integrator or a zero on the "
+            "axis in the plant or a weight: move it to s = −ε, or use hinf_state_feedback or "
+            "hinf_cltr, whose ε term handles a zero of P12 and whose origin shift moves "
+            "eigenvalues of A − B1 D21⁻¹ C2 at s = 0")
     # Solve in balanced units (states, u, y, and one factor each for z and w) and map
     # the controller back, so that the result does not depend on units or realization.
     scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))

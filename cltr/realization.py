@@ -78,7 +78,7 @@ def minimal_realization(sys: SystemLike, rtol: float = 1e-9) -> ct.StateSpace:
     The states are balanced first (:func:`balance_states`, exact), then a rank
     decision counts a singular value as zero below ``rtol`` times the norm of
     [A B] (or [Aᵀ Cᵀ]). The result is checked against the input: their
-    frequency responses must agree to max(:data:`RESPONSE_RTOL`, 10³·``rtol``)
+    frequency responses must agree to max(``RESPONSE_RTOL`` = 10⁻⁶, 10³·``rtol``)
     at the frequencies
     of every pole and on a grid spanning them. A reduction that fails the check
     (a high-gain controller whose states a relative rank test would discard) is

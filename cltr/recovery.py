@@ -90,7 +90,7 @@ class HinfCLTRDesign:
 
     @property
     def gamma_lower(self) -> float:
-        """The largest state-feedback level γ proved infeasible: the bracket is [this, γ]."""
+        """The largest state-feedback level γ proved infeasible, the lower end of the bracket."""
         return self.state_feedback.gamma_lower
 
 
@@ -206,7 +206,7 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         raise PlantAssumptionError(
             "H∞/CLTR needs D21 square and invertible (D21 = I for a mixed-sensitivity plant), "
             f"so that K_f D21 = B1 can recover T_cs; D21 is {P.D21.shape[0]}×{P.D21.shape[1]}")
-    P.require_hinf_assumptions("hinf_cltr", measured=True, p21_zeros=False)
+    P.require_hinf_assumptions("hinf_cltr", measured=True)
     recovering_gain = P.B1 @ np.linalg.inv(P.D21)
     error_dynamics = P.A - recovering_gain @ P.C2
     eigenvalues = np.linalg.eigvals(error_dynamics)

@@ -337,8 +337,10 @@ class HamiltonianSpectrum:
         The 2n finite eigenvalues of the deflated extended pencil.
     radius
         A first-order error bound of each eigenvalue.
-    stable, unstable
-        How many lie left (right) of the imaginary axis beyond their bound.
+    stable
+        How many lie left of the imaginary axis beyond their bound.
+    unstable
+        How many lie right of it beyond their bound.
     on_axis
         Eigenvalues certified to be on the imaginary axis: within their bound of
         it, and with no other eigenvalue near their mirror image −λ̄, so that the

@@ -341,7 +341,16 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         return replace(design, trials=(GammaTrial(design.gamma, "feasible", describe(design)),),
                        gamma_lower=lower)
     start = scaling.gamma(1.0) if scaling.unit_level else None
-    search = confirm_gamma(lambda level: attempt(level, exact=True),
-                           bisect_gamma(attempt, lower=lower, tol=tol, describe=describe,
-                                        start=start), tol)
+    try:
+        search = confirm_gamma(lambda level: attempt(level, exact=True),
+                               bisect_gamma(attempt, lower=lower, tol=tol, describe=describe,
+                                            start=start), tol)
+    except (InfeasibleGammaError, UndecidedGammaError) as exc:
+        findings = P.axis_zero_findings(measured=False)
+        if not findings:
+            raise
+        note = f" (a likely cause: {'; '.join(findings)})"
+        if isinstance(exc, UndecidedGammaError):
+            raise UndecidedGammaError(str(exc) + note, exc.gamma_lower, exc.gamma_upper) from exc
+        raise InfeasibleGammaError(str(exc) + note) from exc
     return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)

@@ -1,9 +1,9 @@
 """The two wings: the library (``cltr``) never imports the reproduction (``cltr.thesis``).
 
 Every import of every module is read from its syntax tree, including imports
-inside functions, so a lazy import cannot slip through. ``cltr.bench`` and
-``python -m cltr`` (``cltr.__main__``) are the two documented exceptions: they
-drive both wings.
+inside functions, so a lazy import cannot slip through. The benchmark package
+``cltr.bench`` (a folder of its own) and ``python -m cltr`` (``cltr.__main__``)
+are the two documented exceptions: they drive both wings.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "cltr"
-BOTH_WINGS = {"bench.py", "__main__.py"}
+BOTH_WINGS = {"__main__.py"}
 LIBRARY = sorted(p for p in PACKAGE.glob("*.py") if p.name not in BOTH_WINGS)
 REPRODUCTION = sorted((PACKAGE / "thesis").glob("*.py"))
 
@@ -40,7 +40,7 @@ def reaches_reproduction(module: str, names: tuple[str, ...]) -> bool:
 
 
 def test_the_wings_are_where_the_layout_says() -> None:
-    assert LIBRARY and REPRODUCTION
+    assert LIBRARY and REPRODUCTION and (PACKAGE / "bench" / "__init__.py").exists()
     assert {p.name for p in REPRODUCTION} >= {"plants.py", "printed.py", "scorecard.py",
                                              "reference.py", "reproduce.py", "diagrams.py"}
 

@@ -277,3 +277,10 @@ def test_gamma_under_a_similarity_agrees_to_what_was_proved(seed, log_condition,
     assert design.closed_loop_norm < design.gamma
     assert design.gamma >= base.gamma_lower and base.gamma >= design.gamma_lower
     assert abs(design.gamma / base.gamma - 1) <= 1e-2
+
+
+def test_w_to_z_takes_the_period_that_alpha_fixes():
+    # Reported: w_to_z(Gw, alpha) returned dt=True, not the sampling period 2α.
+    from cltr import w_to_z
+    assert w_to_z(ct.tf([1.0], [1.0, 1.0]), 0.05).dt == pytest.approx(0.1)
+    assert w_to_z(ct.tf([1.0], [1.0, 1.0]), 0.05, 0.2).dt == pytest.approx(0.2)

@@ -418,13 +418,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             sizes, [row[name]["timing"]["median"] for row in results["sizes"]])
     if not (args.quick or args.no_book):
         log("pytest and a cold book build")
-        results["book"] = book_timings(Path(__file__).resolve().parents[1])
+        results["book"] = book_timings(Path(__file__).resolve().parents[2])
     results["total_seconds"] = time.perf_counter() - started
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(results, indent=1, default=float) + "\n")
     log(f"wrote {args.out}")
     return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
