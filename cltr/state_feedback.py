@@ -183,16 +183,18 @@ def riccati_matrices(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float,
     return A_bar, B_bar, (Q_bar + Q_bar.T) / 2, (R_bar + R_bar.T) / 2
 
 
-def solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray
-             ) -> tuple[NDArray, RiccatiSolution]:
+def solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray,
+             initial: NDArray | None = None) -> tuple[NDArray, RiccatiSolution]:
     """Solve (2.6.2-1) at ε and return the gain (2.6.2-2) with the verified X ≥ 0.
 
     X's closed loop may be stable only by its computed eigenvalues
     (``X.stabilizing`` is then ``False``); the synthesis then verifies A − B₂K_c
-    and ‖T_cs‖∞ < γ directly.
+    and ‖T_cs‖∞ < γ directly. ``initial`` (X at the same ε and a neighbouring γ)
+    starts Newton's iteration if the direct solvers give no verified answer.
     """
     H = data
-    X = solve_care(*riccati_matrices(P, data, eps, Q), require="psd", certify_stability=False)
+    X = solve_care(*riccati_matrices(P, data, eps, Q), require="psd", certify_stability=False,
+                   initial=initial)
     Kc = (H.Phi.T @ H.Phi / (2 * eps) + H.Xi) @ H.B_H.T @ X.X + H.Xi @ H.E_H.T @ H.C_H
     return Kc, X
 
@@ -211,13 +213,19 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     ‖T_cs‖∞ < γ (exact norm) — the conclusions the theorem draws from X > 0,
     checked directly.
 
-    Cost: smaller ε only weakens both ε-terms of (2.6.2-1), so feasibility at a
-    γ is decided by the smallest ε (with 10⁻⁹ as a fallback against round-off):
-    one Riccati solve per γ of the search, with ‖T_cs‖∞ < γ taken from the
-    theorem when X > 0 and tested by one Hamiltonian eigenvalue problem
-    (:func:`cltr.norms.hinf_norm_below`) when X is only ≥ 0. At the final γ the
-    largest feasible ε is found by bisection over the grid — which relies on the
-    same monotonicity; on every reference problem of the book it picks the ε the
+    Verdicts: smaller ε only weakens both ε-terms of (2.6.2-1), so a γ feasible
+    for some ε of the grid is feasible for the smallest, and a certificate that
+    (2.6.2-1) has no stabilizing X ≥ 0 at the smallest ε proves γ infeasible for
+    every ε of the grid (:class:`~cltr.errors.InfeasibleGammaError`). A solver
+    failure at the smallest ε proves nothing: ε = 10⁻⁹, 10⁻⁶, 10⁻³ and 1 are
+    tried next (``PROBES``), with Newton's iteration from X at the same ε and
+    the previous γ as the last resort, and if none is verified the level is
+    undecided (:class:`~cltr.errors.UndecidedGammaError`). Usually one Riccati
+    solve per γ of the search, with ‖T_cs‖∞ < γ taken from the theorem when X > 0
+    and certified stabilizing, and tested by one Hamiltonian eigenvalue problem
+    (:func:`cltr.norms.hinf_norm_below`) otherwise. At the final γ the largest
+    feasible ε is found by bisection over the grid — which relies on the same
+    monotonicity; on every reference problem of the book it picks the ε the
     thesis's top-down scan picks — and the norm is computed exactly.
 
     Parameters
@@ -266,9 +274,12 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     # gain back, so that the result does not depend on units or realization.
     scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))
 
+    neighbours: dict[float, NDArray] = {}    # X at each ε, from the last γ that had one
+
     def design_at(level: float, plant: GeneralizedPlant, data: ZhouKhargonekarData,
                   eps: float) -> HinfStateFeedback:
-        scaled_Kc, X = solve_at(plant, data, eps, weight)
+        scaled_Kc, X = solve_at(plant, data, eps, weight, neighbours.get(eps))
+        neighbours[eps] = X.X
         Kc = scaling.state_gain(scaled_Kc)
         closed = P.state_feedback_closed_loop(Kc)
         # The theorem makes A − B2 Kc stable and ‖T_cs‖∞ < γ when X > 0; a failure of
