@@ -108,8 +108,10 @@ class HinfStateFeedback:
         Every (γ, ε) tried, its outcome and why.
     gamma_lower
         The largest γ proved infeasible (for every ε ≥ 10⁻¹² of the grid), or the
-        a-priori bound σ̄(D₁₁): the optimum lies in [``gamma_lower``, ``gamma``].
-        Equal to ``gamma`` within ``tol`` when every trial was decided.
+        a-priori bound σ̄(D₁₁): the optimum of the ε-family lies in
+        [``gamma_lower``, ``gamma``], equal to ``gamma`` within ``tol`` when every
+        trial was decided. For a singular problem (D₁₂ without full column rank)
+        the infimum approached as ε → 0 can lie below ``gamma_lower``.
     """
 
     gamma: float
