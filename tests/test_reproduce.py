@@ -18,15 +18,22 @@ def test_named_items_are_written_with_their_curves(tmp_path, capsys):
             assert (tmp_path / f"{stem}{suffix}").stat().st_size > 0
     with (tmp_path / "fig_4_20.csv").open() as handle:
         header = next(csv.reader(handle))
-    assert header == ["omega", "T_cs", "T_c"]
+    assert header == ["omega (rad/s)", "T_cs (linear)", "T_cs (dB)", "T_c (linear)", "T_c (dB)"]
     out = capsys.readouterr().out
     assert "[ 1/2] Fig. 4.20" in out and "scorecard: reproduced:" in out
 
 
 def test_unknown_items_and_commands_are_refused(capsys):
-    with pytest.raises(SystemExit, match=r"no figure or table Fig\. 9\.99"):
+    with pytest.raises(SystemExit, match=r"no figure or table Fig\. 9\.99 .* items are 4\.2 "):
         reproduce.main(["--only", "9.99"])
     assert cltr_main(["frobnicate"]) == 2
+
+
+def test_list_names_every_item(capsys):
+    assert reproduce.main(["--list"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert any(line.startswith("4.20 ") for line in lines)
+    assert any(line.startswith("T4.3 ") for line in lines)
 
 
 def test_a_reproduced_item_that_stops_reproducing_fails_the_command(tmp_path, monkeypatch):

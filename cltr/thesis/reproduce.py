@@ -23,11 +23,18 @@ from cltr.thesis.figure_data import FigureData
 from cltr.thesis.reference import FIGURES, check_reference
 from cltr.thesis.scorecard import ScorecardEntry, counts, load_scorecard
 
-__all__ = ["AXES", "main", "select", "write_item"]
+__all__ = ["AXES", "UNITS", "main", "select", "short_id", "write_item"]
 
 #: The abscissas a figure's curves can be drawn against, and how.
 AXES = {"omega": ("Frequency (rad/s)", True), "theta": ("θ = ωT (rad)", True),
         "time": ("Time (s)", False)}
+#: The unit of each abscissa, for the CSV header.
+UNITS = {"omega": "rad/s", "theta": "rad", "time": "s"}
+
+
+def short_id(entry: ScorecardEntry) -> str:
+    """The name ``--only`` takes for an item: "4.20" for Fig. 4.20, "T4.3" for Table 4.3."""
+    return entry.id.replace("Fig. ", "").replace("Table ", "T")
 
 
 def select(entries: Sequence[ScorecardEntry], only: Sequence[str]) -> list[ScorecardEntry]:
@@ -45,7 +52,9 @@ def select(entries: Sequence[ScorecardEntry], only: Sequence[str]) -> list[Score
               for name in only}
     unknown = wanted - {e.id for e in items}
     if unknown:
-        raise SystemExit(f"no figure or table {', '.join(sorted(unknown))} in the scorecard")
+        raise SystemExit(
+            f"no figure or table {', '.join(sorted(unknown))} in the scorecard; the items are "
+            f"{' '.join(short_id(e) for e in items)} (python -m cltr reproduce --list)")
     return [e for e in items if e.id in wanted]
 
 
@@ -73,8 +82,20 @@ def write_item(entry: ScorecardEntry, data: FigureData, folder: Path) -> list[Pa
     with paths[0].open("w", newline="") as handle:
         writer = csv.writer(handle)
         if axis is not None:
-            writer.writerow([axis, *curves])
-            writer.writerows(np.column_stack([data.arrays[axis], *curves.values()]).tolist())
+            # Frequency responses: each curve linear and in dB (the plots' scale); time
+            # responses: the values as they are.
+            logarithmic = AXES[axis][1]
+            header = [f"{axis} ({UNITS[axis]})"]
+            columns = [data.arrays[axis]]
+            for key, y in curves.items():
+                if logarithmic:
+                    header += [f"{key} (linear)", f"{key} (dB)"]
+                    columns += [y, 20 * np.log10(np.maximum(np.abs(y), 1e-300))]
+                else:
+                    header.append(key)
+                    columns.append(y)
+            writer.writerow(header)
+            writer.writerows(np.column_stack(columns).tolist())
         else:
             writer.writerow(["array", "index", "value"])
             for key, value in data.arrays.items():
@@ -115,9 +136,15 @@ def main(argv: Sequence[str] | None = None) -> int:
                         help="figures as 4.20, tables as T4.3 (default: every one)")
     parser.add_argument("--out", type=Path, default=Path("_build/figures"),
                         help="folder for the PNG, PDF and CSV files (default: %(default)s)")
+    parser.add_argument("--list", action="store_true",
+                        help="list the items (the names --only takes), their status and title")
     args = parser.parse_args(argv)
-    plt.switch_backend("Agg")              # files only, no window
     entries = load_scorecard()
+    if args.list:
+        for entry in select(entries, []):
+            print(f"{short_id(entry):<8} {entry.status:<20} {entry.title}")
+        return 0
+    plt.switch_backend("Agg")              # files only, no window
     items = select(entries, args.only)
     args.out.mkdir(parents=True, exist_ok=True)
     failures = []
