@@ -376,7 +376,27 @@ def simplified_siso_ltr(Gz: SystemLike, zeros: ArrayLike, gain: float | None = N
 
 @dataclass(frozen=True)
 class DiscreteHinfCLTR:
-    """A discrete H∞/CLTR design through the w-plane (section 3.6.2)."""
+    """A discrete H∞/CLTR design through the w-plane (section 3.6.2).
+
+    Attributes
+    ----------
+    controller
+        K(z), the w-plane controller mapped back, used as u = K(z)e.
+    w_plane
+        The continuous design in the w-plane (:class:`cltr.recovery.HinfCLTRDesign`).
+    alpha
+        α of the bilinear transformation w = (1/α)(z − 1)/(z + 1).
+    closed_loop
+        T_c(z), the discrete weighted closed loop [W₁S; W_KS KS; W₂T].
+    state_feedback_loop
+        T_cs(z), the w-plane state-feedback loop mapped to the z-plane.
+    closed_loop_norm
+        ‖T_c‖∞ on the unit circle, exact: the level the controller reaches.
+    state_feedback_norm
+        ‖T_cs‖∞ on the unit circle, exact.
+    recovery_error
+        ‖T_c − T_cs‖∞ on the unit circle.
+    """
 
     controller: ct.StateSpace
     w_plane: HinfCLTRDesign
@@ -387,10 +407,21 @@ class DiscreteHinfCLTR:
     state_feedback_norm: float
     recovery_error: float
 
+    @property
+    def gamma(self) -> float:
+        """The state-feedback level γ of the w-plane design (the bilinear map keeps norms)."""
+        return self.w_plane.gamma
+
+    @property
+    def gamma_lower(self) -> float:
+        """The largest state-feedback level proved infeasible in the w-plane."""
+        return self.w_plane.gamma_lower
+
 
 def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = None,
                        alpha: float | None = None, gamma: float | None = None,
-                       tol: float = 1e-4, balance: bool = True) -> DiscreteHinfCLTR:
+                       tol: float = 1e-4, origin_shift: float = -1e-3,
+                       observer_margin: float = 1.0, balance: bool = True) -> DiscreteHinfCLTR:
     """H∞/CLTR for a discrete plant by the bilinear transformation (section 3.6.2).
 
     The plant is mapped to the w-plane (α = T/2 by default), the weights are
@@ -400,7 +431,8 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = 
     and the controller is mapped back. The closed loops T_c(z), T_cs(z) and
     their norms are computed on discrete systems: T_c(z) from the discrete
     loop with the discretized weights, T_cs(z) by mapping the w-plane one.
-    ``balance`` is passed to :func:`cltr.recovery.hinf_cltr`.
+    ``origin_shift``, ``observer_margin`` and ``balance`` are passed to
+    :func:`cltr.recovery.hinf_cltr`, and mean what they mean there.
 
     Examples
     --------
@@ -414,7 +446,9 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = 
     T = sample_period(plant)
     a = T / 2.0 if alpha is None else float(alpha)
     Gw = z_to_w(plant, a)
-    design = hinf_cltr(augment(Gw, ws=ws, wks=wks, wt=wt), gamma, tol=tol, balance=balance)
+    design = hinf_cltr(augment(Gw, ws=ws, wks=wks, wt=wt), gamma, tol=tol,
+                       origin_shift=origin_shift, observer_margin=observer_margin,
+                       balance=balance)
     Kz = w_to_z(design.controller, a, plant.dt)
     S, Tz = loop_sensitivities(plant, Kz)
     blocks = [w_to_z(as_statespace(ws, name="ws"), a, plant.dt) * S]

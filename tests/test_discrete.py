@@ -182,3 +182,13 @@ def test_recovery_error_stays_finite_when_a_double_integrator_does_not_reduce():
     errors = [discrete_mass_spring_design(q).recovery_error for q in (3e3, 1e4, 3e4)]
     assert np.all(np.isfinite(errors))
     assert np.ptp(errors) <= 1e-3 * errors[0]
+
+
+def test_discrete_hinf_cltr_documents_its_levels_and_passes_options_through():
+    Gz = ct.c2d(ct.ss(ct.tf([10.0], [1.0, 1.0])), 0.01)
+    weights = dict(ws=ct.tf([1.0], [1.0, 0.01]), wt=ct.tf([1.0, 1.0], [1.0, 100.0]))
+    design = hinf_cltr_discrete(Gz, **weights, observer_margin=2.0, origin_shift=-1e-2)
+    assert design.gamma == design.w_plane.gamma and design.gamma_lower <= design.gamma
+    assert design.closed_loop_norm <= design.gamma * (1 + 1e-6)
+    with pytest.raises(ParameterError, match="origin_shift"):
+        hinf_cltr_discrete(Gz, **weights, origin_shift=0.0)
