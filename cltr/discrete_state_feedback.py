@@ -39,7 +39,7 @@ from cltr.errors import (
     UndecidedGammaError,
 )
 from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
-from cltr.generalized import GeneralizedPlant, require_generalized
+from cltr.generalized import GeneralizedPlant, PlantScaling, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm
 from cltr.riccati import RiccatiSolution, solve_dare
@@ -113,7 +113,8 @@ def _require_positive(M: NDArray, name: str, scale: float) -> None:
 
 
 def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None, *,
-                                 tol: float = 1e-4) -> DiscreteHinfStateFeedback:
+                                 tol: float = 1e-4, balance: bool = True
+                                 ) -> DiscreteHinfStateFeedback:
     """Discrete H∞ state feedback u = −K_c x by one discrete Riccati equation.
 
     During the γ bisection a level is feasible when the Riccati equation has a
@@ -130,6 +131,11 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
         The level γ; ``None`` bisects for the smallest feasible γ to ``tol``.
     tol
         Relative tolerance of the γ search.
+    balance
+        Solve for the balanced plant at unit level
+        (:meth:`~cltr.generalized.GeneralizedPlant.balanced`) and map K_c back
+        (default), so that γ does not depend on units; ``False`` solves in the
+        plant's own coordinates.
 
     Raises
     ------
@@ -153,18 +159,23 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
     P = require_generalized(P, "hinf_state_feedback_discrete")
     P.require_domain("discrete", "hinf_state_feedback_discrete")
     P.require_hinf_assumptions("hinf_state_feedback_discrete", measured=False)
-    B = np.hstack([P.B1, P.B2])
-    D = np.hstack([P.D11, P.D12])
+    # Solve in balanced units at unit level (z divided by γ) and map the gain back, so
+    # that the result does not depend on units: cltr.generalized.GeneralizedPlant.balanced.
+    scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))
 
     def attempt(level: float, exact: bool = False) -> DiscreteHinfStateFeedback:
-        R = D.T @ D - sla.block_diag(level**2 * np.eye(P.nw), np.zeros((P.nu, P.nu)))
+        plant, unit = scaling.level_problem(scaled, level)
+        B = np.hstack([plant.B1, plant.B2])
+        D = np.hstack([plant.D11, plant.D12])
+        R = D.T @ D - sla.block_diag(unit**2 * np.eye(P.nw), np.zeros((P.nu, P.nu)))
         try:
-            X = solve_dare(P.A, B, P.C1.T @ P.C1, (R + R.T) / 2, P.C1.T @ D, require="psd")
+            X = solve_dare(plant.A, B, plant.C1.T @ plant.C1, (R + R.T) / 2, plant.C1.T @ D,
+                           require="psd")
         except RiccatiNoSolutionError as exc:
             raise InfeasibleGammaError(f"γ = {level:.6g} (proved): {exc}") from exc
         except CLTRError as exc:
             raise UndecidedGammaError(f"γ = {level:.6g}: {exc}") from exc
-        Kc = _gain(P, X.X, level)
+        Kc = scaling.state_gain(_gain(plant, X.X, unit))
         closed = P.state_feedback_closed_loop(Kc)
         if not is_stable(closed):
             raise UndecidedGammaError(f"γ = {level:.6g}: A − B2 Kc is not stable (round-off)")
@@ -182,6 +193,7 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
         design = attempt(check_gamma(gamma), exact=True)
         return replace(design, trials=(GammaTrial(design.gamma, "feasible", "feasible"),),
                        gamma_lower=lower)
+    start = scaling.gamma(1.0) if scaling.unit_level else None
     search = confirm_gamma(lambda level: attempt(level, exact=True),
-                           bisect_gamma(attempt, lower=lower, tol=tol), tol)
+                           bisect_gamma(attempt, lower=lower, tol=tol, start=start), tol)
     return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+import control as ct
 import numpy as np
 import scipy.linalg as sla
 from numpy.typing import NDArray
@@ -118,7 +119,9 @@ def linf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
             f"{_format_roots(poles[boundary <= 1e-12 * np.maximum(1.0, np.abs(poles))])} "
             "lie on it")
     if domain == "discrete":                 # w = (z − 1)/(z + 1): α = 1
-        W = z_to_w(G, alpha=1.0)
+        # Balanced first: the map inverts I + A, whose conditioning a state scaling of
+        # 10^±6 alone would push past the test for a pole at z = −1.
+        W = z_to_w(ct.ss(*balance_states(G.A, G.B, G.C), G.D, G.dt), alpha=1.0)
         norm, peak = _bruinsma_steinbuch(*balance_states(W.A, W.B, W.C), W.D, tol)
         return HinfNorm(norm, 2.0 * np.arctan(peak) / sample_period(G))
     return HinfNorm(*_bruinsma_steinbuch(*balance_states(G.A, G.B, G.C), G.D, tol))

@@ -57,7 +57,7 @@ def route_summary(design: object) -> dict[str, float]:
 
 
 def _route_rows(Pz: GeneralizedPlant, alpha: float) -> dict[str, np.ndarray]:
-    direct = route_summary(hinf_state_feedback_discrete(Pz, tol=GAMMA_TOL))
+    direct = route_summary(hinf_state_feedback_discrete(Pz, tol=GAMMA_TOL, balance=False))
     bilinear = route_summary(hinf_state_feedback(bilinear_image(Pz, alpha), tol=GAMMA_TOL,
                                                  balance=False))
     return {key: floats([direct[key], bilinear[key]]) for key in direct}
