@@ -154,9 +154,11 @@ class PlantScaling:
 
     In the balanced plant P̃: x = diag(``states``) x̃, u = diag(``u``) ũ,
     y = diag(``y``) ỹ, z = ``z`` z̃ and w = ``w`` w̃. z and w are scaled
-    uniformly, since only a common
-    factor keeps the H∞ problem the same: T̃_z̃w̃ = (``w``/``z``) T_zw, so a level
-    γ̃ of P̃ is the level γ = γ̃·``z``/``w`` of P.
+    uniformly, since only a common factor keeps the H∞ problem the same:
+    T̃_z̃w̃ = (``w``/``z``) T_zw, so a level γ̃ of P̃ is the level γ = γ̃·``z``/``w``
+    of P. ``unit_level`` says whether each level is solved at level one, with z
+    divided by γ̃ (:meth:`~cltr.generalized.PlantScaling.level_problem`);
+    :meth:`~cltr.generalized.PlantScaling.identity` keeps the levels.
     """
 
     states: NDArray[np.float64]
