@@ -21,7 +21,7 @@ failure is a plain :class:`~cltr.errors.RiccatiError` (undecided).
 from __future__ import annotations
 
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Literal
 
@@ -99,14 +99,18 @@ def stability_margins(A: ArrayLike, domain: Domain = "continuous") -> NDArray[np
     >>> stability_margins([[-1.0]]).round(6)
     array([1.])
     """
-    A = as_matrix("A", A)
+    return _stability(as_matrix("A", A), domain)[1]
+
+
+def _stability(A: NDArray, domain: Domain) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
+    """The eigenvalues of A and their certified stability margins (one decomposition)."""
     if A.size == 0:
-        return np.zeros(0)
+        return np.zeros(0, dtype=complex), np.zeros(0)
     balanced, _ = sla.matrix_balance(A)
     eigenvalues, left, right = sla.eig(balanced, left=True, right=True)
     radius = _eigenvalue_radii(eigenvalues, left, right, balanced)
     inside = -eigenvalues.real if domain == "continuous" else 1.0 - np.abs(eigenvalues)
-    return inside - radius
+    return eigenvalues, inside - radius
 
 
 @dataclass(frozen=True)
@@ -279,8 +283,8 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
     norm = float(np.linalg.norm(current.residual, "fro"))
     scale = sum(float(np.linalg.norm(t, "fro")) for t in current.terms)
     relative = norm / scale if scale > 0 else norm
-    eigenvalues = np.linalg.eigvals(current.closed_loop)
-    stabilizing = certified_stable(current.closed_loop, domain)
+    eigenvalues, margins = _stability(current.closed_loop, domain)
+    stabilizing = bool(np.all(margins > 0))
     if not np.isfinite(forward_error):
         forward_error = 0.0
     # Zero threshold for eigenvalues, relative to the natural scale of X, the size it
@@ -387,9 +391,19 @@ def hamiltonian_spectrum(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike,
     >>> spectrum.stable, spectrum.on_axis.round(12)
     (0, array([0.+1.j, 0.-1.j]))
     """
-    A, B, Q, R, S = _weights(A, B, Q, R, S)
-    A, B, Q, S, _ = _balanced_equation(A, B, Q, S)
-    M, N = _deflated_pencil(A, B, Q, R, S)
+    M, N, _ = _balanced_pencil(*_weights(A, B, Q, R, S))
+    return _spectrum(M, N)
+
+
+def _balanced_pencil(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArray
+                     ) -> tuple[NDArray, NDArray, NDArray]:
+    """The deflated pencil of the state-balanced equation, and the balancing factors t."""
+    A, B, Q, S, t = _balanced_equation(A, B, Q, S)
+    return (*_deflated_pencil(A, B, Q, R, S), t)
+
+
+def _spectrum(M: NDArray, N: NDArray) -> HamiltonianSpectrum:
+    """The classified spectrum of a deflated Hamiltonian pencil M − λN."""
     eigenvalues, left, right = sla.eig(M, N, left=True, right=True)
     finite = np.isfinite(eigenvalues)
     eigenvalues, left, right = eigenvalues[finite], left[:, finite], right[:, finite]
@@ -424,7 +438,8 @@ def _subspace_solution(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArra
                        ) -> NDArray[np.float64]:
     """X from the stable deflating subspace of the balanced pencil, or a certified refusal."""
     n = A.shape[0]
-    spectrum = hamiltonian_spectrum(A, B, Q, R, S)
+    M, N, t = _balanced_pencil(A, B, Q, R, S)
+    spectrum = _spectrum(M, N)
     if spectrum.on_axis.size:
         raise RiccatiNoSolutionError(
             "continuous ARE has no stabilizing solution: its Hamiltonian has eigenvalues on "
@@ -435,8 +450,6 @@ def _subspace_solution(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArra
             f"continuous ARE: {2 * n - spectrum.stable - spectrum.unstable} Hamiltonian "
             "eigenvalues lie within round-off of the imaginary axis and cannot be placed "
             "(undecided)")
-    Ab, Bb, Qb, Sb, T = _balanced_equation(A, B, Q, S)
-    M, N = _deflated_pencil(Ab, Bb, Qb, R, Sb)
     *_, Z = sla.ordqz(M, N, sort=lambda alpha, beta: (np.abs(beta) > 0) & (
         (alpha / np.where(beta == 0, 1.0, beta)).real < 0), output="complex")
     U00, U10 = Z[:n, :n], Z[n:, :n]
@@ -444,7 +457,7 @@ def _subspace_solution(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArra
         raise RiccatiError("continuous ARE: no stabilizing solution could be formed, the stable "
                            "subspace is not a graph (U₀₀ singular); undecided")
     X_balanced = np.real(np.linalg.solve(U00.T, U10.T).T)
-    X = X_balanced / (T[:, None] * T[None, :])
+    X = X_balanced / (t[:, None] * t[None, :])
     return (X + X.T) / 2
 
 
@@ -512,27 +525,22 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
         X, current, error = _refine(X, evaluate, correct)
         return _verify(X, current, error, "continuous", require, rtol, certify_stability)
 
-    try:
-        return verified(_scipy_solution(sla.solve_continuous_are, A, B, Q, R, S, "continuous"))
-    except RiccatiNoSolutionError:
-        raise
-    except RiccatiError as first:
-        failures: list[RiccatiError] = [first]
-    # scipy's refusal (or an unverifiable answer) is not a verdict: solve again from the
-    # stable subspace of the balanced pencil, which certifies a refusal; then by Newton's
-    # iteration from the caller's guess and from X = 0 if A − BR⁻¹Sᵀ is stable.
-    try:
-        return verified(_subspace_solution(A, B, Q, R, S))
-    except RiccatiNoSolutionError:
-        raise
-    except RiccatiError as second:
-        failures.append(second)
-    guesses = [] if initial is None else [as_matrix("initial", initial, A.shape)]
-    if certified_stable(A - B @ np.linalg.solve(R, S.T)):
-        guesses.append(np.zeros_like(A))
-    for guess in guesses:
+    def candidates() -> Iterator[Callable[[], NDArray[np.float64]]]:
+        # scipy's refusal (or an unverifiable answer) is not a verdict: solve again from
+        # the stable subspace of the balanced pencil, which certifies a refusal; then by
+        # Newton's iteration from the caller's guess and from X = 0 if A − BR⁻¹Sᵀ is stable.
+        yield lambda: _scipy_solution(sla.solve_continuous_are, A, B, Q, R, S, "continuous")
+        yield lambda: _subspace_solution(A, B, Q, R, S)
+        if initial is not None:
+            guess = as_matrix("initial", initial, A.shape)
+            yield lambda: _newton(guess, evaluate, correct)
+        if certified_stable(A - B @ np.linalg.solve(R, S.T)):
+            yield lambda: _newton(np.zeros_like(A), evaluate, correct)
+
+    failures: list[RiccatiError] = []
+    for candidate in candidates():
         try:
-            return verified(_newton(guess, evaluate, correct))
+            return verified(candidate())
         except RiccatiNoSolutionError:
             raise
         except RiccatiError as exc:
