@@ -39,7 +39,7 @@ from cltr.errors import (
     UndecidedGammaError,
 )
 from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
-from cltr.generalized import GeneralizedPlant, PlantScaling, require_generalized
+from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm
 from cltr.riccati import RiccatiSolution, solve_dare
@@ -161,7 +161,7 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
     P.require_hinf_assumptions("hinf_state_feedback_discrete", measured=False)
     # Solve in balanced units at unit level (z divided by γ) and map the gain back, so
     # that the result does not depend on units: cltr.generalized.GeneralizedPlant.balanced.
-    scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))
+    scaled, scaling = P.solving_form(balance)
 
     def attempt(level: float, exact: bool = False) -> DiscreteHinfStateFeedback:
         plant, unit = scaling.level_problem(scaled, level)
@@ -193,7 +193,7 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
         design = attempt(check_gamma(gamma), exact=True)
         return replace(design, trials=(GammaTrial(design.gamma, "feasible", "feasible"),),
                        gamma_lower=lower)
-    start = scaling.gamma(1.0) if scaling.unit_level else None
     search = confirm_gamma(lambda level: attempt(level, exact=True),
-                           bisect_gamma(attempt, lower=lower, tol=tol, start=start), tol)
+                           bisect_gamma(attempt, lower=lower, tol=tol,
+                                        start=scaling.search_start), tol)
     return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)

@@ -36,6 +36,7 @@ from cltr.errors import (
     ParameterError,
     UndecidedGammaError,
 )
+from cltr.validation import as_real
 
 __all__ = ["GammaSearch", "GammaTrial", "Outcome", "bisect_gamma", "check_gamma",
            "confirm_gamma"]
@@ -88,12 +89,7 @@ def check_gamma(gamma: object, name: str = "gamma") -> float:
     ...
     cltr.errors.ParameterError: gamma must be a real number, got 1j
     """
-    if isinstance(gamma, complex) or np.iscomplexobj(gamma):
-        raise ParameterError(f"{name} must be a real number, got {gamma!r}")
-    try:
-        value = float(gamma)  # type: ignore[arg-type]
-    except (TypeError, ValueError) as exc:
-        raise ParameterError(f"{name} must be a real number, got {gamma!r}") from exc
+    value = as_real(name, gamma)
     if not np.isfinite(value) or not value > 0:
         raise ParameterError(f"{name} must be finite and positive, got {value}")
     if not np.isfinite(value * value) or value > 1e150:

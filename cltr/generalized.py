@@ -15,6 +15,7 @@ is the same u = K(s)e convention as every other controller of :mod:`cltr`.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import control as ct
 import numpy as np
@@ -193,6 +194,11 @@ class PlantScaling:
         """The level of the original plant that a level γ̃ of the balanced plant means."""
         return scaled_gamma * self.z / self.w
 
+    @property
+    def search_start(self) -> float | None:
+        """The level a γ search starts from: γ̃ = 1 in the plant's units, or the default."""
+        return self.gamma(1.0) if self.unit_level else None
+
     def scaled_gamma(self, gamma: float) -> float:
         """The level γ̃ of the balanced plant that a level γ of the original plant means."""
         return gamma * self.w / self.z
@@ -318,6 +324,15 @@ class GeneralizedPlant:
         >>> round(scale_b.gamma(1.0) / scale_a.gamma(1.0), 6)     # γ of Q is 100 γ of P
         100.0
         """
+        return self._balanced_form
+
+    def solving_form(self, balance: bool) -> tuple[GeneralizedPlant, PlantScaling]:
+        """The plant a synthesis solves, and the scaling back: :meth:`balanced`, or P as it is."""
+        return self.balanced() if balance else (self, PlantScaling.identity(self))
+
+    @cached_property
+    def _balanced_form(self) -> tuple[GeneralizedPlant, PlantScaling]:
+        """:meth:`balanced`, computed once per plant (its checks and its synthesis share it)."""
         t, su, sy, sz, sw = _log_balance(self)
         A = self.A * t[None, :] / t[:, None]
         B1, B2 = self.B1 * sw / t[:, None], self.B2 * su[None, :] / t[:, None]

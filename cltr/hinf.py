@@ -33,7 +33,7 @@ from cltr.errors import (
     UndecidedGammaError,
 )
 from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
-from cltr.generalized import GeneralizedPlant, PlantScaling, require_generalized
+from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import RiccatiSolution, solve_care
@@ -257,7 +257,7 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
             "eigenvalues of A − B1 D21⁻¹ C2 at s = 0")
     # Solve in balanced units (states, u, y, and one factor each for z and w) and map
     # the controller back, so that the result does not depend on units or realization.
-    scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))
+    scaled, scaling = P.solving_form(balance)
     normalized = _normalize(scaled)    # the rank tests, on the units-free plant
 
     neighbour: list[tuple[NDArray, NDArray]] = []
@@ -300,8 +300,7 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         design = attempt(level, exact=True)
         return replace(design, trials=(GammaTrial(level, "feasible", "feasible"),),
                        gamma_lower=lower)
-    start = scaling.gamma(1.0) if scaling.unit_level else None
-    search = bisect_gamma(attempt, lower=lower, tol=tol, start=start)
+    search = bisect_gamma(attempt, lower=lower, tol=tol, start=scaling.search_start)
     confirmed = confirm_gamma(lambda level: attempt(level, exact=True), search, tol)
     return replace(confirmed.result, trials=confirmed.trials, gamma_lower=confirmed.gamma_lower)
 

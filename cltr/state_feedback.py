@@ -44,7 +44,7 @@ from cltr.errors import (
     UndecidedGammaError,
 )
 from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
-from cltr.generalized import GeneralizedPlant, PlantScaling, require_generalized
+from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import RiccatiSolution, solve_care
@@ -274,7 +274,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         raise ParameterError("Q of (2.6.2-1) must be positive definite")
     # Solve in balanced units (states, u, and one factor each for z and w) and map the
     # gain back, so that the result does not depend on units or realization.
-    scaled, scaling = P.balanced() if balance else (P, PlantScaling.identity(P))
+    scaled, scaling = P.solving_form(balance)
 
     neighbours: dict[float, NDArray] = {}    # X at each ε, from the last γ that had one
 
@@ -353,11 +353,10 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         design = attempt(check_gamma(gamma), exact=True)
         return replace(design, trials=(GammaTrial(design.gamma, "feasible", describe(design)),),
                        gamma_lower=lower)
-    start = scaling.gamma(1.0) if scaling.unit_level else None
     try:
         search = confirm_gamma(lambda level: attempt(level, exact=True),
                                bisect_gamma(attempt, lower=lower, tol=tol, describe=describe,
-                                            start=start), tol)
+                                            start=scaling.search_start), tol)
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
         findings = P.axis_zero_findings(measured=False)
         if not findings:

@@ -28,6 +28,7 @@ __all__ = [
     "SystemLike",
     "as_matrix",
     "as_positive",
+    "as_real",
     "as_statespace",
     "domain_of",
     "require_detectable",
@@ -83,7 +84,7 @@ def _real_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
         raw = np.asarray(value)
     except ValueError as exc:                     # ragged nested lists
         raise DimensionError(f"{name} is ragged: its rows have different lengths") from exc
-    if raw.dtype.kind in "USO" and raw.dtype != object:
+    if raw.dtype.kind in "US":
         raise ArgumentTypeError(f"{name} must hold numbers, got text entries")
     if raw.dtype == object:
         try:
@@ -101,6 +102,26 @@ def _real_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
     return raw.astype(float)
 
 
+def as_real(name: str, value: object) -> float:
+    """Return ``value`` as a float, refusing complex numbers and what is not a number.
+
+    Examples
+    --------
+    >>> as_real("gamma", 2)
+    2.0
+    >>> as_real("gamma", 1j)
+    Traceback (most recent call last):
+    ...
+    cltr.errors.ParameterError: gamma must be a real number, got 1j
+    """
+    if isinstance(value, complex) or np.iscomplexobj(value):
+        raise ParameterError(f"{name} must be a real number, got {value!r}")
+    try:
+        return float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError) as exc:
+        raise ParameterError(f"{name} must be a real number, got {value!r}") from exc
+
+
 def as_positive(name: str, value: float) -> float:
     """Return ``value`` as a float after checking it is finite and positive.
 
@@ -113,12 +134,7 @@ def as_positive(name: str, value: float) -> float:
     ...
     cltr.errors.ParameterError: rho must be positive, got -1.0
     """
-    if isinstance(value, complex) or np.iscomplexobj(value):
-        raise ParameterError(f"{name} must be a real number, got {value!r}")
-    try:
-        value = float(value)
-    except (TypeError, ValueError) as exc:
-        raise ParameterError(f"{name} must be a real number, got {value!r}") from exc
+    value = as_real(name, value)
     if not np.isfinite(value):
         raise NonFiniteError(f"{name} must be finite, got {value}")
     if value <= 0:

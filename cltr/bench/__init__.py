@@ -63,7 +63,8 @@ from cltr.thesis.plants import (
     lss_weights,
 )
 
-__all__ = ["GAMMA_TOL", "SIZES", "main", "random_mixed_sensitivity_plant", "timed"]
+__all__ = ["GAMMA_TOL", "SIZES", "main", "peer_controller", "random_mixed_sensitivity_plant",
+           "run_peer", "timed"]
 
 GAMMA_TOL = 1e-4
 SIZES = (4, 8, 16, 32, 64, 128, 256)
@@ -131,7 +132,8 @@ def run_peer(kind: str, payload: dict, repeats: int, timeout: float = PEER_TIMEO
     return queue.get() if not queue.empty() else {"error": "the child exited without a result"}
 
 
-def _controller(result: dict) -> ct.StateSpace:
+def peer_controller(result: dict) -> ct.StateSpace:
+    """The controller a :func:`run_peer` result carries, as a ``StateSpace``."""
     return ct.ss(*(np.asarray(M, dtype=float).reshape(np.shape(M)) for M in result["K"]))
 
 
@@ -182,7 +184,7 @@ def hydraulic_problem(repeats: int) -> dict:
         attempts.append({"control_weight": wks, "error": result.get("error")})
         if "error" not in result:
             result["control_weight"] = wks
-            result["exact_level"] = _exact_level(P, _controller(result))
+            result["exact_level"] = _exact_level(P, peer_controller(result))
             del result["K"]
             rows["control.mixsyn"] = result
             break
@@ -198,7 +200,7 @@ def lss_problem(repeats: int) -> dict:
     result = run_peer("hinfsyn", {"P": P.ss, "nmeas": P.ny, "ncon": P.nu, "warm_up": True},
                       repeats)
     if "error" not in result:
-        result["exact_level"] = _exact_level(P, _controller(result))
+        result["exact_level"] = _exact_level(P, peer_controller(result))
         del result["K"]
     rows["control.hinfsyn"] = result
     return rows
@@ -282,7 +284,7 @@ def size_sweep(sizes: Sequence[int], log: Callable[[str], None]) -> list[dict]:
         peer = run_peer("hinfsyn", {"P": P.ss, "nmeas": 1, "ncon": 1, "warm_up": warm_up},
                         repeats, timeout=PEER_TIMEOUT if n <= 64 else 30.0)
         if "error" not in peer:
-            peer["exact_level"] = _exact_level(P, _controller(peer))
+            peer["exact_level"] = _exact_level(P, peer_controller(peer))
             del peer["K"]
         row["control.hinfsyn"] = peer
         rows.append(row)

@@ -40,7 +40,7 @@ from pathlib import Path
 import control as ct
 import numpy as np
 
-from cltr.bench import GAMMA_TOL, random_mixed_sensitivity_plant, run_peer
+from cltr.bench import GAMMA_TOL, peer_controller, random_mixed_sensitivity_plant, run_peer
 from cltr.errors import (
     CLTRError,
     InfeasibleGammaError,
@@ -160,9 +160,9 @@ def _peer(P: GeneralizedPlant) -> dict:
     if "error" in result:
         return {"outcome": "refused, assumption", "reason": result["error"][:300],
                 "seconds": seconds}
-    K = ct.ss(*(np.atleast_2d(np.asarray(M, dtype=float)) for M in result["K"]))
     return {"outcome": "solved", "gamma": result["gamma"],
-            "achieved": _achieved_norm(P.closed_loop(K)), "seconds": seconds}
+            "achieved": _achieved_norm(P.closed_loop(peer_controller(result))),
+            "seconds": seconds}
 
 
 def run_problem(P: GeneralizedPlant) -> dict:
