@@ -196,7 +196,7 @@ class PlantScaling:
 
     @property
     def search_start(self) -> float | None:
-        """The level a γ search starts from: γ̃ = 1 in the plant's units, or the default."""
+        """The level a γ search starts from, γ̃ = 1 in the plant's units (None, the default)."""
         return self.gamma(1.0) if self.unit_level else None
 
     def scaled_gamma(self, gamma: float) -> float:
