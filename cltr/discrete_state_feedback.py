@@ -38,11 +38,11 @@ from cltr.errors import (
     RiccatiNoSolutionError,
     UndecidedGammaError,
 )
-from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
+from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gamma
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm
-from cltr.riccati import RiccatiSolution, solve_dare
+from cltr.riccati import RiccatiSolution, feasibility_margins, solve_dare
 
 __all__ = ["DiscreteHinfStateFeedback", "hinf_state_feedback_discrete"]
 
@@ -117,18 +117,19 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
                                  ) -> DiscreteHinfStateFeedback:
     """Discrete H∞ state feedback u = −K_c x by one discrete Riccati equation.
 
-    During the γ bisection a level is feasible when the Riccati equation has a
+    During the γ search a level is feasible when the Riccati equation has a
     verified stabilizing X ≥ 0 and Δ, N_uu > 0 (the theorem's conditions); the
     final γ is then confirmed by the exact ‖T_zw‖∞ on the unit circle
     (:func:`cltr.norms.hinf_norm`), raised by steps of tol if round-off at the
-    optimum makes it fail (:func:`cltr.gamma_search.confirm_gamma`).
+    optimum makes it fail (:func:`cltr.gamma_search.confirm_gamma`). The search
+    interpolates X's margins (:func:`cltr.riccati.feasibility_margins`).
 
     Parameters
     ----------
     P
         Discrete generalized plant (``dt`` > 0); C₂, D₂₁, D₂₂ are not used.
     gamma
-        The level γ; ``None`` bisects for the smallest feasible γ to ``tol``.
+        The level γ; ``None`` searches for the smallest feasible γ to ``tol``.
     tol
         Relative tolerance of the γ search.
     balance
@@ -172,7 +173,9 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
             X = solve_dare(plant.A, B, plant.C1.T @ plant.C1, (R + R.T) / 2, plant.C1.T @ D,
                            require="psd")
         except RiccatiNoSolutionError as exc:
-            raise InfeasibleGammaError(f"γ = {level:.6g} (proved): {exc}") from exc
+            raise InfeasibleGammaError(
+                f"γ = {level:.6g} (proved): {exc}",
+                () if exc.solution is None else feasibility_margins(exc.solution)) from exc
         except CLTRError as exc:
             raise UndecidedGammaError(f"γ = {level:.6g}: {exc}") from exc
         Kc = scaling.state_gain(_gain(plant, X.X, unit))
@@ -194,6 +197,8 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
         return replace(design, trials=(GammaTrial(design.gamma, "feasible", "feasible"),),
                        gamma_lower=lower)
     search = confirm_gamma(lambda level: attempt(level, exact=True),
-                           bisect_gamma(attempt, lower=lower, tol=tol,
-                                        start=scaling.search_start), tol)
+                           search_gamma(attempt, lower=lower, tol=tol,
+                                        start=scaling.search_start,
+                                        margins=lambda design: feasibility_margins(design.X)),
+                           tol)
     return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)

@@ -32,11 +32,17 @@ from cltr.errors import (
     RiccatiNoSolutionError,
     UndecidedGammaError,
 )
-from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
+from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gamma
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
-from cltr.norms import hinf_norm, hinf_norm_below
-from cltr.riccati import RiccatiSolution, solve_care
+from cltr.norms import hinf_norm
+from cltr.riccati import (
+    RiccatiSolution,
+    Screening,
+    feasibility_margins,
+    screen_care,
+    solve_care,
+)
 
 __all__ = ["HinfDesign", "hinf_dgkf"]
 
@@ -126,23 +132,60 @@ def _normalize(P: GeneralizedPlant, check: bool = True) -> _Normalized:
         u_scale=u_scale, y_scale=y_scale)
 
 
-def _verdict(name: str, solve: Callable[[], RiccatiSolution]) -> RiccatiSolution:
-    """A Riccati solution, or the γ verdict its failure supports: proved or undecided."""
+def _margins(X: RiccatiSolution | Screening | None, Y: RiccatiSolution | Screening | None,
+             coupling: float | None) -> tuple[float | None, ...]:
+    """The DGKF search's margins: those of X and of Y, and the coupling 1 − ρ(XY)/γ²."""
+    parts = [(None, None) if S is None else feasibility_margins(S) for S in (X, Y)]
+    return (*parts[0], *parts[1], coupling)
+
+
+def _verdict(name: str, solve: Callable[[], RiccatiSolution], which: int) -> RiccatiSolution:
+    """A Riccati solution, or the γ verdict its failure supports: proved or undecided.
+
+    ``which`` is 0 for X and 1 for Y: where the slot of its margins goes.
+    """
     try:
         return solve()
     except RiccatiNoSolutionError as exc:
-        raise InfeasibleGammaError(f"{name} has no solution ≥ 0 (proved): {exc}") from exc
+        found = exc.solution
+        raise InfeasibleGammaError(
+            f"{name} has no solution ≥ 0 (proved): {exc}",
+            _margins(found, None, None) if which == 0 else _margins(None, found, None)) from exc
     except RiccatiError as exc:
         raise UndecidedGammaError(f"{name}: {exc}") from exc
 
 
+def _screened_level(equations: tuple[tuple[NDArray, ...], tuple[NDArray, ...]], gamma: float
+                    ) -> tuple[Screening, Screening, float] | None:
+    """X, Y and ρ(XY) from Hamiltonian Schur forms if both screen as X, Y ≥ 0, stabilizing.
+
+    ``None`` if a screening is unusable (the full solvers decide then); a screened
+    X or Y that is indefinite, or ρ(XY) ≥ γ², is reported as undecided with its
+    margins: a screening steers the search but proves nothing.
+    """
+    X, Y = (screen_care(*equation) for equation in equations)
+    if X is None or Y is None or not (X.stable and Y.stable):
+        return None
+    radius = float(np.max(np.abs(np.linalg.eigvals(X.X @ Y.X))))
+    psd = ("positive definite", "positive semidefinite")
+    if X.definiteness not in psd or Y.definiteness not in psd or not radius < gamma**2:
+        raise UndecidedGammaError(
+            f"screening at γ = {gamma:.6g}: X is {X.definiteness}, Y is {Y.definiteness}, "
+            f"ρ(XY)/γ² = {radius / gamma**2:.6g} (not certified)",
+            margins=_margins(X, Y, 1.0 - radius / gamma**2))
+    return X, Y, radius
+
+
 def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
-                        guesses: tuple[NDArray, NDArray] | None = None
-                        ) -> tuple[ct.StateSpace, RiccatiSolution, RiccatiSolution, float]:
+                        guesses: tuple[NDArray, NDArray] | None = None, screen: bool = False
+                        ) -> tuple[ct.StateSpace | None, RiccatiSolution | Screening,
+                                   RiccatiSolution | Screening, float]:
     """Glover–Doyle central controller at level γ for a normalized plant, D₂₂ = 0.
 
     ``guesses`` are X and Y at a neighbouring γ, Newton's starting points when the
-    direct solvers give no verified answer.
+    direct solvers give no verified answer. ``screen`` (for the levels a search
+    only tests) first tries Hamiltonian Schur forms (:func:`cltr.riccati.screen_care`)
+    and, if they are usable, returns their X, Y and ρ(XY) with no controller.
     """
     n, nw, nz = N.A.shape[0], N.B1.shape[1], N.C1.shape[0]
     D11 = N.D11
@@ -161,12 +204,16 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
     C = np.vstack([N.C1, N.C2])
     R = D1dot.T @ D1dot - np.diag(np.r_[np.full(nw, gamma**2), np.zeros(nu)])
     Rt = Ddot1 @ Ddot1.T - np.diag(np.r_[np.full(nz, gamma**2), np.zeros(ny)])
+    equations = ((N.A, B, N.C1.T @ N.C1, R, N.C1.T @ D1dot),
+                 (N.A.T, C.T, N.B1 @ N.B1.T, Rt, N.B1 @ Ddot1.T))
+    if screen:
+        screened = _screened_level(equations, gamma)
+        if screened is not None:
+            return None, *screened
     X = _verdict("X (2.5.5.2-1)", lambda: solve_care(
-        N.A, B, N.C1.T @ N.C1, R, S=N.C1.T @ D1dot,
-        initial=None if guesses is None else guesses[0]))
+        *equations[0], initial=None if guesses is None else guesses[0]), 0)
     Y = _verdict("Y (2.5.5.2-2)", lambda: solve_care(
-        N.A.T, C.T, N.B1 @ N.B1.T, Rt, S=N.B1 @ Ddot1.T,
-        initial=None if guesses is None else guesses[1]))
+        *equations[1], initial=None if guesses is None else guesses[1]), 1)
     radius = float(np.max(np.abs(np.linalg.eigvals(X.X @ Y.X))))
     if not radius < gamma**2:
         # ρ(XY) is certified ≥ γ² only beyond the relative errors of X and Y.
@@ -175,7 +222,8 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
         margin = 10.0 * error + 1e-10
         message = f"ρ(XY) = {radius:.6g} is not below γ² = {gamma**2:.6g}"
         if radius >= gamma**2 * (1.0 + margin):
-            raise InfeasibleGammaError(message + f" (beyond the relative error {margin:.1e})")
+            raise InfeasibleGammaError(message + f" (beyond the relative error {margin:.1e})",
+                                       _margins(X, Y, 1.0 - radius / gamma**2))
         raise UndecidedGammaError(message + f" but within the relative error {margin:.1e}")
     F = -X.gain                                   # (nw + nu) × n
     L = -Y.gain.T                                 # n × (nz + ny)
@@ -205,7 +253,13 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
 
 def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
               balance: bool = True) -> HinfDesign:
-    """Two-Riccati H∞ output feedback: the central controller, or the optimal γ by bisection.
+    """Two-Riccati H∞ output feedback: the central controller, or the optimal γ by a search.
+
+    The search (:func:`cltr.gamma_search.search_gamma`) tests each level by the
+    theorem's conditions — X, Y verified ≥ 0 and ρ(XY) < γ² — and interpolates the
+    margins of X and Y (:func:`cltr.riccati.feasibility_margins`) and the
+    coupling margin 1 − ρ(XY)/γ²; the returned controller's loop is built and its
+    ‖T_zw‖∞ computed exactly.
 
     Parameters
     ----------
@@ -261,13 +315,22 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     normalized = _normalize(scaled)    # the rank tests, on the units-free plant
 
     neighbour: list[tuple[NDArray, NDArray]] = []
+    coupling: dict[float, float] = {}      # 1 − ρ(XY)/γ² at each level tried
 
-    def attempt(level: float, exact: bool = False) -> HinfDesign:
+    def attempt(level: float, exact: bool = False, screen: bool = False) -> HinfDesign:
         plant, unit = scaling.level_problem(scaled, level)
         at_level = _normalize(plant, check=False)
         controller, X, Y, radius = _central_controller(
-            at_level, unit, P.nu, P.ny, neighbour[-1] if neighbour else None)
+            at_level, unit, P.nu, P.ny, neighbour[-1] if neighbour else None, screen)
         neighbour.append((X.X, Y.X))
+        coupling[level] = 1.0 - radius / unit**2
+        if not exact:
+            # A search trial: X, Y ≥ 0 and ρ(XY) < γ², the theorem's conditions
+            # (screened, or verified when the screening was unusable); only the
+            # returned design's loop is built and its norm computed (confirm_gamma).
+            return HinfDesign(gamma=level, controller=controller, X=X, Y=Y,
+                              spectral_radius=radius, closed_loop=None,
+                              closed_loop_norm=float("nan"), trials=())
         if np.any(at_level.D22):
             controller = ct.feedback(controller, ct.ss([], [], [], at_level.D22))
         controller = scaling.controller(ct.ss(
@@ -278,19 +341,9 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         # ‖T_zw‖∞ < γ: a failure of either here is round-off, not a proof.
         if not is_stable(closed):
             raise UndecidedGammaError(f"γ = {level:.6g}: the closed loop is not stable")
-        if exact:
-            norm = hinf_norm(closed).norm
-            if not norm < level:
-                raise UndecidedGammaError(
-                    f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not below γ")
-        else:
-            # X, Y > 0 beyond their error estimates and ρ(XY) < γ²: the theorem gives
-            # ‖T_zw‖∞ < γ. Near the optimum they are only ≥ 0: test the norm directly.
-            definite = "positive definite"
-            if (X.definiteness != definite or Y.definiteness != definite) and not (
-                    hinf_norm_below(closed, level)):
-                raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ is not below γ")
-            norm = float("nan")
+        norm = hinf_norm(closed).norm
+        if not norm < level:
+            raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not below γ")
         return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
                           closed_loop=closed, closed_loop_norm=norm, trials=())
 
@@ -300,7 +353,10 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         design = attempt(level, exact=True)
         return replace(design, trials=(GammaTrial(level, "feasible", "feasible"),),
                        gamma_lower=lower)
-    search = bisect_gamma(attempt, lower=lower, tol=tol, start=scaling.search_start)
+    search = search_gamma(lambda level: attempt(level, screen=True), lower=lower, tol=tol,
+                          start=scaling.search_start, prove=attempt,
+                          margins=lambda design: _margins(design.X, design.Y,
+                                                          coupling[design.gamma]))
     confirmed = confirm_gamma(lambda level: attempt(level, exact=True), search, tol)
     return replace(confirmed.result, trials=confirmed.trials, gamma_lower=confirmed.gamma_lower)
 

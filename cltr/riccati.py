@@ -34,7 +34,8 @@ from cltr.realization import balancing_factors
 from cltr.validation import Domain, as_matrix, unstable_region
 
 __all__ = ["HamiltonianSpectrum", "RiccatiSolution", "certified_stable", "definiteness",
-           "hamiltonian_spectrum", "solve_care", "solve_dare", "stability_margins"]
+           "feasibility_margins", "hamiltonian_spectrum", "Screening", "screen_care",
+           "solve_care", "solve_dare", "stability_margins"]
 
 Definiteness = Literal["positive definite", "positive semidefinite", "negative semidefinite",
                        "negative definite", "indefinite"]
@@ -157,6 +158,48 @@ class RiccatiSolution:
     domain: Domain
 
 
+def feasibility_margins(solution: RiccatiSolution | Screening) -> tuple[float | None, float]:
+    """Two smooth margins of an H∞ Riccati solution that cross zero where a γ stops working.
+
+    - *growth*: the smallest eigenvalue of X⁻¹ continued through the blow-up of X,
+      1/λ_max(X) for X ≥ 0 and 1/λ_min(X) for X negative beyond round-off. Where
+      X blows up as γ falls, λ_max(X) → +∞ and returns from −∞, so this passes
+      through zero linearly in γ.
+    - *axis*: the squared distance of the closed loop's eigenvalues from the
+      stability boundary, (min |Re λ| / max |λ|)² (continuous) or
+      (1 − max |λ|)² (discrete). Where two Hamiltonian eigenvalues meet on the
+      boundary as γ falls, the distance shrinks like the square root of the
+      distance to that γ, so its square is linear in γ.
+
+    The growth margin is ``None`` when X is zero to within its error estimate (or
+    below 10⁻¹⁰).
+    The γ searches interpolate them (:func:`cltr.gamma_search.search_gamma`);
+    they choose where to test, never an outcome.
+
+    Examples
+    --------
+    >>> sol = solve_care([[-1.0]], [[1.0]], [[3.0]], [[1.0]])        # X = 1, A − BK = −2
+    >>> tuple(round(m, 12) for m in feasibility_margins(sol))
+    (1.0, 1.0)
+    """
+    values = np.linalg.eigvalsh(solution.X) if solution.X.size else np.zeros(1)
+    growth: float | None
+    psd = solution.definiteness in ("positive definite", "positive semidefinite")
+    extreme = float(values[-1] if psd else values[0])
+    if np.max(np.abs(values)) <= max(100.0 * solution.forward_error, 1e-10) or extreme == 0:
+        growth = None                          # X = 0 to round-off: no margin to read
+    else:
+        growth = 1.0 / extreme
+    eigenvalues = solution.closed_loop_eigenvalues
+    if not eigenvalues.size:
+        return growth, float("inf")
+    if solution.domain == "continuous":
+        distance = float(np.min(np.abs(eigenvalues.real)) / np.max(np.abs(eigenvalues)))
+    else:
+        distance = float(1.0 - np.max(np.abs(eigenvalues)))
+    return growth, distance**2
+
+
 def definiteness(X: ArrayLike, rtol: float = 1e-10, absolute: float = 0.0) -> Definiteness:
     """Classify a symmetric matrix by the signs of its eigenvalues.
 
@@ -214,6 +257,103 @@ class _Evaluation:
 
 Evaluator = Callable[[NDArray[np.float64]], _Evaluation]
 Corrector = Callable[[NDArray[np.float64], NDArray[np.float64]], NDArray[np.float64]]
+
+
+def _continuous_evaluator(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArray
+                          ) -> Evaluator:
+    """F(X) = AᵀX + XA − (XB + S)R⁻¹(BᵀX + Sᵀ) + Q with its gain, closed loop and terms."""
+    def evaluate(X: NDArray[np.float64]) -> _Evaluation:
+        gain = np.linalg.solve(R, B.T @ X + S.T)
+        quadratic = (X @ B + S) @ gain
+        residual = A.T @ X + X @ A - quadratic + Q
+        return _Evaluation(residual, gain, A - B @ gain, [A.T @ X, X @ A, quadratic, Q])
+    return evaluate
+
+
+def _zero_floor(current: _Evaluation) -> float:
+    """The size below which an eigenvalue of X counts as zero, from the equation's scale.
+
+    ‖terms‖/‖A_cl‖ is the size X must have to balance the equation's terms. X can be
+    exactly 0 (an H∞ filter Y when A − B1 D21⁻¹ C2 is stable), when its own
+    eigenvalues give no scale; there scipy returned ±1.7e-13 against a Newton
+    estimate of 6e-14.
+    """
+    scale = sum(float(np.linalg.norm(t, "fro")) for t in current.terms)
+    return ZERO_RTOL * scale / max(float(np.linalg.norm(current.closed_loop, "fro")),
+                                   np.finfo(float).tiny)
+
+
+@dataclass(frozen=True)
+class Screening:
+    """A fast, unverified solution of a continuous ARE, for screening γ levels.
+
+    One real ordered Schur form of the Hamiltonian gives X, its gain and its
+    closed-loop eigenvalues (the stable Hamiltonian eigenvalues); only the residual
+    is checked. ``stable`` and ``definiteness`` are read off the computed values,
+    with no error bounds: a screening steers a search and never proves anything.
+    """
+
+    X: NDArray[np.float64]
+    gain: NDArray[np.float64]
+    closed_loop_eigenvalues: NDArray[np.complex128]
+    relative_residual: float
+    forward_error: float
+    stable: bool
+    definiteness: Definiteness
+    domain: Domain = "continuous"
+
+
+def screen_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike,
+                S: ArrayLike | None = None, rtol: float = RESIDUAL_RTOL) -> Screening | None:
+    """X of AᵀX + XA − (XB + S)R⁻¹(BᵀX + Sᵀ) + Q = 0 from one Hamiltonian Schur form, unverified.
+
+    The Hamiltonian H = [[A − BR⁻¹Sᵀ, −BR⁻¹Bᵀ], [−(Q − SR⁻¹Sᵀ), −(A − BR⁻¹Sᵀ)ᵀ]]
+    is reduced to real Schur form with its stable eigenvalues first (Laub's
+    method); X = U₂U₁⁻¹ from the stable invariant subspace. Two to ten times
+    cheaper than :func:`solve_care` (no extended pencil, no refinement, no error
+    bounds), which is what a γ search needs for the levels it only tests; the
+    level it returns is then solved and verified in full. ``None`` when the
+    Hamiltonian does not split n/n, U₁ is singular, or the residual exceeds
+    ``rtol``: the caller then uses :func:`solve_care`.
+
+    Examples
+    --------
+    >>> screening = screen_care([[-1.0]], [[1.0]], [[3.0]], [[1.0]])   # X = 1
+    >>> round(float(screening.X[0, 0]), 12), screening.stable, screening.definiteness
+    (1.0, True, 'positive definite')
+    """
+    A, B, Q, R, S = _weights(A, B, Q, R, S)
+    n = A.shape[0]
+    try:
+        inverse = np.linalg.solve(R, np.hstack([B.T, S.T]))      # [R⁻¹Bᵀ, R⁻¹Sᵀ]
+    except np.linalg.LinAlgError:
+        return None
+    A_bar = A - B @ inverse[:, n:]
+    H = np.block([[A_bar, -B @ inverse[:, :n]], [-(Q - S @ inverse[:, n:]), -A_bar.T]])
+    if not np.all(np.isfinite(H)):
+        return None
+    try:
+        T, Z, stable_count = sla.schur(H, output="real", sort="lhp", check_finite=False)
+    except (np.linalg.LinAlgError, ValueError):
+        return None                        # eigenvalues too close to the axis to order
+    U1, U2 = Z[:n, :n], Z[n:, :n]
+    if stable_count != n or np.linalg.cond(U1) > 1e12:
+        return None
+    X = np.linalg.solve(U1.T, U2.T).T
+    X = (X + X.T) / 2
+    current = _continuous_evaluator(A, B, Q, R, S)(X)
+    norm = float(np.linalg.norm(current.residual, "fro"))
+    scale = sum(float(np.linalg.norm(t, "fro")) for t in current.terms)
+    relative = norm / scale if scale > 0 else norm
+    if not relative <= rtol:
+        return None
+    eigenvalues = sla.eigvals(T[:n, :n], check_finite=False)
+    # A forward-error proxy: the relative residual times ‖X‖ (no Lyapunov solve).
+    proxy = relative * float(np.linalg.norm(X, "fro"))
+    return Screening(X=X, gain=current.gain, closed_loop_eigenvalues=eigenvalues,
+                     relative_residual=relative, forward_error=proxy,
+                     stable=bool(np.all(eigenvalues.real < 0)),
+                     definiteness=definiteness(X, absolute=max(proxy, _zero_floor(current))))
 
 
 def _refine(X: NDArray[np.float64], evaluate: Evaluator, correct: Corrector,
@@ -287,12 +427,7 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
     stabilizing = bool(np.all(margins > 0))
     if not np.isfinite(forward_error):
         forward_error = 0.0
-    # Zero threshold for eigenvalues, relative to the natural scale of X, the size it
-    # must have to balance the equation's terms (‖terms‖/‖A_cl‖). X can be exactly 0
-    # (an H∞ filter Y when A − B1 D21⁻¹ C2 is stable), when its own eigenvalues give
-    # no scale; there scipy returned ±1.7e-13 against a Newton estimate of 6e-14.
-    floor = ZERO_RTOL * scale / max(float(np.linalg.norm(current.closed_loop, "fro")),
-                                    np.finfo(float).tiny)
+    floor = _zero_floor(current)          # zero threshold for the eigenvalues of X
     kind = definiteness(X, absolute=max(forward_error, floor))
     solution = RiccatiSolution(
         X=X, gain=current.gain, closed_loop_eigenvalues=eigenvalues, residual=norm,
@@ -317,7 +452,7 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
         # The stabilizing solution is unique: a verified one that is negative in some
         # direction by well beyond its error proves there is no solution ≥ 0.
         if require == "psd" and solution.min_eigenvalue < -DEFINITENESS_SAFETY * error:
-            raise RiccatiNoSolutionError(message)
+            raise RiccatiNoSolutionError(message, solution)
         raise RiccatiError(message + " (within round-off of the boundary: undecided)")
     return solution
 
@@ -510,12 +645,7 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
     (True, 'positive definite')
     """
     A, B, Q, R, S = _weights(A, B, Q, R, S)
-
-    def evaluate(X: NDArray[np.float64]) -> _Evaluation:
-        gain = np.linalg.solve(R, B.T @ X + S.T)
-        quadratic = (X @ B + S) @ gain
-        residual = A.T @ X + X @ A - quadratic + Q
-        return _Evaluation(residual, gain, A - B @ gain, [A.T @ X, X @ A, quadratic, Q])
+    evaluate = _continuous_evaluator(A, B, Q, R, S)
 
     def correct(closed_loop: NDArray[np.float64], residual: NDArray[np.float64]
                 ) -> NDArray[np.float64]:

@@ -43,12 +43,17 @@ from cltr.errors import (
     RiccatiNoSolutionError,
     UndecidedGammaError,
 )
-from cltr.gamma_search import GammaTrial, bisect_gamma, check_gamma, confirm_gamma
+from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gamma
 from cltr.generalized import GeneralizedPlant, require_generalized
-from cltr.lti import is_stable
-from cltr.norms import hinf_norm, hinf_norm_below
-from cltr.riccati import RiccatiSolution, solve_care
-from cltr.validation import as_matrix
+from cltr.norms import hinf_norm
+from cltr.riccati import (
+    RiccatiSolution,
+    Screening,
+    feasibility_margins,
+    screen_care,
+    solve_care,
+)
+from cltr.validation import as_matrix, unstable_region
 
 __all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "riccati_matrices",
            "solve_at", "zhou_khargonekar_data"]
@@ -65,6 +70,22 @@ EPSILONS = tuple(10.0 ** -k for k in range(0, 13))
 #: ε = 10⁻¹² overflow the solver), so a solver failure there is not a verdict: the
 #: larger ε of the list are tried before the level is called undecided.
 PROBES = (len(EPSILONS) - 1, len(EPSILONS) - 4, len(EPSILONS) - 7, len(EPSILONS) - 10, 0)
+
+
+class _Screened(CLTRError):
+    """A screened X (unverified) is not ≥ 0 at one ε, with its margins: not a proof."""
+
+    def __init__(self, message: str, margins: tuple[float | None, ...]) -> None:
+        super().__init__(message)
+        self.margins = margins
+
+
+class _Refuted(CLTRError):
+    """(2.6.2-1) has no stabilizing X ≥ 0 at one ε (a certificate), with X's margins."""
+
+    def __init__(self, message: str, margins: tuple[float | None, ...]) -> None:
+        super().__init__(message)
+        self.margins = margins
 
 
 @dataclass(frozen=True)
@@ -185,6 +206,12 @@ def riccati_matrices(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float,
     return A_bar, B_bar, (Q_bar + Q_bar.T) / 2, (R_bar + R_bar.T) / 2
 
 
+def state_feedback_gain(data: ZhouKhargonekarData, eps: float, X: NDArray) -> NDArray:
+    """The gain (2.6.2-2), K_c = ((1/2ε)ΦᵀΦ + Ξ_H)B_HᵀX + Ξ_HE_HᵀC_H."""
+    H = data
+    return (H.Phi.T @ H.Phi / (2 * eps) + H.Xi) @ H.B_H.T @ X + H.Xi @ H.E_H.T @ H.C_H
+
+
 def solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray,
              initial: NDArray | None = None) -> tuple[NDArray, RiccatiSolution]:
     """Solve (2.6.2-1) at ε and return the gain (2.6.2-2) with the verified X ≥ 0.
@@ -194,11 +221,9 @@ def solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDAr
     and ‖T_cs‖∞ < γ directly. ``initial`` (X at the same ε and a neighbouring γ)
     starts Newton's iteration if the direct solvers give no verified answer.
     """
-    H = data
     X = solve_care(*riccati_matrices(P, data, eps, Q), require="psd", certify_stability=False,
                    initial=initial)
-    Kc = (H.Phi.T @ H.Phi / (2 * eps) + H.Xi) @ H.B_H.T @ X.X + H.Xi @ H.E_H.T @ H.C_H
-    return Kc, X
+    return state_feedback_gain(data, eps, X.X), X
 
 
 def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
@@ -222,13 +247,16 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     failure at the smallest ε proves nothing: ε = 10⁻⁹, 10⁻⁶, 10⁻³ and 1 are
     tried next (``PROBES``), with Newton's iteration from X at the same ε and
     the previous γ as the last resort, and if none is verified the level is
-    undecided (:class:`~cltr.errors.UndecidedGammaError`). Usually one Riccati
-    solve per γ of the search, with ‖T_cs‖∞ < γ taken from the theorem when X > 0
-    and certified stabilizing, and tested by one Hamiltonian eigenvalue problem
-    (:func:`cltr.norms.hinf_norm_below`) otherwise. At the final γ the largest
-    feasible ε is found by bisection over the grid — which relies on the same
-    monotonicity; on every reference problem of the book it picks the ε the
-    thesis's top-down scan picks — and the norm is computed exactly.
+    undecided (:class:`~cltr.errors.UndecidedGammaError`).
+
+    Cost: one Riccati solve per γ of the search. A search trial checks the
+    theorem's conditions (X verified ≥ 0, A − B₂K_c stable) and reports X's
+    margins (:func:`cltr.riccati.feasibility_margins`), which the secant steps of
+    :func:`cltr.gamma_search.search_gamma` interpolate; only the returned design
+    gets its ‖T_cs‖∞ computed exactly (:func:`cltr.gamma_search.confirm_gamma`).
+    At that γ the ε of step (4) is found by going up the grid from the ε the
+    search used until the first failure — usually one more solve, because near
+    the optimum only the smallest ε work.
 
     Parameters
     ----------
@@ -279,52 +307,75 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     neighbours: dict[float, NDArray] = {}    # X at each ε, from the last γ that had one
 
     def design_at(level: float, plant: GeneralizedPlant, data: ZhouKhargonekarData,
-                  eps: float) -> HinfStateFeedback:
-        scaled_Kc, X = solve_at(plant, data, eps, weight, neighbours.get(eps))
+                  eps: float, screen: bool = False) -> HinfStateFeedback:
+        X: RiccatiSolution | Screening | None = None
+        if screen:                         # a level the search only tests
+            X = screen_care(*riccati_matrices(plant, data, eps, weight))
+            if X is not None and not X.stable:
+                X = None
+            if X is not None and X.definiteness not in ("positive definite",
+                                                        "positive semidefinite"):
+                raise _Screened(f"screening: X is {X.definiteness} (not certified)",
+                                feasibility_margins(X))
+        if X is None:
+            try:
+                X = solve_care(*riccati_matrices(plant, data, eps, weight), require="psd",
+                               certify_stability=False, initial=neighbours.get(eps))
+            except RiccatiNoSolutionError as exc:
+                # An X negative beyond round-off: its margins tell the search how far.
+                raise _Refuted(str(exc), () if exc.solution is None
+                               else feasibility_margins(exc.solution)) from exc
         neighbours[eps] = X.X
-        Kc = scaling.state_gain(scaled_Kc)
-        closed = P.state_feedback_closed_loop(Kc)
+        Kc = scaling.state_gain(state_feedback_gain(data, eps, X.X))
         # The theorem makes A − B2 Kc stable and ‖T_cs‖∞ < γ when X > 0; a failure of
         # either with a verified X is round-off, not a proof.
-        if not is_stable(closed):
+        if unstable_region(np.linalg.eigvals(P.A - P.B2 @ Kc), "continuous").any():
             raise UndecidedGammaError("A − B2 Kc is not stable (round-off at a verified X)")
-        # X > 0 beyond its error estimate and certified stabilizing: the theorem gives
-        # ‖T_cs‖∞ < γ. At the optimum X is only ≥ 0 to working accuracy, or its closed
-        # loop only stable by its computed eigenvalues; then test the norm directly.
-        theorem = X.definiteness == "positive definite" and X.stabilizing
-        if not theorem and not hinf_norm_below(closed, level):
-            raise UndecidedGammaError("‖T_cs‖∞ is not below γ although X ≥ 0 (round-off)")
-        return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=closed,
+        # The theorem's conditions only; the returned design's norm is computed exactly.
+        return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=None,
                                  closed_loop_norm=float("nan"), data=data, trials=())
 
-    def attempt(level: float, exact: bool = False) -> HinfStateFeedback:
+    def attempt(level: float, exact: bool = False, screen: bool = False) -> HinfStateFeedback:
         plant, unit = scaling.level_problem(scaled, level)
         data = zhou_khargonekar_data(plant, unit)
         reasons: dict[int, str] = {}
+        margins: dict[int, tuple[float | None, ...]] = {}
 
         def feasible_at(index: int) -> HinfStateFeedback | None:
             try:
-                return design_at(level, plant, data, EPSILONS[index])
-            except RiccatiNoSolutionError as exc:
+                return design_at(level, plant, data, EPSILONS[index], screen)
+            except _Refuted as exc:
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: proved: {exc}"
-                certified.add(index)
+                margins[index] = exc.margins
                 return None
+            except _Screened:
+                raise
             except CLTRError as exc:
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
                 return None
 
-        certified: set[int] = set()
         found = None
         for index in PROBES:
-            design = feasible_at(index)
+            try:
+                design = feasible_at(index)
+            except _Screened as exc:
+                if index == PROBES[0]:
+                    # Larger ε only strengthens both ε-terms: a screening that fails at
+                    # the smallest ε stops here (undecided, with its margins; the
+                    # search's full test decides at the level it ends on).
+                    raise UndecidedGammaError(
+                        f"γ = {level:.6g}: ε={EPSILONS[index]:.0e}: {exc}",
+                        margins=exc.margins) from exc
+                reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
+                design = None
             if design is not None:
                 found = (index, design)
                 break
-            if index in certified and index == PROBES[0]:
+            if index in margins and index == PROBES[0]:
                 # A certificate at the smallest ε holds for every ε of the grid.
                 raise InfeasibleGammaError(
                     f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any "
-                    f"ε ≥ {EPSILONS[index]:.0e} ({reasons[index]})")
+                    f"ε ≥ {EPSILONS[index]:.0e} ({reasons[index]})", margins[index])
         if found is None:
             raise UndecidedGammaError(
                 f"γ = {level:.6g}: (2.6.2-1) has no verified solution X ≥ 0 for ε = "
@@ -332,21 +383,39 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                 f"that none exists (smallest ε: {reasons[PROBES[0]]})")
         if not exact:
             return found[1]
-        low, (high, best) = 0, found
-        while low < high:                  # the largest ε of the grid that works
-            middle = (low + high) // 2
+        # Step (4): the largest ε of the grid that works. Larger ε only strengthens
+        # both ε-terms of (2.6.2-1), so a galloping search goes up the grid from the ε
+        # found (steps 1, 2, 4, … grid places) and bisects the last gap; near the
+        # optimum only the smallest ε work and it ends after one more solve.
+        index, works = found[0], {found[0]: found[1]}
+        failed, step = -1, 1
+        while index > 0:
+            trial = max(index - step, 0)
+            candidate = feasible_at(trial)
+            if candidate is None:
+                failed = trial
+                break
+            works[trial], index, step = candidate, trial, 2 * step
+        while failed + 1 < index:
+            middle = (failed + 1 + index) // 2
             candidate = feasible_at(middle)
             if candidate is None:
-                low = middle + 1
+                failed = middle
             else:
-                high, best = middle, candidate
-        norm = hinf_norm(best.closed_loop).norm          # the returned design: exactly
-        if not norm < level:
-            raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_cs‖∞ = {norm:.6g} is not below γ")
-        return replace(best, closed_loop_norm=norm)
+                works[middle], index = candidate, middle
+        # The returned design gets its norm computed exactly (smallest ε last).
+        for trial in sorted(works):
+            candidate = works[trial]
+            closed = P.state_feedback_closed_loop(candidate.Kc)
+            norm = hinf_norm(closed).norm
+            if norm < level:
+                return replace(candidate, closed_loop=closed, closed_loop_norm=norm)
+        raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_cs‖∞ = {norm:.6g} is not below γ "
+                                  "although X ≥ 0 (round-off)")
 
     def describe(design: HinfStateFeedback) -> str:
         return f"feasible with ε = {design.eps:.0e}"
+
 
     lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
     if gamma is not None:
@@ -355,8 +424,10 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                        gamma_lower=lower)
     try:
         search = confirm_gamma(lambda level: attempt(level, exact=True),
-                               bisect_gamma(attempt, lower=lower, tol=tol, describe=describe,
-                                            start=scaling.search_start), tol)
+                               search_gamma(lambda level: attempt(level, screen=True),
+                                            lower=lower, tol=tol, describe=describe,
+                                            margins=lambda design: feasibility_margins(design.X),
+                                            prove=attempt, start=scaling.search_start), tol)
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
         findings = P.axis_zero_findings(measured=False)
         if not findings:

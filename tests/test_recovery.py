@@ -59,8 +59,10 @@ def test_stable_plants_are_recovered_to_rounding(seed, control_weight):
 
 def test_controller_sign_convention_closes_the_thesis_loop():
     G = stable_plant(7)
-    P = augment(G, ws=WS, wks=0.01, wt=WT)      # moderate gains: evaluations agree to 1e-9
-    design = hinf_cltr(P, tol=1e-3)
+    P = augment(G, ws=WS, wks=0.01, wt=WT)
+    # At twice the optimal level (0.107) the gains are moderate, so the two evaluations
+    # agree to 1e-9; near the optimum ‖K_c‖ reaches 10⁸ and they agree only to ~1e-8.
+    design = hinf_cltr(P, 0.2)
     # K(s) = −K_c(sI − A + B2K_c + K_fC2)⁻¹K_f, used as u = K e with e = r − y
     s = 3.0j
     expected = -design.Kc @ np.linalg.solve(

@@ -28,7 +28,7 @@ from cltr import (
     lqg_ltr,
     solve_care,
 )
-from cltr.gamma_search import bisect_gamma
+from cltr.gamma_search import search_gamma
 from cltr.lti import frequency_response
 from cltr.norms import hinf_norm_below
 from cltr.realization import minimal_realization
@@ -219,7 +219,7 @@ def test_search_concludes_only_from_proofs():
         if gamma < 2.0:
             raise UndecidedGammaError("solver failure")
         return gamma
-    search = bisect_gamma(attempt, lower=0.0, tol=1e-6, start=8.0)
+    search = search_gamma(attempt, lower=0.0, tol=1e-6, start=8.0)
     assert abs(search.gamma - 2.0) < 1e-5
     assert {t.outcome for t in search.trials} == {"feasible", "infeasible", "undecided"}
     # Undecided levels in [1, 2) moved the bisection up but proved nothing:
@@ -229,8 +229,55 @@ def test_search_concludes_only_from_proofs():
     def never(gamma):
         raise UndecidedGammaError("solver failure")
     with pytest.raises(UndecidedGammaError, match="undecided") as info:
-        bisect_gamma(never, lower=0.5, tol=1e-3)
+        search_gamma(never, lower=0.5, tol=1e-3)
     assert info.value.gamma_lower == 0.5
+
+
+def test_margins_steer_but_never_decide():
+    """A margin that lies (wrong sign, wrong zero) costs trials, never a wrong verdict."""
+    def attempt(gamma):
+        if gamma < 2.0:
+            raise InfeasibleGammaError("proved", (1.0,))        # positive: inconsistent
+        return gamma
+    search = search_gamma(attempt, lower=0.0, tol=1e-6, margins=lambda g: (g - 3.0,))
+    assert 2.0 <= search.gamma < 2.0 * (1 + 1e-6)
+    assert search.gamma_lower == max(t.gamma for t in search.trials if t.outcome == "infeasible")
+    assert all(attempt(t.gamma) for t in search.trials if t.feasible)
+
+
+def test_screened_levels_are_proved_at_the_end():
+    """A screening attempt reports failures as undecided; prove() certifies the low end."""
+    def screen(gamma):
+        if gamma < 2.0:
+            raise UndecidedGammaError("screened, not certified", margins=(gamma - 2.0,))
+        return gamma
+
+    def prove(gamma):
+        if gamma < 2.0:
+            raise InfeasibleGammaError("proved", (gamma - 2.0,))
+        return gamma
+    search = search_gamma(screen, lower=0.0, tol=1e-6, margins=lambda g: (g - 2.0,),
+                          prove=prove)
+    assert abs(search.gamma - 2.0) < 2e-6
+    last = search.trials[-1]
+    assert last.outcome == "infeasible" and last.reason.startswith("full test")
+    assert search.gamma_lower == last.gamma > 2.0 / (1 + 2e-6)
+    # Without prove() nothing is proved: the bound stays the a-priori one.
+    assert search_gamma(screen, lower=0.0, tol=1e-6).gamma_lower == 0.0
+
+
+def test_prove_that_finds_a_level_feasible_resumes_the_search():
+    def screen(gamma):
+        if gamma < 2.0:
+            raise UndecidedGammaError("screened, wrongly")
+        return gamma
+
+    def prove(gamma):
+        if gamma < 1.5:
+            raise InfeasibleGammaError("proved")
+        return gamma
+    search = search_gamma(screen, lower=0.0, tol=1e-4, prove=prove)
+    assert search.gamma < 2.0 and search.gamma_lower <= search.gamma
 
 
 MIXED = augment(ct.ss(ct.tf([9000.0], [1.0, 30.0, 700.0, 1000.0])), ws=ct.tf([1.0], [1.0, 0.01]),
