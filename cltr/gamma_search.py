@@ -195,7 +195,7 @@ def _zero_estimate(trials: list[GammaTrial], kind: int, low: float, high: float
     return None
 
 
-class _Inconsistent(Exception):
+class _InconsistentMarginError(Exception):
     """A margin whose sign disagrees with its trial's outcome (or is missing): stop Brent."""
 
 
@@ -236,8 +236,11 @@ def _interpolated(trials: list[GammaTrial], low: float, high: float, step: float
 def _close(trials: list[GammaTrial], low: float, high: float, best: Result, tol: float,
            run: Callable[[float], Result | None], margin_at: Callable[[int, float], float],
            bracket: dict) -> tuple[float, float, Result]:
-    """Narrow [low, high] to relative width ``tol``: Brent on a sign-changing margin, else
-    interpolation with a bisection safeguard."""
+    """Narrow [low, high] to relative width ``tol``.
+
+    Brent's method on a margin that changes sign across the bracket, else
+    interpolation with a bisection safeguard.
+    """
     step = tol / 3.0                       # the smallest move away from a bracket end
     widths: list[float] = []
     while high > low * (1.0 + tol):
@@ -247,9 +250,9 @@ def _close(trials: list[GammaTrial], low: float, high: float, best: Result, tol:
             # Brent's method on the margin that changes sign across the bracket: each
             # of its evaluations is a trial, and it stops when the bracket is within tol.
             try:
-                brentq(lambda gamma: margin_at(kind, gamma), low, high, xtol=1e-300,
+                brentq(lambda gamma, kind=kind: margin_at(kind, gamma), low, high, xtol=1e-300,
                        rtol=0.9 * tol, maxiter=len(trials) + 200)
-            except _Inconsistent:
+            except _InconsistentMarginError:
                 pass                       # a margin that disagrees with its outcome
             low, high, best = bracket["low"], bracket["high"], bracket["best"]
             continue
@@ -388,7 +391,7 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
         consistent = value is not None and np.isfinite(value) and (
             value >= 0 if trial.feasible else value <= 0)
         if not consistent:
-            raise _Inconsistent
+            raise _InconsistentMarginError
         # A zero is on the side its outcome says (Brent would stop at it otherwise).
         tiny = np.finfo(float).tiny
         return max(float(value), tiny) if trial.feasible else min(float(value), -tiny)

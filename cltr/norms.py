@@ -13,7 +13,6 @@ import control as ct
 import numpy as np
 import scipy.linalg as sla
 from numpy.typing import NDArray
-from scipy.optimize import minimize_scalar
 
 from cltr.bilinear import z_to_w
 from cltr.errors import ConvergenceError, UnstableSystemError
@@ -83,12 +82,13 @@ def hinf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
     """
     G = as_statespace(sys, name="sys")
     domain = domain_of(G)
-    if unstable_region(G.poles(), domain).any():
+    poles = np.linalg.eigvals(G.A) if G.nstates else np.zeros(0, dtype=complex)
+    unstable = unstable_region(poles, domain)
+    if unstable.any():
         raise UnstableSystemError(
             "the H∞ norm is defined for stable systems only; this system has poles "
-            f"{_format_roots(G.poles()[unstable_region(G.poles(), domain)])} outside the "
-            "stability region")
-    return linf_norm(G, tol)
+            f"{_format_roots(poles[unstable])} outside the stability region")
+    return _linf_norm(G, domain, poles, tol)
 
 
 def linf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
@@ -110,13 +110,17 @@ def linf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
     1.0
     """
     G = as_statespace(sys, name="sys")
-    domain = domain_of(G)
-    poles = G.poles()
+    poles = np.linalg.eigvals(G.A) if G.nstates else np.zeros(0, dtype=complex)
+    return _linf_norm(G, domain_of(G), poles, tol)
+
+
+def _linf_norm(G: ct.StateSpace, domain: str, poles: NDArray, tol: float) -> HinfNorm:
+    """:func:`linf_norm` for a system whose poles are known."""
     boundary = np.abs(poles.real) if domain == "continuous" else np.abs(np.abs(poles) - 1.0)
-    if np.any(boundary <= 1e-12 * np.maximum(1.0, np.abs(poles))):
+    on_boundary = boundary <= 1e-12 * np.maximum(1.0, np.abs(poles))
+    if np.any(on_boundary):
         raise UnstableSystemError(
-            "the norm over the boundary is infinite: poles "
-            f"{_format_roots(poles[boundary <= 1e-12 * np.maximum(1.0, np.abs(poles))])} "
+            f"the norm over the boundary is infinite: poles {_format_roots(poles[on_boundary])} "
             "lie on it")
     if domain == "discrete":                 # w = (z − 1)/(z + 1): α = 1
         # Balanced first: the map inverts I + A, whose conditioning a state scaling of
@@ -124,7 +128,7 @@ def linf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
         W = z_to_w(ct.ss(*balance_states(G.A, G.B, G.C), G.D, G.dt), alpha=1.0)
         norm, peak = _bruinsma_steinbuch(*balance_states(W.A, W.B, W.C), W.D, tol)
         return HinfNorm(norm, 2.0 * np.arctan(peak) / sample_period(G))
-    return HinfNorm(*_bruinsma_steinbuch(*balance_states(G.A, G.B, G.C), G.D, tol))
+    return HinfNorm(*_bruinsma_steinbuch(*balance_states(G.A, G.B, G.C), G.D, tol, poles))
 
 
 def _format_roots(roots: NDArray[np.complex128]) -> str:
@@ -152,42 +156,89 @@ def _hamiltonian_pencil(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: f
     return M, N
 
 
-#: Pencil eigenvalues with |Re λ| up to this fraction of |λ| give candidate crossing
+#: The Hamiltonian matrix certifies the last step of the norm iteration only if its
+#: 1-norm is at most this multiple of the extended pencil's (its eigenvalues' errors are
+#: then at most that much larger); otherwise the pencil does.
+INFLATION_LIMIT = 100.0
+
+
+def _hamiltonian_eigenvalues(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float
+                             ) -> tuple[NDArray[np.complex128], float]:
+    """Eigenvalues of the 2n × 2n Hamiltonian H(γ) (γ > σ̄(D)) and its norm over the pencil's.
+
+    Half the size of the extended pencil and a standard (QR, not QZ) eigenvalue
+    problem: several times cheaper. It contains BR⁻¹Bᵀ and CᵀS⁻¹C, so for
+    high-gain systems its norm, and with it the error of its eigenvalues, can be
+    far larger than the pencil's (the returned ratio ‖H‖₁ / ‖M‖₁ says by how
+    much). The iteration uses it to raise its lower bound (every bound is a σ̄
+    value actually evaluated, so a poor crossing costs iterations, never
+    correctness) and, where that ratio exceeds ``INFLATION_LIMIT``, certifies its
+    last step with the pencil.
+    """
+    m, p = B.shape[1], C.shape[0]
+    R = D.T @ D - gamma**2 * np.eye(m)
+    S = D @ D.T - gamma**2 * np.eye(p)
+    R_inv = np.linalg.solve(R, np.hstack([D.T @ C, B.T]))            # [R⁻¹DᵀC, R⁻¹Bᵀ]
+    n = A.shape[0]
+    A_bar = A - B @ R_inv[:, :n]
+    H = np.block([[A_bar, -gamma * B @ R_inv[:, n:]],
+                  [gamma * C.T @ np.linalg.solve(S, C), -A_bar.T]])
+    pencil_norm = sum(float(np.linalg.norm(M, 1)) for M in (A, B, C, D) if M.size) + gamma
+    return np.linalg.eigvals(H), float(np.linalg.norm(H, 1)) / pencil_norm
+
+
+#: Eigenvalues with |Re λ| up to this fraction of |λ| give candidate crossing
 #: frequencies. Near a high, lightly damped peak the true (imaginary) eigenvalues come
 #: in close pairs computed off the axis by far more than round-off; a candidate that is
 #: not a crossing costs only one evaluation of σ̄, a missed one under-reports the norm.
 CANDIDATE_RTOL = 1e-3
 
 
-def _candidate_frequencies(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float
-                           ) -> NDArray:
-    """Frequencies ω ≥ 0 where γ may be a singular value of G(jω) (near-imaginary eigenvalues)."""
-    M, N = _hamiltonian_pencil(A, B, C, D, gamma)
-    eigenvalues = sla.eigvals(M, N, check_finite=False)
-    eigenvalues = eigenvalues[np.isfinite(eigenvalues)]
-    threshold = CANDIDATE_RTOL * np.abs(eigenvalues) + 1e-10 * np.linalg.norm(M, 1)
+def _candidate_frequencies(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float,
+                           pencil: bool = True) -> tuple[NDArray, bool]:
+    """Frequencies ω ≥ 0 where γ may be a singular value of G(jω) (near-imaginary eigenvalues).
+
+    From the extended pencil (accurate for high gains) or, with ``pencil=False``,
+    from the Hamiltonian matrix (cheaper). The flag says whether the eigenvalues
+    were accurate enough to certify that no other crossing exists: always for the
+    pencil, for the matrix when its norm is within ``INFLATION_LIMIT`` of the
+    pencil's.
+    """
+    if pencil:
+        M, N = _hamiltonian_pencil(A, B, C, D, gamma)
+        eigenvalues = sla.eigvals(M, N, check_finite=False)
+        eigenvalues = eigenvalues[np.isfinite(eigenvalues)]
+        size, certifying = np.linalg.norm(M, 1), True
+    else:
+        eigenvalues, inflation = _hamiltonian_eigenvalues(A, B, C, D, gamma)
+        size = np.max(np.abs(eigenvalues), initial=0.0)
+        certifying = inflation <= INFLATION_LIMIT
+    threshold = CANDIDATE_RTOL * np.abs(eigenvalues) + 1e-10 * size
     near = np.abs(eigenvalues.real) <= threshold
-    return np.unique(np.abs(eigenvalues[near].imag))
+    return np.unique(np.abs(eigenvalues[near].imag)), certifying
 
 
-def _above(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float
-           ) -> tuple[float, float, tuple[float, float]] | None:
+def _above(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float, pencil: bool = True
+           ) -> tuple[tuple[float, float, tuple[float, float]] | None, bool]:
     """The largest σ̄ above γ at the candidate crossings and the midpoints between them.
 
     σ̄ − γ changes sign only at crossings, and every crossing is a candidate, so if
     σ̄ > γ anywhere, it is so at a candidate or at a midpoint between two adjacent
     ones. Returns (value, frequency, bracket of the neighbouring points), or
-    ``None`` if σ̄ ≤ γ at every point tested.
+    ``None`` if σ̄ ≤ γ at every point tested, and whether the candidates were
+    accurate enough for ``None`` to certify σ̄ ≤ γ everywhere
+    (:func:`_candidate_frequencies`).
     """
-    edges = np.unique(np.concatenate([[0.0], _candidate_frequencies(A, B, C, D, gamma)]))
+    candidates, certifying = _candidate_frequencies(A, B, C, D, gamma, pencil)
+    edges = np.unique(np.concatenate([[0.0], candidates]))
     points = np.sort(np.concatenate([edges, (edges[:-1] + edges[1:]) / 2.0]))
-    values = np.array([_sigma_max_at(A, B, C, D, w) for w in points])
+    values = _sigma_max_many(A, B, C, D, points)
     best = int(np.argmax(values))
     if not values[best] > gamma:
-        return None
+        return None, certifying
     left = float(points[max(best - 1, 0)])
     right = float(points[best + 1]) if best + 1 < points.size else 2.0 * float(points[best])
-    return float(values[best]), float(points[best]), (left, right)
+    return (float(values[best]), float(points[best]), (left, right)), certifying
 
 
 def hinf_norm_below(sys: SystemLike, level: float) -> bool:
@@ -212,10 +263,10 @@ def hinf_norm_below(sys: SystemLike, level: float) -> bool:
         raise UnstableSystemError("hinf_norm_below needs a stable system; this one has poles "
                                   f"{_format_roots(G.poles()[G.poles().real >= 0])}")
     A, B, C = balance_states(G.A, G.B, G.C)
-    ends = max(_sigma_max_at(A, B, C, G.D, 0.0), _sigma_max_at(A, B, C, G.D, np.inf))
+    ends = float(np.max(_sigma_max_many(A, B, C, G.D, np.array([0.0, np.inf]))))
     if not ends < level:
         return False
-    return A.shape[0] == 0 or _above(A, B, C, G.D, float(level)) is None
+    return A.shape[0] == 0 or _above(A, B, C, G.D, float(level))[0] is None
 
 
 #: How many of the least damped poles seed the H∞-norm iteration's lower bound.
@@ -223,20 +274,23 @@ START_POLES = 12
 
 
 def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: float,
-                        max_iterations: int = 200) -> tuple[float, float]:
+                        poles: NDArray | None = None, max_iterations: int = 200
+                        ) -> tuple[float, float]:
     """H∞ norm and peak frequency of a stable continuous system (A, B, C, D).
 
     Returns the lower bound, a value σ̄(G(jω)) actually attained at the returned
-    frequency; the true norm lies within a factor (1 + 2·tol) above it.
+    frequency; the true norm lies within a factor (1 + 2·tol) above it. ``poles``
+    are A's eigenvalues, if already known.
     """
-    poles = np.linalg.eigvals(A) if A.size else np.array([], dtype=complex)
+    if poles is None:
+        poles = np.linalg.eigvals(A) if A.size else np.array([], dtype=complex)
     # The starting lower bound only sets how many iterations follow, not the result:
     # σ̄ at 0, ∞ and the natural frequencies of the least damped poles.
     damping = np.abs(poles.real) / np.maximum(np.abs(poles), np.finfo(float).tiny)
     light = poles[np.argsort(damping)[:START_POLES]]
     candidates = np.unique(np.concatenate([[0.0, np.inf], np.abs(light), np.abs(light.imag)]))
-    values = [_sigma_max_at(A, B, C, D, w) for w in candidates]
-    lower = max(values)
+    values = _sigma_max_many(A, B, C, D, candidates)
+    lower = float(np.max(values))
     peak = float(candidates[int(np.argmax(values))])
     if A.shape[0] == 0 or lower == 0.0:
         return lower, peak
@@ -251,10 +305,20 @@ def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: flo
 
 def _iterate(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: float, lower: float,
              peak: float, max_iterations: int) -> tuple[float, float]:
-    """Raise the lower bound until no σ̄ exceeds (1 + 2·tol) times it (Bruinsma–Steinbuch)."""
+    """Raise the lower bound until no σ̄ exceeds (1 + 2·tol) times it (Bruinsma–Steinbuch).
+
+    The steps use the Hamiltonian matrix. The last one certifies the bound: with
+    the matrix if its eigenvalues are accurate enough, else with the extended
+    pencil (if that finds a crossing the matrix missed, the iteration goes on with
+    the pencil).
+    """
     bracket: tuple[float, float] | None = None
+    pencil = False
     for _ in range(max_iterations):
-        found = _above(A, B, C, D, (1.0 + 2.0 * tol) * lower)
+        found, certifying = _above(A, B, C, D, (1.0 + 2.0 * tol) * lower, pencil)
+        if found is None and not certifying:
+            pencil = True
+            found, _ = _above(A, B, C, D, (1.0 + 2.0 * tol) * lower, pencil)
         if found is None:
             break
         lower, peak, bracket = found
@@ -270,19 +334,26 @@ def _sharpen_resonances(A: NDArray, B: NDArray, C: NDArray, D: NDArray, poles: N
     """The largest σ̄ near the resonances that come within 10 % of the current bound.
 
     A resonance of half-width |Re λ| ≪ |λ| can be narrower than the accuracy of the
-    pencil's crossing frequencies; a bounded search over [|Im λ| − 20|Re λ|,
+    crossing frequencies; a bounded search over [|Im λ| − 20|Re λ|,
     |Im λ| + 20|Re λ|] finds its top directly.
     """
+    resonant = poles[(poles.imag > 0) & (np.abs(poles.real) < 1e-3 * np.abs(poles))]
+    if not resonant.size:
+        return None
+    centres = resonant.imag
+    near = _sigma_max_many(A, B, C, D, centres) >= 0.9 * lower
     best: tuple[float, float] | None = None
-    for pole in poles[(poles.imag > 0) & (np.abs(poles.real) < 1e-3 * np.abs(poles))]:
+    for pole in resonant[near]:
         centre, width = float(pole.imag), 20.0 * abs(float(pole.real))
-        if _sigma_max_at(A, B, C, D, centre) < 0.9 * lower:
-            continue
-        bracket = (max(centre - width, 0.0), centre + width)
-        value, where = _polish_peak(A, B, C, D, bracket, 0.0, centre)
+        value, where = _polish_peak(A, B, C, D, (max(centre - width, 0.0), centre + width),
+                                    0.0, centre)
         if best is None or value > best[0]:
             best = (value, where)
     return best
+
+
+#: Points per round of the peak polish, and its rounds.
+POLISH_POINTS, POLISH_ROUNDS = 9, 12
 
 
 def _polish_peak(A: NDArray, B: NDArray, C: NDArray, D: NDArray, bracket: tuple[float, float],
@@ -290,20 +361,34 @@ def _polish_peak(A: NDArray, B: NDArray, C: NDArray, D: NDArray, bracket: tuple[
     """Locate the maximum of σ̄ inside the last crossing interval more precisely.
 
     The Hamiltonian iteration fixes the norm to ``tol`` but the frequency only
-    to about √tol, because σ̄ is flat at its peak; a bounded scalar search on
-    the interval between the last two crossings sharpens the frequency.
+    to about √tol, because σ̄ is flat at its peak. Each round evaluates σ̄ at
+    ``POLISH_POINTS`` points of the interval at once and keeps the two intervals
+    beside the best one (a factor 4 narrower); it stops when the interval is 10⁻¹²
+    of its frequency wide. Only values actually evaluated are returned.
     """
-    result = minimize_scalar(lambda w: -_sigma_max_at(A, B, C, D, w), bounds=bracket,
-                             method="bounded", options={"xatol": 1e-12 * max(bracket[1], 1e-300)})
-    if result.success and -result.fun > lower:
-        return float(-result.fun), float(result.x)
+    left, right = bracket
+    for _ in range(POLISH_ROUNDS):
+        points = np.linspace(left, right, POLISH_POINTS)
+        values = _sigma_max_many(A, B, C, D, points)
+        best = int(np.argmax(values))
+        if values[best] > lower:
+            lower, peak = float(values[best]), float(points[best])
+        left, right = points[max(best - 1, 0)], points[min(best + 1, POLISH_POINTS - 1)]
+        if right - left <= 1e-12 * max(right, 1e-300):
+            break
     return lower, peak
 
 
-def _sigma_max_at(A: NDArray, B: NDArray, C: NDArray, D: NDArray, omega: float) -> float:
-    """σ̄(C(jωI − A)⁻¹B + D), with ω = ∞ meaning σ̄(D)."""
-    if not np.isfinite(omega):
-        return float(np.linalg.norm(D, 2)) if D.size else 0.0
-    n = A.shape[0]
-    value = C @ np.linalg.solve(1j * omega * np.eye(n) - A, B) + D
-    return float(np.linalg.norm(value, 2))
+def _sigma_max_many(A: NDArray, B: NDArray, C: NDArray, D: NDArray, omegas: NDArray
+                    ) -> NDArray[np.float64]:
+    """σ̄(C(jωI − A)⁻¹B + D) at every ω at once (ω = ∞ means σ̄(D)), by batched solves."""
+    omegas = np.asarray(omegas, dtype=float)
+    values = np.empty(omegas.shape)
+    finite = np.isfinite(omegas)
+    values[~finite] = float(np.linalg.norm(D, 2)) if D.size else 0.0
+    if finite.any():
+        n = A.shape[0]
+        shifted = 1j * omegas[finite, None, None] * np.eye(n) - A
+        responses = C @ np.linalg.solve(shifted, np.broadcast_to(B, (shifted.shape[0], *B.shape)))
+        values[finite] = np.linalg.svd(responses + D, compute_uv=False)[:, 0]
+    return values

@@ -32,9 +32,14 @@ def balancing_factors(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60) -> N
         rows = np.sqrt(off_diagonal.sum(axis=1) + (B * B).sum(axis=1))
         usable = (columns > 0.0) & (rows > 0.0)
         # Every state is rescaled at once (a vectorized Jacobi sweep of Osborne's
-        # iteration); the sweeps repeat until no power of two changes.
+        # iteration), but only where that reduces its row plus column norm by 5 %
+        # (LAPACK's xGEBAL criterion): without it the simultaneous updates can
+        # oscillate between two powers of two and never stop.
         exponent = np.zeros_like(columns)
         exponent[usable] = np.round(0.5 * np.log2(rows[usable] / columns[usable]))
+        factor = 2.0 ** exponent
+        worthwhile = columns * factor + rows / factor < 0.95 * (columns + rows)
+        exponent[~worthwhile] = 0.0
         if not np.any(exponent):
             break
         factor = 2.0 ** exponent

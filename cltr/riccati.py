@@ -33,8 +33,8 @@ from cltr.errors import DimensionError, RiccatiAccuracyError, RiccatiError, Ricc
 from cltr.realization import balancing_factors
 from cltr.validation import Domain, as_matrix, unstable_region
 
-__all__ = ["HamiltonianSpectrum", "RiccatiSolution", "certified_stable", "definiteness",
-           "feasibility_margins", "hamiltonian_spectrum", "Screening", "screen_care",
+__all__ = ["HamiltonianSpectrum", "RiccatiSolution", "Screening", "certified_stable",
+           "definiteness", "feasibility_margins", "hamiltonian_spectrum", "screen_care",
            "solve_care", "solve_dare", "stability_margins"]
 
 Definiteness = Literal["positive definite", "positive semidefinite", "negative semidefinite",

@@ -72,20 +72,16 @@ EPSILONS = tuple(10.0 ** -k for k in range(0, 13))
 PROBES = (len(EPSILONS) - 1, len(EPSILONS) - 4, len(EPSILONS) - 7, len(EPSILONS) - 10, 0)
 
 
-class _Screened(CLTRError):
-    """A screened X (unverified) is not ≥ 0 at one ε, with its margins: not a proof."""
+class _NoSolutionAtEpsError(CLTRError):
+    """(2.6.2-1) at one ε has no X ≥ 0: ``proved`` by a certificate, or by a screening only.
 
-    def __init__(self, message: str, margins: tuple[float | None, ...]) -> None:
+    ``margins`` are X's feasibility margins (:func:`cltr.riccati.feasibility_margins`).
+    """
+
+    def __init__(self, message: str, margins: tuple[float | None, ...], proved: bool) -> None:
         super().__init__(message)
         self.margins = margins
-
-
-class _Refuted(CLTRError):
-    """(2.6.2-1) has no stabilizing X ≥ 0 at one ε (a certificate), with X's margins."""
-
-    def __init__(self, message: str, margins: tuple[float | None, ...]) -> None:
-        super().__init__(message)
-        self.margins = margins
+        self.proved = proved
 
 
 @dataclass(frozen=True)
@@ -315,16 +311,17 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                 X = None
             if X is not None and X.definiteness not in ("positive definite",
                                                         "positive semidefinite"):
-                raise _Screened(f"screening: X is {X.definiteness} (not certified)",
-                                feasibility_margins(X))
+                raise _NoSolutionAtEpsError(f"screening: X is {X.definiteness} (not certified)",
+                                            feasibility_margins(X), proved=False)
         if X is None:
             try:
                 X = solve_care(*riccati_matrices(plant, data, eps, weight), require="psd",
                                certify_stability=False, initial=neighbours.get(eps))
             except RiccatiNoSolutionError as exc:
                 # An X negative beyond round-off: its margins tell the search how far.
-                raise _Refuted(str(exc), () if exc.solution is None
-                               else feasibility_margins(exc.solution)) from exc
+                raise _NoSolutionAtEpsError(str(exc), () if exc.solution is None
+                                            else feasibility_margins(exc.solution),
+                                            proved=True) from exc
         neighbours[eps] = X.X
         Kc = scaling.state_gain(state_feedback_gain(data, eps, X.X))
         # The theorem makes A − B2 Kc stable and ‖T_cs‖∞ < γ when X > 0; a failure of
@@ -344,12 +341,12 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         def feasible_at(index: int) -> HinfStateFeedback | None:
             try:
                 return design_at(level, plant, data, EPSILONS[index], screen)
-            except _Refuted as exc:
+            except _NoSolutionAtEpsError as exc:
+                if not exc.proved:
+                    raise
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: proved: {exc}"
                 margins[index] = exc.margins
                 return None
-            except _Screened:
-                raise
             except CLTRError as exc:
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
                 return None
@@ -358,7 +355,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         for index in PROBES:
             try:
                 design = feasible_at(index)
-            except _Screened as exc:
+            except _NoSolutionAtEpsError as exc:       # a screening only
                 if index == PROBES[0]:
                     # Larger ε only strengthens both ε-terms: a screening that fails at
                     # the smallest ε stops here (undecided, with its margins; the
