@@ -338,9 +338,9 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         reasons: dict[int, str] = {}
         margins: dict[int, tuple[float | None, ...]] = {}
 
-        def feasible_at(index: int) -> HinfStateFeedback | None:
+        def feasible_at(index: int, screened: bool = screen) -> HinfStateFeedback | None:
             try:
-                return design_at(level, plant, data, EPSILONS[index], screen)
+                return design_at(level, plant, data, EPSILONS[index], screened)
             except _NoSolutionAtEpsError as exc:
                 if not exc.proved:
                     raise
@@ -349,6 +349,12 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                 return None
             except CLTRError as exc:
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
+                return None
+
+        def screened_at(index: int) -> HinfStateFeedback | None:
+            try:
+                return feasible_at(index, screened=True)
+            except _NoSolutionAtEpsError:
                 return None
 
         found = None
@@ -382,27 +388,32 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
             return found[1]
         # Step (4): the largest ε of the grid that works. Larger ε only strengthens
         # both ε-terms of (2.6.2-1), so a galloping search goes up the grid from the ε
-        # found (steps 1, 2, 4, … grid places) and bisects the last gap; near the
-        # optimum only the smallest ε work and it ends after one more solve.
+        # found (steps 1, 2, 4, … grid places) and bisects the last gap, with screened
+        # solutions; near the optimum only the smallest ε work and it ends after one
+        # more screening. The ε it picks is then solved and verified in full.
         index, works = found[0], {found[0]: found[1]}
         failed, step = -1, 1
         while index > 0:
             trial = max(index - step, 0)
-            candidate = feasible_at(trial)
+            candidate = screened_at(trial)
             if candidate is None:
                 failed = trial
                 break
             works[trial], index, step = candidate, trial, 2 * step
         while failed + 1 < index:
             middle = (failed + 1 + index) // 2
-            candidate = feasible_at(middle)
+            candidate = screened_at(middle)
             if candidate is None:
                 failed = middle
             else:
                 works[middle], index = candidate, middle
-        # The returned design gets its norm computed exactly (smallest ε last).
+        # The returned design is verified in full and its norm computed exactly
+        # (largest ε first, the verified ε of the probes last).
+        norm = float("nan")
         for trial in sorted(works):
-            candidate = works[trial]
+            candidate = works[trial] if trial == found[0] else feasible_at(trial)
+            if candidate is None:
+                continue
             closed = P.state_feedback_closed_loop(candidate.Kc)
             norm = hinf_norm(closed).norm
             if norm < level:
