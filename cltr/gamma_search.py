@@ -37,7 +37,6 @@ from dataclasses import dataclass
 from typing import Generic, Literal, TypeVar
 
 import numpy as np
-from scipy.optimize import brentq
 
 from cltr.errors import (
     CLTRError,
@@ -122,7 +121,7 @@ def _check_tol(tol: float) -> float:
 
 
 #: Factor between the levels tried while no bracket [infeasible, feasible] is known.
-BRACKET_FACTOR = 16.0
+BRACKET_FACTOR = 8.0
 #: Interpolation is used once the bracket's ends are within this factor; wider brackets
 #: are halved geometrically first (a margin far from its zero is not near-linear).
 INTERPOLATION_RATIO = 4.0
@@ -155,7 +154,7 @@ def _extrapolated_zero(points: list[tuple[float, float]]) -> float | None:
 
 def _zero_estimate(trials: list[GammaTrial], kind: int, low: float, high: float
                    ) -> tuple[float, int] | None:
-    """The zero of margin ``kind`` inside (low, high) and the side it came from, or ``None``.
+    """The zero of margin ``kind`` below ``high`` and the side it came from, or ``None``.
 
     The side is +1 for an estimate from infeasible trials (it approaches the zero
     from below), −1 from feasible ones. From the infeasible side first (beyond
@@ -171,7 +170,7 @@ def _zero_estimate(trials: list[GammaTrial], kind: int, low: float, high: float
         return found if found is not None and np.isfinite(found) else None
 
     def inside(estimate: float | None) -> bool:
-        return estimate is not None and low < estimate < high
+        return estimate is not None and estimate < high
 
     beyond = sorted(((t.gamma, value(t)) for t in trials if not t.feasible
                      and value(t) is not None and value(t) < 0), reverse=True)
@@ -195,79 +194,65 @@ def _zero_estimate(trials: list[GammaTrial], kind: int, low: float, high: float
     return None
 
 
-class _InconsistentMarginError(Exception):
-    """A margin whose sign disagrees with its trial's outcome (or is missing): stop Brent."""
-
-
-def _sign_change(trials: list[GammaTrial], low: float, high: float) -> int | None:
-    """A margin negative at the (not feasible) end ``low`` and positive at ``high``."""
-    ends = {t.gamma: t for t in trials if t.gamma in (low, high)}
-    if low not in ends or high not in ends or ends[low].feasible:
-        return None
-    below, above = ends[low].margins, ends[high].margins
-    for kind in range(min(len(below), len(above))):
-        if below[kind] is not None and above[kind] is not None and below[kind] <= 0 <= above[kind]:
-            return kind
-    return None
-
-
-def _interpolated(trials: list[GammaTrial], low: float, high: float, step: float
-                  ) -> float | None:
-    """The next level from the margins' zero estimates inside (low, high), or ``None``.
+def _interpolated(trials: list[GammaTrial], low: float, high: float
+                  ) -> tuple[float, int] | None:
+    """The largest of the margins' zero estimates below ``high``, with its side, or ``None``.
 
     Each margin belongs to one condition; as γ falls the first condition to fail
-    bounds it, so the largest of their zeros is the estimate of the optimum. It is
-    moved by the factor (1 + ``step``) past the estimate, away from the side it was
-    interpolated from, so that a good estimate lands on the other side of the
-    optimum and closes the bracket; the result stays ``step`` inside the bracket.
+    bounds it, so the largest of their zeros is the estimate of the optimum.
     """
     kinds = max((len(t.margins) for t in trials), default=0)
     estimates = [e for kind in range(kinds)
                  if (e := _zero_estimate(trials, kind, low, high)) is not None]
-    if not estimates:
-        return None
-    estimate, side = max(estimates)
-    moved = estimate * (1.0 + step) ** side
-    if side < 0 and moved <= low * (1.0 + step):
-        return None       # a zero at the proved-infeasible end: the model has failed here
-    return min(max(moved, low * (1.0 + step)), high / (1.0 + step))
+    return max(estimates) if estimates else None
+
+
+#: Trials an interpolating iteration may take without halving the bracket before a
+#: bisection step is forced.
+PATIENCE = 3
 
 
 def _close(trials: list[GammaTrial], low: float, high: float, best: Result, tol: float,
-           run: Callable[[float], Result | None], margin_at: Callable[[int, float], float],
-           bracket: dict) -> tuple[float, float, Result]:
+           run: Callable[[float], Result | None]) -> tuple[float, float, Result]:
     """Narrow [low, high] to relative width ``tol``.
 
-    Brent's method on a margin that changes sign across the bracket, else
-    interpolation with a bisection safeguard.
+    Interpolation of the margins (:func:`_interpolated`), the next level moved by
+    the factor (1 + tol/3) past the estimate, away from the side it came from, so
+    that a good estimate lands on the other side and closes the bracket; an
+    estimate from the infeasible side at or below ``low`` gives one closing test
+    low·(1 + 0.9·tol). A geometric bisection step is taken whenever no estimate is
+    usable, the bracket is wider than ``INTERPOLATION_RATIO``, or ``PATIENCE``
+    trials have not halved it.
     """
-    step = tol / 3.0                       # the smallest move away from a bracket end
+    step = tol / 3.0
     widths: list[float] = []
+    closing = False                        # whether the last trial was a closing test
     while high > low * (1.0 + tol):
-        kind = None if low <= 0 or high > INTERPOLATION_RATIO * low else _sign_change(
-            trials, low, high)
-        if kind is not None:
-            # Brent's method on the margin that changes sign across the bracket: each
-            # of its evaluations is a trial, and it stops when the bracket is within tol.
-            try:
-                brentq(lambda gamma, kind=kind: margin_at(kind, gamma), low, high, xtol=1e-300,
-                       rtol=0.9 * tol, maxiter=len(trials) + 200)
-            except _InconsistentMarginError:
-                pass                       # a margin that disagrees with its outcome
-            low, high, best = bracket["low"], bracket["high"], bracket["best"]
-            continue
         widths.append(float(np.log(high / low)) if low > 0 else np.inf)
-        stalled = len(widths) >= 3 and widths[-1] > 0.5 * widths[-3]
+        stalled = len(widths) > PATIENCE and widths[-1] > 0.5 * widths[-1 - PATIENCE]
         wide = low <= 0 or high > INTERPOLATION_RATIO * low
-        estimate = None if stalled or wide else _interpolated(trials, low, high, step)
-        if estimate is None:
-            estimate = float(np.sqrt(low * high)) if low > 0 else high / 2.0
-        candidate = run(estimate)
+        found = None if stalled or wide else _interpolated(trials, low, high)
+        level = None
+        if found is not None:
+            # Past the estimate, away from the side it came from, so that a good
+            # estimate lands on the other side and closes the bracket.
+            estimate, side = found
+            moved = estimate * (1.0 + step) ** side
+            if moved > low * (1.0 + step):
+                level = min(moved, high / (1.0 + step))
+            elif side > 0 and not closing:
+                # The infeasible side's model puts the optimum at or below low, among
+                # levels that are not feasible: one closing test just above it.
+                level = low * (1.0 + 0.9 * tol)
+        closing = level is not None and found is not None and level == low * (1.0 + 0.9 * tol)
+        if level is None:
+            level = float(np.sqrt(low * high)) if low > 0 else high / 2.0
+            widths.clear()                 # a bisection restarts the patience count
+        candidate = run(level)
         if candidate is None:
-            low = estimate
+            low = level
         else:
-            high, best = estimate, candidate
-        bracket.update(low=low, high=high, best=best)
+            high, best = level, candidate
     return low, high, best
 
 
@@ -375,29 +360,8 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
             high, best, probe = probe, candidate, probe / BRACKET_FACTOR
         else:
             low = max(lower, probe)
-    bracket = {"low": low, "high": high, "best": best}
-
-    def margin_at(kind: int, gamma: float) -> float:
-        """Brent's function: margin ``kind`` at γ, from the log or a new trial."""
-        trial = next((t for t in trials if t.gamma == gamma), None)
-        if trial is None:
-            candidate = run(gamma)
-            trial = trials[-1]
-            if candidate is None:
-                bracket["low"] = max(bracket["low"], gamma)
-            elif gamma < bracket["high"]:
-                bracket["high"], bracket["best"] = gamma, candidate
-        value = trial.margins[kind] if len(trial.margins) > kind else None
-        consistent = value is not None and np.isfinite(value) and (
-            value >= 0 if trial.feasible else value <= 0)
-        if not consistent:
-            raise _InconsistentMarginError
-        # A zero is on the side its outcome says (Brent would stop at it otherwise).
-        tiny = np.finfo(float).tiny
-        return max(float(value), tiny) if trial.feasible else min(float(value), -tiny)
-
     while True:
-        low, high, best = _close(trials, low, high, best, tol, run, margin_at, bracket)
+        low, high, best = _close(trials, low, high, best, tol, run)
         if prove is None or test is prove or low <= lower or any(
                 t.gamma == low and t.outcome == "infeasible" for t in trials):
             break
@@ -417,7 +381,6 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
         trials.append(GammaTrial(low, "feasible", "full test: feasible after all"))
         test = prove
         high, best, low = low, candidate, max(proved)
-        bracket.update(low=low, high=high, best=best)
     return GammaSearch(gamma=high, result=best, trials=tuple(trials), lower=lower,
                        gamma_lower=max(proved))
 

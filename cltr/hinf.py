@@ -35,7 +35,7 @@ from cltr.errors import (
 from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gamma
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
-from cltr.norms import hinf_norm
+from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import (
     RiccatiSolution,
     Screening,
@@ -324,13 +324,17 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
             at_level, unit, P.nu, P.ny, neighbour[-1] if neighbour else None, screen)
         neighbour.append((X.X, Y.X))
         coupling[level] = 1.0 - radius / unit**2
-        if not exact:
-            # A search trial: X, Y ≥ 0 and ρ(XY) < γ², the theorem's conditions
+        definite = all(S.definiteness == "positive definite" for S in (X, Y))
+        if not exact and definite:
+            # A search trial: X, Y > 0 and ρ(XY) < γ², the theorem's conditions
             # (screened, or verified when the screening was unusable); only the
             # returned design's loop is built and its norm computed (confirm_gamma).
             return HinfDesign(gamma=level, controller=controller, X=X, Y=Y,
                               spectral_radius=radius, closed_loop=None,
                               closed_loop_norm=float("nan"), trials=())
+        if controller is None:             # screened, X or Y only ≥ 0: build the loop
+            controller, X, Y, radius = _central_controller(
+                at_level, unit, P.nu, P.ny, neighbour[-1], screen=False)
         if np.any(at_level.D22):
             controller = ct.feedback(controller, ct.ss([], [], [], at_level.D22))
         controller = scaling.controller(ct.ss(
@@ -341,6 +345,13 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         # ‖T_zw‖∞ < γ: a failure of either here is round-off, not a proof.
         if not is_stable(closed):
             raise UndecidedGammaError(f"γ = {level:.6g}: the closed loop is not stable")
+        if not exact:
+            # X or Y only ≥ 0: the theorem says nothing; test the norm directly.
+            if not hinf_norm_below(closed, level):
+                raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ is not below γ")
+            return HinfDesign(gamma=level, controller=controller, X=X, Y=Y,
+                              spectral_radius=radius, closed_loop=closed,
+                              closed_loop_norm=float("nan"), trials=())
         norm = hinf_norm(closed).norm
         if not norm < level:
             raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not below γ")

@@ -45,7 +45,7 @@ from cltr.errors import (
 )
 from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gamma
 from cltr.generalized import GeneralizedPlant, require_generalized
-from cltr.norms import hinf_norm
+from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import (
     RiccatiSolution,
     Screening,
@@ -246,7 +246,9 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     undecided (:class:`~cltr.errors.UndecidedGammaError`).
 
     Cost: one Riccati solve per γ of the search. A search trial checks the
-    theorem's conditions (X verified ≥ 0, A − B₂K_c stable) and reports X's
+    theorem's conditions (X > 0 and stabilizing, A − B₂K_c stable; where X is only
+    ≥ 0 the theorem says nothing and ‖T_cs‖∞ < γ is tested by one Hamiltonian
+    eigenvalue problem, :func:`cltr.norms.hinf_norm_below`) and reports X's
     margins (:func:`cltr.riccati.feasibility_margins`), which the secant steps of
     :func:`cltr.gamma_search.search_gamma` interpolate; only the returned design
     gets its ‖T_cs‖∞ computed exactly (:func:`cltr.gamma_search.confirm_gamma`).
@@ -328,7 +330,15 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         # either with a verified X is round-off, not a proof.
         if unstable_region(np.linalg.eigvals(P.A - P.B2 @ Kc), "continuous").any():
             raise UndecidedGammaError("A − B2 Kc is not stable (round-off at a verified X)")
-        # The theorem's conditions only; the returned design's norm is computed exactly.
+        # X > 0 and stabilizing: the theorem gives ‖T_cs‖∞ < γ. X only ≥ 0 (near the
+        # optimum, or where X is singular over a range of γ) proves nothing: the norm
+        # is tested directly, by one Hamiltonian eigenvalue problem.
+        theorem = X.definiteness == "positive definite" and (
+            X.stable if isinstance(X, Screening) else X.stabilizing)
+        if not theorem and not hinf_norm_below(P.state_feedback_closed_loop(Kc), level):
+            raise UndecidedGammaError("‖T_cs‖∞ is not below γ although X ≥ 0 (X is singular "
+                                      "or its stability uncertified)")
+        # The returned design's norm is computed exactly (confirm_gamma).
         return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=None,
                                  closed_loop_norm=float("nan"), data=data, trials=())
 

@@ -21,7 +21,8 @@ What is timed:
    ‖T_zw‖∞ of the controller each returns, on the problem without any
    control weight.
 2. Seeded random stable plants with mixed-sensitivity weights, n = 4 … 256.
-3. The floor: the bare scipy Riccati solves of each method for its number of γ steps.
+3. The floor: the bare scipy Riccati solves of each method for its number of γ steps,
+   and one bare solve, the unit in which a whole synthesis's cost is counted.
 4. :func:`cltr.norms.hinf_norm` against slycot's AB13DD and a 10⁴-point grid.
 5. The whole book: ``pytest`` and a cold ``jupyter-book build``.
 6. :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete` against the bilinear route.
@@ -147,9 +148,19 @@ def _exact_level(P: GeneralizedPlant, K: ct.StateSpace) -> dict[str, float]:
     return {"cltr": float(hinf_norm(closed).norm), "linfnorm": float(ct.linfnorm(closed)[0])}
 
 
+def _search_of(design: object) -> object:
+    """The design that carries the γ search (H∞/CLTR: its state feedback)."""
+    return design if getattr(design, "trials", None) else design.state_feedback
+
+
 def _trials(design: object) -> int:
     """Number of γ levels a design's search tried (H∞/CLTR: those of its state feedback)."""
-    return len(getattr(design, "trials", None) or design.state_feedback.trials)
+    return len(_search_of(design).trials)
+
+
+def _gamma_lower(design: object) -> float:
+    """The proved lower end of a design's γ bracket."""
+    return float(_search_of(design).gamma_lower)
 
 
 def _ours(P_sf: GeneralizedPlant, P_dgkf: GeneralizedPlant, reference: GeneralizedPlant,
@@ -159,7 +170,11 @@ def _ours(P_sf: GeneralizedPlant, P_dgkf: GeneralizedPlant, reference: Generaliz
                        ("hinf_state_feedback", lambda: hinf_state_feedback(P_sf, tol=GAMMA_TOL)),
                        ("hinf_dgkf", lambda: hinf_dgkf(P_dgkf, tol=GAMMA_TOL))):
         timing, design = timed(call, repeats)
-        row = {"timing": timing, "gamma": design.gamma, "trials": _trials(design)}
+        row = {"timing": timing, "gamma": design.gamma, "trials": _trials(design),
+               "gamma_lower": _gamma_lower(design)}
+        if name == "hinf_cltr":
+            sf = design.state_feedback
+            row["bare_riccati"] = _bare_solve_time(P_sf, sf.gamma, sf.eps, max(repeats, 5))
         if name == "hinf_state_feedback":
             target = reference.state_feedback_closed_loop(design.Kc)
             row["exact_level"] = {"cltr": hinf_norm(target).norm,
@@ -273,12 +288,14 @@ def size_sweep(sizes: Sequence[int], log: Callable[[str], None]) -> list[dict]:
         for name, method in (("hinf_cltr", hinf_cltr), ("hinf_state_feedback", hinf_state_feedback),
                              ("hinf_dgkf", hinf_dgkf)):
             timing, design = timed(lambda m=method, p=P: m(p, tol=GAMMA_TOL), repeats, warm_up)
-            row[name] = {"timing": timing, "gamma": design.gamma, "trials": _trials(design)}
+            row[name] = {"timing": timing, "gamma": design.gamma, "trials": _trials(design),
+                         "gamma_lower": _gamma_lower(design)}
             if name == "hinf_state_feedback":
                 eps = design.eps
         steps = row["hinf_state_feedback"]["trials"]
-        row["floor_one_riccati"] = steps * _bare_solve_time(P, row["hinf_state_feedback"]["gamma"],
-                                                            eps, max(repeats, 3))
+        row["bare_one_riccati"] = _bare_solve_time(P, row["hinf_state_feedback"]["gamma"], eps,
+                                                   max(repeats, 3))
+        row["floor_one_riccati"] = steps * row["bare_one_riccati"]
         row["floor_two_riccati"] = row["hinf_dgkf"]["trials"] * _bare_dgkf_time(
             P, row["hinf_dgkf"]["gamma"], max(repeats, 3))
         peer = run_peer("hinfsyn", {"P": P.ss, "nmeas": 1, "ncon": 1, "warm_up": warm_up},
