@@ -42,7 +42,7 @@ from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gam
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm
-from cltr.riccati import RiccatiSolution, feasibility_margins, solve_dare
+from cltr.riccati import RiccatiSolution, solve_dare
 
 __all__ = ["DiscreteHinfStateFeedback", "hinf_state_feedback_discrete"]
 
@@ -83,45 +83,33 @@ class DiscreteHinfStateFeedback:
     gamma_lower: float = 0.0
 
 
-def _gain(P: GeneralizedPlant, X: RiccatiSolution, gamma: float
-          ) -> tuple[NDArray, tuple[float | None, ...]]:
-    """K_c from the state-feedback order of the Bellman inequality, and the search's margins.
-
-    The margins are X's (:func:`cltr.riccati.feasibility_margins`) and the smallest
-    eigenvalues of Δ/γ² and N_uu/‖N‖, the two conditions of the discrete theorem;
-    raises (with them) if Δ or N_uu ≤ 0.
-    """
+def _gain(P: GeneralizedPlant, X: NDArray, gamma: float) -> NDArray:
+    """K_c from the state-feedback order of the Bellman inequality; raises if Δ or N_uu ≤ 0."""
     n, nu = P.n, P.nu
     outputs = np.hstack([P.C1, P.D12, P.D11])
     states = np.hstack([P.A, P.B2, P.B1])
-    M = outputs.T @ outputs + states.T @ X.X @ states
+    M = outputs.T @ outputs + states.T @ X @ states
     M[n + nu:, n + nu:] -= gamma**2 * np.eye(P.nw)
     Mvv, Mvw, Mww = M[:n + nu, :n + nu], M[:n + nu, n + nu:], M[n + nu:, n + nu:]
+    _require_positive(-Mww, f"γ = {gamma:.6g}: Δ = γ²I − D11ᵀD11 − B1ᵀXB1", float(
+        np.linalg.norm(M, 2)))
     N = Mvv - Mvw @ np.linalg.solve(Mww, Mvw.T)
     Nuu, Nux = N[n:, n:], N[n:, :n]
-    scale_N = max(float(np.linalg.norm(N, 2)), np.finfo(float).tiny)
-    margins = (*feasibility_margins(X), _smallest(-Mww) / gamma**2, _smallest(Nuu) / scale_N)
-    _require_positive(-Mww, f"γ = {gamma:.6g}: Δ = γ²I − D11ᵀD11 − B1ᵀXB1", float(
-        np.linalg.norm(M, 2)), margins)
-    _require_positive(Nuu, f"γ = {gamma:.6g}: the control Hessian N_uu", scale_N, margins)
-    return np.linalg.solve(Nuu, Nux), margins
+    _require_positive(Nuu, f"γ = {gamma:.6g}: the control Hessian N_uu", float(
+        np.linalg.norm(N, 2)))
+    return np.linalg.solve(Nuu, Nux)
 
 
-def _smallest(M: NDArray) -> float:
-    return float(np.linalg.eigvalsh((M + M.T) / 2).min())
-
-
-def _require_positive(M: NDArray, name: str, scale: float, margins: tuple[float | None, ...]
-                      ) -> None:
+def _require_positive(M: NDArray, name: str, scale: float) -> None:
     """Raise unless M > 0: proved infeasible when clearly not, undecided within round-off."""
-    smallest = _smallest(M)
+    smallest = float(np.linalg.eigvalsh((M + M.T) / 2).min())
     if smallest > 0:
         return
     if smallest < -DEFINITENESS_RTOL * scale:
         raise InfeasibleGammaError(f"{name} is not positive definite (smallest eigenvalue "
-                                   f"{smallest:.3e})", margins)
+                                   f"{smallest:.3e})")
     raise UndecidedGammaError(f"{name} is singular to within round-off (smallest eigenvalue "
-                              f"{smallest:.3e})", margins=margins)
+                              f"{smallest:.3e})")
 
 
 def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None, *,
@@ -129,20 +117,18 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
                                  ) -> DiscreteHinfStateFeedback:
     """Discrete H∞ state feedback u = −K_c x by one discrete Riccati equation.
 
-    During the γ search a level is feasible when the Riccati equation has a
+    During the γ bisection a level is feasible when the Riccati equation has a
     verified stabilizing X ≥ 0 and Δ, N_uu > 0 (the theorem's conditions); the
     final γ is then confirmed by the exact ‖T_zw‖∞ on the unit circle
     (:func:`cltr.norms.hinf_norm`), raised by steps of tol if round-off at the
-    optimum makes it fail (:func:`cltr.gamma_search.confirm_gamma`). The search
-    interpolates X's margins (:func:`cltr.riccati.feasibility_margins`) and those
-    of Δ and N_uu.
+    optimum makes it fail (:func:`cltr.gamma_search.confirm_gamma`).
 
     Parameters
     ----------
     P
         Discrete generalized plant (``dt`` > 0); C₂, D₂₁, D₂₂ are not used.
     gamma
-        The level γ; ``None`` searches for the smallest feasible γ to ``tol``.
+        The level γ; ``None`` bisects for the smallest feasible γ to ``tol``.
     tol
         Relative tolerance of the γ search.
     balance
@@ -177,8 +163,6 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
     # that the result does not depend on units: cltr.generalized.GeneralizedPlant.balanced.
     scaled, scaling = P.solving_form(balance)
 
-    margins: dict[float, tuple[float | None, ...]] = {}     # the search's, at each level
-
     def attempt(level: float, exact: bool = False) -> DiscreteHinfStateFeedback:
         plant, unit = scaling.level_problem(scaled, level)
         B = np.hstack([plant.B1, plant.B2])
@@ -188,13 +172,10 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
             X = solve_dare(plant.A, B, plant.C1.T @ plant.C1, (R + R.T) / 2, plant.C1.T @ D,
                            require="psd")
         except RiccatiNoSolutionError as exc:
-            raise InfeasibleGammaError(
-                f"γ = {level:.6g} (proved): {exc}",
-                () if exc.solution is None else feasibility_margins(exc.solution)) from exc
+            raise InfeasibleGammaError(f"γ = {level:.6g} (proved): {exc}") from exc
         except CLTRError as exc:
             raise UndecidedGammaError(f"γ = {level:.6g}: {exc}") from exc
-        scaled_Kc, margins[level] = _gain(plant, X, unit)
-        Kc = scaling.state_gain(scaled_Kc)
+        Kc = scaling.state_gain(_gain(plant, X.X, unit))
         closed = P.state_feedback_closed_loop(Kc)
         if not is_stable(closed):
             raise UndecidedGammaError(f"γ = {level:.6g}: A − B2 Kc is not stable (round-off)")
@@ -214,7 +195,5 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
                        gamma_lower=lower)
     search = confirm_gamma(lambda level: attempt(level, exact=True),
                            search_gamma(attempt, lower=lower, tol=tol,
-                                        start=scaling.search_start,
-                                        margins=lambda design: margins[design.gamma]),
-                           tol)
+                                        start=scaling.search_start), tol)
     return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)

@@ -86,13 +86,8 @@ class RiccatiNoSolutionError(RiccatiError):
     The certificate stands clear of round-off: a Hamiltonian eigenvalue that is on
     the imaginary axis (isolated from every other eigenvalue by more than its error
     bound, so that it is its own mirror image), or a verified solution whose
-    smallest eigenvalue is negative by more than its error estimate; that
-    solution, if it was the certificate, is ``solution`` (else ``None``).
+    smallest eigenvalue is negative by more than its error estimate.
     """
-
-    def __init__(self, message: str, solution: object | None = None) -> None:
-        super().__init__(message)
-        self.solution = solution
 
 
 class InfeasibleGammaError(CLTRError, ValueError):
@@ -100,14 +95,8 @@ class InfeasibleGammaError(CLTRError, ValueError):
 
     An existence condition fails by more than round-off, or the exact closed-loop
     norm is not below γ. A numerical failure is never reported as this; it is an
-    :class:`UndecidedGammaError`. ``margins`` are the synthesis's feasibility
-    margins at γ where the certificate gives them (one per condition, ``None``
-    for a condition without a value), for the γ search's interpolation.
+    :class:`UndecidedGammaError`.
     """
-
-    def __init__(self, message: str, margins: tuple[float | None, ...] = ()) -> None:
-        super().__init__(message)
-        self.margins = margins
 
 
 class UndecidedGammaError(CLTRError):
@@ -116,17 +105,14 @@ class UndecidedGammaError(CLTRError):
     The solvers failed on every formulation and scaling tried, without a
     certificate either way. ``gamma_lower`` and ``gamma_upper`` bracket the
     optimum as far as it is known (``gamma_upper`` is ``inf`` when no level was
-    proved feasible). ``margins`` are feasibility margins read off an unverified
-    solution, if any, which steer a γ search but prove nothing.
+    proved feasible).
     """
 
     def __init__(self, message: str, gamma_lower: float = 0.0,
-                 gamma_upper: float = float("inf"),
-                 margins: tuple[float | None, ...] = ()) -> None:
+                 gamma_upper: float = float("inf")) -> None:
         super().__init__(message)
         self.gamma_lower = gamma_lower
         self.gamma_upper = gamma_upper
-        self.margins = margins
 
 
 class ConvergenceError(CLTRError):

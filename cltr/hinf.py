@@ -39,7 +39,6 @@ from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import (
     RiccatiSolution,
     Screening,
-    feasibility_margins,
     screen_care,
     solve_care,
 )
@@ -132,25 +131,12 @@ def _normalize(P: GeneralizedPlant, check: bool = True) -> _Normalized:
         u_scale=u_scale, y_scale=y_scale)
 
 
-def _margins(X: RiccatiSolution | Screening | None, Y: RiccatiSolution | Screening | None,
-             coupling: float | None) -> tuple[float | None, ...]:
-    """The DGKF search's margins: those of X and of Y, and the coupling 1 − ρ(XY)/γ²."""
-    parts = [(None, None) if S is None else feasibility_margins(S) for S in (X, Y)]
-    return (*parts[0], *parts[1], coupling)
-
-
-def _verdict(name: str, solve: Callable[[], RiccatiSolution], which: int) -> RiccatiSolution:
-    """A Riccati solution, or the γ verdict its failure supports: proved or undecided.
-
-    ``which`` is 0 for X and 1 for Y: where the slot of its margins goes.
-    """
+def _verdict(name: str, solve: Callable[[], RiccatiSolution]) -> RiccatiSolution:
+    """A Riccati solution, or the γ verdict its failure supports: proved or undecided."""
     try:
         return solve()
     except RiccatiNoSolutionError as exc:
-        found = exc.solution
-        raise InfeasibleGammaError(
-            f"{name} has no solution ≥ 0 (proved): {exc}",
-            _margins(found, None, None) if which == 0 else _margins(None, found, None)) from exc
+        raise InfeasibleGammaError(f"{name} has no solution ≥ 0 (proved): {exc}") from exc
     except RiccatiError as exc:
         raise UndecidedGammaError(f"{name}: {exc}") from exc
 
@@ -160,8 +146,8 @@ def _screened_level(equations: tuple[tuple[NDArray, ...], tuple[NDArray, ...]], 
     """X, Y and ρ(XY) from Hamiltonian Schur forms if both screen as X, Y ≥ 0, stabilizing.
 
     ``None`` if a screening is unusable (the full solvers decide then); a screened
-    X or Y that is indefinite, or ρ(XY) ≥ γ², is reported as undecided with its
-    margins: a screening steers the search but proves nothing.
+    X or Y that is indefinite, or ρ(XY) ≥ γ², is reported as undecided: a
+    screening steers the search but proves nothing.
     """
     X, Y = (screen_care(*equation) for equation in equations)
     if X is None or Y is None or not (X.stable and Y.stable):
@@ -171,8 +157,7 @@ def _screened_level(equations: tuple[tuple[NDArray, ...], tuple[NDArray, ...]], 
     if X.definiteness not in psd or Y.definiteness not in psd or not radius < gamma**2:
         raise UndecidedGammaError(
             f"screening at γ = {gamma:.6g}: X is {X.definiteness}, Y is {Y.definiteness}, "
-            f"ρ(XY)/γ² = {radius / gamma**2:.6g} (not certified)",
-            margins=_margins(X, Y, 1.0 - radius / gamma**2))
+            f"ρ(XY)/γ² = {radius / gamma**2:.6g} (not certified)")
     return X, Y, radius
 
 
@@ -211,9 +196,9 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
         if screened is not None:
             return None, *screened
     X = _verdict("X (2.5.5.2-1)", lambda: solve_care(
-        *equations[0], initial=None if guesses is None else guesses[0]), 0)
+        *equations[0], initial=None if guesses is None else guesses[0]))
     Y = _verdict("Y (2.5.5.2-2)", lambda: solve_care(
-        *equations[1], initial=None if guesses is None else guesses[1]), 1)
+        *equations[1], initial=None if guesses is None else guesses[1]))
     radius = float(np.max(np.abs(np.linalg.eigvals(X.X @ Y.X))))
     if not radius < gamma**2:
         # ρ(XY) is certified ≥ γ² only beyond the relative errors of X and Y.
@@ -222,8 +207,7 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
         margin = 10.0 * error + 1e-10
         message = f"ρ(XY) = {radius:.6g} is not below γ² = {gamma**2:.6g}"
         if radius >= gamma**2 * (1.0 + margin):
-            raise InfeasibleGammaError(message + f" (beyond the relative error {margin:.1e})",
-                                       _margins(X, Y, 1.0 - radius / gamma**2))
+            raise InfeasibleGammaError(message + f" (beyond the relative error {margin:.1e})")
         raise UndecidedGammaError(message + f" but within the relative error {margin:.1e}")
     F = -X.gain                                   # (nw + nu) × n
     L = -Y.gain.T                                 # n × (nz + ny)
@@ -255,11 +239,13 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
               balance: bool = True) -> HinfDesign:
     """Two-Riccati H∞ output feedback: the central controller, or the optimal γ by a search.
 
-    The search (:func:`cltr.gamma_search.search_gamma`) tests each level by the
-    theorem's conditions — X, Y verified ≥ 0 and ρ(XY) < γ² — and interpolates the
-    margins of X and Y (:func:`cltr.riccati.feasibility_margins`) and the
-    coupling margin 1 − ρ(XY)/γ²; the returned controller's loop is built and its
-    ‖T_zw‖∞ computed exactly.
+    The search (:func:`cltr.gamma_search.search_gamma`) screens each level by
+    one ordered Schur form per Riccati equation (:func:`cltr.riccati.screen_care`;
+    the verified solvers where a screening is unusable) and the theorem's
+    conditions — X, Y > 0 and ρ(XY) < γ²; where X or Y is only ≥ 0 the loop is
+    built and ‖T_zw‖∞ < γ tested directly. A rejected screening is undecided, not
+    a proof; the verified test runs once at the final bracket's lower end, and the
+    returned controller's loop is built and its ‖T_zw‖∞ computed exactly.
 
     Parameters
     ----------
@@ -315,7 +301,6 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     normalized = _normalize(scaled)    # the rank tests, on the units-free plant
 
     neighbour: list[tuple[NDArray, NDArray]] = []
-    coupling: dict[float, float] = {}      # 1 − ρ(XY)/γ² at each level tried
 
     def attempt(level: float, exact: bool = False, screen: bool = False) -> HinfDesign:
         plant, unit = scaling.level_problem(scaled, level)
@@ -323,7 +308,6 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         controller, X, Y, radius = _central_controller(
             at_level, unit, P.nu, P.ny, neighbour[-1] if neighbour else None, screen)
         neighbour.append((X.X, Y.X))
-        coupling[level] = 1.0 - radius / unit**2
         definite = all(S.definiteness == "positive definite" for S in (X, Y))
         if not exact and definite:
             # A search trial: X, Y > 0 and ρ(XY) < γ², the theorem's conditions
@@ -365,9 +349,7 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         return replace(design, trials=(GammaTrial(level, "feasible", "feasible"),),
                        gamma_lower=lower)
     search = search_gamma(lambda level: attempt(level, screen=True), lower=lower, tol=tol,
-                          start=scaling.search_start, prove=attempt,
-                          margins=lambda design: _margins(design.X, design.Y,
-                                                          coupling[design.gamma]))
+                          start=scaling.search_start, prove=attempt)
     confirmed = confirm_gamma(lambda level: attempt(level, exact=True), search, tol)
     return replace(confirmed.result, trials=confirmed.trials, gamma_lower=confirmed.gamma_lower)
 

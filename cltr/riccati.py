@@ -34,7 +34,7 @@ from cltr.realization import balancing_factors
 from cltr.validation import Domain, as_matrix, unstable_region
 
 __all__ = ["HamiltonianSpectrum", "RiccatiSolution", "Screening", "certified_stable",
-           "definiteness", "feasibility_margins", "hamiltonian_spectrum", "screen_care",
+           "definiteness", "hamiltonian_spectrum", "screen_care",
            "solve_care", "solve_dare", "stability_margins"]
 
 Definiteness = Literal["positive definite", "positive semidefinite", "negative semidefinite",
@@ -156,48 +156,6 @@ class RiccatiSolution:
     definiteness: Definiteness
     min_eigenvalue: float
     domain: Domain
-
-
-def feasibility_margins(solution: RiccatiSolution | Screening) -> tuple[float | None, float]:
-    """Two smooth margins of an H∞ Riccati solution that cross zero where a γ stops working.
-
-    - *growth*: the smallest eigenvalue of X⁻¹ continued through the blow-up of X,
-      1/λ_max(X) for X ≥ 0 and 1/λ_min(X) for X negative beyond round-off. Where
-      X blows up as γ falls, λ_max(X) → +∞ and returns from −∞, so this passes
-      through zero linearly in γ.
-    - *axis*: the squared distance of the closed loop's eigenvalues from the
-      stability boundary, (min |Re λ| / max |λ|)² (continuous) or
-      (1 − max |λ|)² (discrete). Where two Hamiltonian eigenvalues meet on the
-      boundary as γ falls, the distance shrinks like the square root of the
-      distance to that γ, so its square is linear in γ.
-
-    The growth margin is ``None`` when X is zero to within its error estimate (or
-    below 10⁻¹⁰).
-    The γ searches interpolate them (:func:`cltr.gamma_search.search_gamma`);
-    they choose where to test, never an outcome.
-
-    Examples
-    --------
-    >>> sol = solve_care([[-1.0]], [[1.0]], [[3.0]], [[1.0]])        # X = 1, A − BK = −2
-    >>> tuple(round(m, 12) for m in feasibility_margins(sol))
-    (1.0, 1.0)
-    """
-    values = np.linalg.eigvalsh(solution.X) if solution.X.size else np.zeros(1)
-    growth: float | None
-    psd = solution.definiteness in ("positive definite", "positive semidefinite")
-    extreme = float(values[-1] if psd else values[0])
-    if np.max(np.abs(values)) <= max(100.0 * solution.forward_error, 1e-10) or extreme == 0:
-        growth = None                          # X = 0 to round-off: no margin to read
-    else:
-        growth = 1.0 / extreme
-    eigenvalues = solution.closed_loop_eigenvalues
-    if not eigenvalues.size:
-        return growth, float("inf")
-    if solution.domain == "continuous":
-        distance = float(np.min(np.abs(eigenvalues.real)) / np.max(np.abs(eigenvalues)))
-    else:
-        distance = float(1.0 - np.max(np.abs(eigenvalues)))
-    return growth, distance**2
 
 
 def definiteness(X: ArrayLike, rtol: float = 1e-10, absolute: float = 0.0) -> Definiteness:
@@ -452,7 +410,7 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
         # The stabilizing solution is unique: a verified one that is negative in some
         # direction by well beyond its error proves there is no solution ≥ 0.
         if require == "psd" and solution.min_eigenvalue < -DEFINITENESS_SAFETY * error:
-            raise RiccatiNoSolutionError(message, solution)
+            raise RiccatiNoSolutionError(message)
         raise RiccatiError(message + " (within round-off of the boundary: undecided)")
     return solution
 

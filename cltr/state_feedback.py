@@ -49,7 +49,6 @@ from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.riccati import (
     RiccatiSolution,
     Screening,
-    feasibility_margins,
     screen_care,
     solve_care,
 )
@@ -73,14 +72,10 @@ PROBES = (len(EPSILONS) - 1, len(EPSILONS) - 4, len(EPSILONS) - 7, len(EPSILONS)
 
 
 class _NoSolutionAtEpsError(CLTRError):
-    """(2.6.2-1) at one ε has no X ≥ 0: ``proved`` by a certificate, or by a screening only.
+    """(2.6.2-1) at one ε has no X ≥ 0: ``proved`` by a certificate, or by a screening only."""
 
-    ``margins`` are X's feasibility margins (:func:`cltr.riccati.feasibility_margins`).
-    """
-
-    def __init__(self, message: str, margins: tuple[float | None, ...], proved: bool) -> None:
+    def __init__(self, message: str, proved: bool) -> None:
         super().__init__(message)
-        self.margins = margins
         self.proved = proved
 
 
@@ -245,16 +240,21 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     the previous γ as the last resort, and if none is verified the level is
     undecided (:class:`~cltr.errors.UndecidedGammaError`).
 
-    Cost: one Riccati solve per γ of the search. A search trial checks the
-    theorem's conditions (X > 0 and stabilizing, A − B₂K_c stable; where X is only
-    ≥ 0 the theorem says nothing and ‖T_cs‖∞ < γ is tested by one Hamiltonian
-    eigenvalue problem, :func:`cltr.norms.hinf_norm_below`) and reports X's
-    margins (:func:`cltr.riccati.feasibility_margins`), which the secant steps of
-    :func:`cltr.gamma_search.search_gamma` interpolate; only the returned design
-    gets its ‖T_cs‖∞ computed exactly (:func:`cltr.gamma_search.confirm_gamma`).
-    At that γ the ε of step (4) is found by going up the grid from the ε the
-    search used until the first failure — usually one more solve, because near
-    the optimum only the smallest ε work.
+    Cost: one Riccati equation per γ of the search, solved cheaply. A search
+    trial screens (2.6.2-1) by one ordered Schur form of its Hamiltonian
+    (:func:`cltr.riccati.screen_care`; the verified solver where the screening
+    is unusable) and checks the theorem's conditions: X > 0 and stabilizing,
+    A − B₂K_c stable; where X is only ≥ 0 the theorem says nothing and
+    ‖T_cs‖∞ < γ is tested by one Hamiltonian eigenvalue problem
+    (:func:`cltr.norms.hinf_norm_below`). A screening that rejects a level is not
+    a proof: the level is undecided, and the verified test is run once at the
+    lower end of the final bracket, so that ``gamma_lower`` is proved. The
+    returned design is solved and verified in full and its ‖T_cs‖∞ computed
+    exactly (:func:`cltr.gamma_search.confirm_gamma`). At that γ the ε of step (4)
+    is found by a galloping scan up the grid from the ε the search used, with
+    screened solutions, stopping at the first failure (usually one more
+    screening, because near the optimum only the smallest ε work); the ε it
+    picks is then verified in full.
 
     Parameters
     ----------
@@ -314,16 +314,13 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
             if X is not None and X.definiteness not in ("positive definite",
                                                         "positive semidefinite"):
                 raise _NoSolutionAtEpsError(f"screening: X is {X.definiteness} (not certified)",
-                                            feasibility_margins(X), proved=False)
+                                            proved=False)
         if X is None:
             try:
                 X = solve_care(*riccati_matrices(plant, data, eps, weight), require="psd",
                                certify_stability=False, initial=neighbours.get(eps))
             except RiccatiNoSolutionError as exc:
-                # An X negative beyond round-off: its margins tell the search how far.
-                raise _NoSolutionAtEpsError(str(exc), () if exc.solution is None
-                                            else feasibility_margins(exc.solution),
-                                            proved=True) from exc
+                raise _NoSolutionAtEpsError(str(exc), proved=True) from exc
         neighbours[eps] = X.X
         Kc = scaling.state_gain(state_feedback_gain(data, eps, X.X))
         # The theorem makes A − B2 Kc stable and ‖T_cs‖∞ < γ when X > 0; a failure of
@@ -346,7 +343,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         plant, unit = scaling.level_problem(scaled, level)
         data = zhou_khargonekar_data(plant, unit)
         reasons: dict[int, str] = {}
-        margins: dict[int, tuple[float | None, ...]] = {}
+        proved: set[int] = set()
 
         def feasible_at(index: int, screened: bool = screen) -> HinfStateFeedback | None:
             try:
@@ -355,7 +352,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                 if not exc.proved:
                     raise
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: proved: {exc}"
-                margins[index] = exc.margins
+                proved.add(index)
                 return None
             except CLTRError as exc:
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
@@ -374,21 +371,20 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
             except _NoSolutionAtEpsError as exc:       # a screening only
                 if index == PROBES[0]:
                     # Larger ε only strengthens both ε-terms: a screening that fails at
-                    # the smallest ε stops here (undecided, with its margins; the
+                    # the smallest ε stops here (undecided; the
                     # search's full test decides at the level it ends on).
                     raise UndecidedGammaError(
-                        f"γ = {level:.6g}: ε={EPSILONS[index]:.0e}: {exc}",
-                        margins=exc.margins) from exc
+                        f"γ = {level:.6g}: ε={EPSILONS[index]:.0e}: {exc}") from exc
                 reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
                 design = None
             if design is not None:
                 found = (index, design)
                 break
-            if index in margins and index == PROBES[0]:
+            if index in proved and index == PROBES[0]:
                 # A certificate at the smallest ε holds for every ε of the grid.
                 raise InfeasibleGammaError(
                     f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any "
-                    f"ε ≥ {EPSILONS[index]:.0e} ({reasons[index]})", margins[index])
+                    f"ε ≥ {EPSILONS[index]:.0e} ({reasons[index]})")
         if found is None:
             raise UndecidedGammaError(
                 f"γ = {level:.6g}: (2.6.2-1) has no verified solution X ≥ 0 for ε = "
@@ -444,7 +440,6 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         search = confirm_gamma(lambda level: attempt(level, exact=True),
                                search_gamma(lambda level: attempt(level, screen=True),
                                             lower=lower, tol=tol, describe=describe,
-                                            margins=lambda design: feasibility_margins(design.X),
                                             prove=attempt, start=scaling.search_start), tol)
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
         findings = P.axis_zero_findings(measured=False)

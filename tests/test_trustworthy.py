@@ -233,31 +233,18 @@ def test_search_concludes_only_from_proofs():
     assert info.value.gamma_lower == 0.5
 
 
-def test_margins_steer_but_never_decide():
-    """A margin that lies (wrong sign, wrong zero) costs trials, never a wrong verdict."""
-    def attempt(gamma):
-        if gamma < 2.0:
-            raise InfeasibleGammaError("proved", (1.0,))        # positive: inconsistent
-        return gamma
-    search = search_gamma(attempt, lower=0.0, tol=1e-6, margins=lambda g: (g - 3.0,))
-    assert 2.0 <= search.gamma < 2.0 * (1 + 1e-6)
-    assert search.gamma_lower == max(t.gamma for t in search.trials if t.outcome == "infeasible")
-    assert all(attempt(t.gamma) for t in search.trials if t.feasible)
-
-
 def test_screened_levels_are_proved_at_the_end():
     """A screening attempt reports failures as undecided; prove() certifies the low end."""
     def screen(gamma):
         if gamma < 2.0:
-            raise UndecidedGammaError("screened, not certified", margins=(gamma - 2.0,))
+            raise UndecidedGammaError("screened, not certified")
         return gamma
 
     def prove(gamma):
         if gamma < 2.0:
-            raise InfeasibleGammaError("proved", (gamma - 2.0,))
+            raise InfeasibleGammaError("proved")
         return gamma
-    search = search_gamma(screen, lower=0.0, tol=1e-6, margins=lambda g: (g - 2.0,),
-                          prove=prove)
+    search = search_gamma(screen, lower=0.0, tol=1e-6, prove=prove)
     assert abs(search.gamma - 2.0) < 2e-6
     last = search.trials[-1]
     assert last.outcome == "infeasible" and last.reason.startswith("full test")
