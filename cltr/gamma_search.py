@@ -108,6 +108,45 @@ def _check_tol(tol: float) -> float:
 
 #: Factor between the levels tried while no bracket [infeasible, feasible] is known.
 BRACKET_FACTOR = 4.0
+#: A downward bracket ends this factor below its first feasible level: there the
+#: optimum is taken to be γ = 0.
+FLOOR = 1e-12
+
+
+#: How many of the levels a screening rejected, from the top, the full test tries to
+#: prove infeasible before the search gives up proving its lower end.
+PROOF_ATTEMPTS = 3
+
+
+def _prove_below(trials: list[GammaTrial], proved: list[float],
+                 prove: Callable[[float], Result], low: float, lower: float, max_trials: int
+                 ) -> tuple[float, Result] | None:
+    """Prove the bracket's lower end with the full test, walking down the screened levels.
+
+    The levels at or below ``low`` that were not feasible and not proved are tried
+    from the top, ``PROOF_ATTEMPTS`` at most, until one is proved infeasible (its
+    trial and ``proved`` are updated) or reaches a proved level. Returns the level
+    and design if the full test finds one of them feasible after all, else ``None``.
+    """
+    if low <= lower or low <= max(proved):
+        return None
+    unproved = sorted({t.gamma for t in trials if not t.feasible and max(proved) < t.gamma <= low},
+                      reverse=True)
+    for level in unproved[:PROOF_ATTEMPTS]:
+        if len(trials) >= max_trials:
+            raise ConvergenceError(f"γ search used {max_trials} trials without converging")
+        try:
+            candidate = prove(level)
+        except InfeasibleGammaError as exc:
+            trials.append(GammaTrial(level, "infeasible", f"full test: {exc}"))
+            proved.append(level)
+            return None
+        except CLTRError as exc:
+            trials.append(GammaTrial(level, "undecided", f"full test: {exc}"))
+            continue
+        trials.append(GammaTrial(level, "feasible", "full test: feasible after all"))
+        return level, candidate
+    return None
 
 
 def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float,
@@ -123,9 +162,10 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
 
     ``prove`` is the full test, for an ``attempt`` that only screens levels (and
     reports a failed screening as undecided): once the bracket is closed it is run
-    at the bracket's lower end, so that ``gamma_lower`` is proved there; if it
-    finds that level feasible after all, the search goes on below it with the
-    full test alone.
+    at the bracket's lower end, so that ``gamma_lower`` is proved there, and, while
+    that is undecided, at the next screened levels below (``PROOF_ATTEMPTS`` in
+    all); if it finds a level feasible after all, the search goes on below it
+    with the full test alone.
 
     ``start`` is the first level tried (default max(1, 2·lower)); the syntheses
     pass the level the plant's units suggest, so that a plant whose z is in
@@ -189,7 +229,7 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
             low, high = high, high * BRACKET_FACTOR
             best = run(high)
     else:                                  # bracket downwards: high was feasible
-        floor = 1e-12 * high               # an optimum γ = 0 ends the bracket here
+        floor = FLOOR * high               # an optimum γ = 0 ends the bracket here
         probe = high / BRACKET_FACTOR
         while probe > lower * (1 + tol) and probe > floor:
             candidate = run(probe)
@@ -207,25 +247,16 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
                 low = middle
             else:
                 high, best = middle, candidate
-        if prove is None or test is prove or low <= lower or any(
-                t.gamma == low and t.outcome == "infeasible" for t in trials):
+        if prove is None or test is prove:
             break
-        if len(trials) >= max_trials:
-            raise ConvergenceError(f"γ search used {max_trials} trials without converging")
-        try:
-            candidate = prove(low)
-        except InfeasibleGammaError as exc:
-            trials.append(GammaTrial(low, "infeasible", f"full test: {exc}"))
-            proved.append(low)
+        found = _prove_below(trials, proved, prove, low, lower, max_trials)
+        if found is None:
             break
-        except CLTRError as exc:
-            trials.append(GammaTrial(low, "undecided", f"full test: {exc}"))
-            break
-        # The screening was wrong there: go on below with the full test alone, from
-        # the largest level proved infeasible.
-        trials.append(GammaTrial(low, "feasible", "full test: feasible after all"))
+        # The screening was wrong there: go on below with the full test alone, down to
+        # the largest level proved infeasible (or the floor an optimum γ = 0 ends at).
+        level, candidate = found
         test = prove
-        high, best, low = low, candidate, max(proved)
+        high, best, low = level, candidate, max(max(proved), FLOOR * level)
     return GammaSearch(gamma=high, result=best, trials=tuple(trials), lower=lower,
                        gamma_lower=max(proved))
 

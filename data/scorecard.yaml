@@ -770,7 +770,7 @@
   example: large space structure, H∞/CLTR
   issue: 6
   status: deviates
-  measured: "‖K_c‖ = 2.3e15 at the optimal level (tolerance 1e-4) and 2.5e12 at level 1; the printed gain has norm 3.2e9"
+  measured: "‖K_c‖ = 1.9e15 at the optimal level (tolerance 1e-4) and 2.5e12 at level 1; the printed gain has norm 3.2e9"
   reason: "K_c depends on the realization (the toolbox's, mostly lost) and grows without bound as the level approaches the optimum"
   check: appendix_b
 - id: 4.5.4 K_f = B₁

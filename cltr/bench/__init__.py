@@ -23,7 +23,8 @@ What is timed:
 2. Seeded random stable plants with mixed-sensitivity weights, n = 4 … 256.
 3. The floor: the bare scipy Riccati solves of each method for its number of γ steps,
    and one bare solve, the unit in which a whole synthesis's cost is counted.
-4. :func:`cltr.norms.hinf_norm` against slycot's AB13DD and a 10⁴-point grid.
+4. :func:`cltr.norms.hinf_norm` against slycot's AB13DD and a 10⁴-point grid, on four
+   systems and on seeded random lightly damped systems of order 4 … 64.
 5. The whole book: ``pytest`` and a cold ``jupyter-book build``.
 6. :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete` against the bilinear route.
 """
@@ -64,8 +65,8 @@ from cltr.thesis.plants import (
     lss_weights,
 )
 
-__all__ = ["GAMMA_TOL", "SIZES", "main", "peer_controller", "random_mixed_sensitivity_plant",
-           "run_peer", "timed"]
+__all__ = ["GAMMA_TOL", "NORM_SIZES", "SIZES", "main", "norm_sizes", "peer_controller",
+           "random_mixed_sensitivity_plant", "random_stable_system", "run_peer", "timed"]
 
 GAMMA_TOL = 1e-4
 SIZES = (4, 8, 16, 32, 64, 128, 256)
@@ -351,6 +352,39 @@ def norm_comparison(repeats: int) -> list[dict]:
     return rows
 
 
+#: Orders of the random systems on which hinf_norm and AB13DD are timed.
+NORM_SIZES = (4, 8, 16, 32, 64)
+
+
+def random_stable_system(n: int, seed: int) -> ct.StateSpace:
+    """A seeded random stable 2×2 system of order n with lightly damped modes (ζ ≥ 10⁻³)."""
+    rng = np.random.default_rng(seed)
+    pairs = n // 2
+    frequencies = np.exp(rng.uniform(np.log(0.1), np.log(100.0), pairs))
+    damping = np.exp(rng.uniform(np.log(1e-3), np.log(0.5), pairs))
+    blocks = [np.array([[-z * w, w * np.sqrt(1 - z * z)], [-w * np.sqrt(1 - z * z), -z * w]])
+              for w, z in zip(frequencies, damping, strict=True)]
+    if n % 2:
+        blocks.append(np.array([[-rng.uniform(0.1, 10.0)]]))
+    A = sla.block_diag(*blocks)
+    T = rng.standard_normal((n, n))                       # a non-normal realization
+    A = np.linalg.solve(T, A @ T)
+    return ct.ss(A, rng.standard_normal((n, 2)), rng.standard_normal((2, n)),
+                 0.1 * rng.standard_normal((2, 2)))
+
+
+def norm_sizes(repeats: int) -> list[dict]:
+    """:func:`cltr.norms.hinf_norm` against AB13DD on :func:`random_stable_system` of each order."""
+    rows = []
+    for n in NORM_SIZES:
+        system = random_stable_system(n, seed=n)
+        ours_time, ours = timed(lambda s=system: hinf_norm(s).norm, repeats)
+        peer_time, peer = timed(lambda s=system: float(ct.linfnorm(s)[0]), repeats)
+        rows.append({"n": n, "cltr": {"timing": ours_time, "norm": ours},
+                     "control.linfnorm": {"timing": peer_time, "norm": peer}})
+    return rows
+
+
 # ----------------------------------------------------------------------------- discrete
 
 def discrete_routes(sizes: Sequence[int], repeats: int) -> list[dict]:
@@ -430,6 +464,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     results["discrete"] = discrete_routes((4, 16, 64), repeats=3)
     log("H∞ norms")
     results["norms"] = norm_comparison(repeats=3)
+    results["norm_sizes"] = norm_sizes(repeats=5)
     sizes = [n for n in SIZES if not args.quick or n <= 64]
     results["sizes"] = size_sweep(sizes, log)
     for name in ("hinf_cltr", "hinf_state_feedback", "hinf_dgkf"):
