@@ -1,7 +1,9 @@
 """How many γ levels the searches test: the bench problems and a hold-out set.
 
 Run ``python -m cltr.bench.search_tests``. It prints, for every search, the
-number of levels tried to reach relative tolerance 10⁻⁴ and the totals. The
+number of levels tried to reach relative tolerance 10⁻⁴ and the totals, and
+writes them to ``data/bench/search_tests.json`` (``--out``), which the book's
+performance page shows. The
 hold-out set is twelve seeded random stable SISO plants (orders 2–11) under
 randomly drawn mixed-sensitivity weights, each searched by
 :func:`cltr.state_feedback.hinf_state_feedback` and :func:`cltr.hinf.hinf_dgkf`:
@@ -11,6 +13,12 @@ be judged on problems it was not tuned to.
 
 from __future__ import annotations
 
+import argparse
+import json
+import subprocess
+from collections.abc import Sequence
+from pathlib import Path
+
 import control as ct
 import numpy as np
 
@@ -18,6 +26,7 @@ from cltr.bench import GAMMA_TOL, random_mixed_sensitivity_plant
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
 from cltr.state_feedback import hinf_state_feedback
+from cltr.thesis.data_paths import data_dir
 from cltr.thesis.plants import (
     hydraulic_actuator,
     hydraulic_weights,
@@ -57,19 +66,32 @@ def bench_problems() -> dict[str, tuple[GeneralizedPlant, GeneralizedPlant]]:
     return problems
 
 
-def main() -> int:
-    """Print the number of levels each search tests, and the totals per set."""
+def main(argv: Sequence[str] | None = None) -> int:
+    """Print the number of levels each search tests and the totals per set; write the JSON."""
+    parser = argparse.ArgumentParser(prog="python -m cltr.bench.search_tests",
+                                     description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", type=Path, default=data_dir() / "bench" / "search_tests.json")
+    args = parser.parse_args(argv)
     sets = {"bench": bench_problems(),
             "hold-out": {name: (P, P) for name, P in hold_out_problems().items()}}
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
+                            text=True, cwd=Path(__file__).parent).stdout.strip()
+    results: dict[str, object] = {"commit": commit or "unknown", "sets": {}}
     for label, problems in sets.items():
-        counts = []
+        rows = []
         for name, (P_sf, P_dgkf) in problems.items():
-            sf = len(hinf_state_feedback(P_sf, tol=GAMMA_TOL).trials)
-            dgkf = len(hinf_dgkf(P_dgkf, tol=GAMMA_TOL).trials)
-            counts += [sf, dgkf]
-            print(f"{label:8s} {name:24s} hinf_state_feedback {sf:3d}  hinf_dgkf {dgkf:3d}")
+            row = {"problem": name,
+                   "hinf_state_feedback": len(hinf_state_feedback(P_sf, tol=GAMMA_TOL).trials),
+                   "hinf_dgkf": len(hinf_dgkf(P_dgkf, tol=GAMMA_TOL).trials)}
+            rows.append(row)
+            print(f"{label:8s} {name:24s} hinf_state_feedback {row['hinf_state_feedback']:3d}  "
+                  f"hinf_dgkf {row['hinf_dgkf']:3d}")
+        counts = [r[m] for r in rows for m in ("hinf_state_feedback", "hinf_dgkf")]
         print(f"{label}: {len(counts)} searches, {sum(counts)} tests, "
               f"{min(counts)}–{max(counts)} per search")
+        results["sets"][label] = rows
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(results, indent=1) + "\n")
     return 0
 
 
