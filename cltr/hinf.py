@@ -161,6 +161,27 @@ def _screened_level(equations: tuple[tuple[NDArray, ...], tuple[NDArray, ...]], 
     return X, Y, radius
 
 
+def _verified_level(equations: tuple[tuple[NDArray, ...], tuple[NDArray, ...]], gamma: float,
+                    guesses: tuple[NDArray, NDArray] | None
+                    ) -> tuple[RiccatiSolution, RiccatiSolution, float]:
+    """X, Y verified and ρ(XY) < γ², or the verdict (proved or undecided) that fails."""
+    X = _verdict("X (2.5.5.2-1)", lambda: solve_care(
+        *equations[0], initial=None if guesses is None else guesses[0]))
+    Y = _verdict("Y (2.5.5.2-2)", lambda: solve_care(
+        *equations[1], initial=None if guesses is None else guesses[1]))
+    radius = float(np.max(np.abs(np.linalg.eigvals(X.X @ Y.X))))
+    if not radius < gamma**2:
+        # ρ(XY) is certified ≥ γ² only beyond the relative errors of X and Y.
+        error = sum(S.forward_error / max(float(np.linalg.norm(S.X, 2)), np.finfo(float).tiny)
+                    for S in (X, Y))
+        margin = 10.0 * error + 1e-10
+        message = f"ρ(XY) = {radius:.6g} is not below γ² = {gamma**2:.6g}"
+        if radius >= gamma**2 * (1.0 + margin):
+            raise InfeasibleGammaError(message + f" (beyond the relative error {margin:.1e})")
+        raise UndecidedGammaError(message + f" but within the relative error {margin:.1e}")
+    return X, Y, radius
+
+
 def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
                         guesses: tuple[NDArray, NDArray] | None = None, screen: bool = False
                         ) -> tuple[ct.StateSpace | None, RiccatiSolution | Screening,
@@ -169,8 +190,10 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
 
     ``guesses`` are X and Y at a neighbouring γ, Newton's starting points when the
     direct solvers give no verified answer. ``screen`` (for the levels a search
-    only tests) first tries Hamiltonian Schur forms (:func:`cltr.riccati.screen_care`)
-    and, if they are usable, returns their X, Y and ρ(XY) with no controller.
+    only tests) first tries Hamiltonian Schur forms (:func:`cltr.riccati.screen_care`);
+    if they are usable and X, Y > 0 it returns their X, Y and ρ(XY) with no
+    controller (the theorem needs none), and if X or Y is only ≥ 0 it builds the
+    controller from them.
     """
     n, nw, nz = N.A.shape[0], N.B1.shape[1], N.C1.shape[0]
     D11 = N.D11
@@ -191,24 +214,13 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
     Rt = Ddot1 @ Ddot1.T - np.diag(np.r_[np.full(nz, gamma**2), np.zeros(ny)])
     equations = ((N.A, B, N.C1.T @ N.C1, R, N.C1.T @ D1dot),
                  (N.A.T, C.T, N.B1 @ N.B1.T, Rt, N.B1 @ Ddot1.T))
-    if screen:
-        screened = _screened_level(equations, gamma)
-        if screened is not None:
-            return None, *screened
-    X = _verdict("X (2.5.5.2-1)", lambda: solve_care(
-        *equations[0], initial=None if guesses is None else guesses[0]))
-    Y = _verdict("Y (2.5.5.2-2)", lambda: solve_care(
-        *equations[1], initial=None if guesses is None else guesses[1]))
-    radius = float(np.max(np.abs(np.linalg.eigvals(X.X @ Y.X))))
-    if not radius < gamma**2:
-        # ρ(XY) is certified ≥ γ² only beyond the relative errors of X and Y.
-        error = sum(S.forward_error / max(float(np.linalg.norm(S.X, 2)), np.finfo(float).tiny)
-                    for S in (X, Y))
-        margin = 10.0 * error + 1e-10
-        message = f"ρ(XY) = {radius:.6g} is not below γ² = {gamma**2:.6g}"
-        if radius >= gamma**2 * (1.0 + margin):
-            raise InfeasibleGammaError(message + f" (beyond the relative error {margin:.1e})")
-        raise UndecidedGammaError(message + f" but within the relative error {margin:.1e}")
+    screened = _screened_level(equations, gamma) if screen else None
+    if screened is not None:
+        X, Y, radius = screened
+        if X.definiteness == Y.definiteness == "positive definite":
+            return None, X, Y, radius      # the theorem's conditions: no loop needed
+    else:
+        X, Y, radius = _verified_level(equations, gamma, guesses)
     F = -X.gain                                   # (nw + nu) × n
     L = -Y.gain.T                                 # n × (nz + ny)
     F12, F2 = F[nw - ny:nw], F[nw:]
@@ -316,9 +328,6 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
             return HinfDesign(gamma=level, controller=controller, X=X, Y=Y,
                               spectral_radius=radius, closed_loop=None,
                               closed_loop_norm=float("nan"), trials=())
-        if controller is None:             # screened, X or Y only ≥ 0: build the loop
-            controller, X, Y, radius = _central_controller(
-                at_level, unit, P.nu, P.ny, neighbour[-1], screen=False)
         if np.any(at_level.D22):
             controller = ct.feedback(controller, ct.ss([], [], [], at_level.D22))
         controller = scaling.controller(ct.ss(

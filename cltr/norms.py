@@ -245,12 +245,13 @@ def hinf_norm_below(sys: SystemLike, level: float) -> bool:
     """Whether ‖G‖∞ < level for a stable continuous G, decided exactly by one Hamiltonian test.
 
     σ̄(G(jω)) < level at ω = ∞ and at every candidate crossing of the level
-    (near-imaginary eigenvalues of the pencil of :func:`hinf_norm` at γ = level)
-    and every midpoint between them imply σ̄ < level at every ω: σ̄ can only
-    exceed the level between two crossings. One generalized eigenvalue problem
-    instead of the iteration of :func:`hinf_norm`; the γ searches use it. A
-    lightly damped pole whose eigenvalues lie near the axis is a candidate, not
-    a crossing: σ̄ is evaluated there.
+    (near-imaginary eigenvalues of the Hamiltonian of :func:`hinf_norm` at
+    γ = level) and every midpoint between them imply σ̄ < level at every ω: σ̄ can
+    only exceed the level between two crossings. One eigenvalue problem instead
+    of the iteration of :func:`hinf_norm` — of the 2n × 2n Hamiltonian matrix, or
+    of the extended pencil where the matrix's norm is inflated (high gains); the γ
+    searches use it. A lightly damped pole whose eigenvalues lie near the axis is a
+    candidate, not a crossing: σ̄ is evaluated there.
 
     Examples
     --------
@@ -266,7 +267,15 @@ def hinf_norm_below(sys: SystemLike, level: float) -> bool:
     ends = float(np.max(_sigma_max_many(A, B, C, G.D, np.array([0.0, np.inf]))))
     if not ends < level:
         return False
-    return A.shape[0] == 0 or _above(A, B, C, G.D, float(level))[0] is None
+    if A.shape[0] == 0:
+        return True
+    # The Hamiltonian matrix first: a σ̄ above the level it finds is evaluated, so a
+    # proof either way; "none" from it is a proof only when its eigenvalues are
+    # accurate enough (its norm not inflated), else the extended pencil decides.
+    found, certifying = _above(A, B, C, G.D, float(level), pencil=False)
+    if found is None and not certifying:
+        found, _ = _above(A, B, C, G.D, float(level), pencil=True)
+    return found is None
 
 
 #: How many of the least damped poles seed the H∞-norm iteration's lower bound.
