@@ -125,13 +125,15 @@ def _prove_below(trials: list[GammaTrial], proved: list[float],
 
     The levels at or below ``low`` that were not feasible and not proved are tried
     from the top, ``PROOF_ATTEMPTS`` at most, until one is proved infeasible (its
-    trial and ``proved`` are updated) or reaches a proved level. Returns the level
-    and design if the full test finds one of them feasible after all, else ``None``.
+    trial and ``proved`` are updated). A level the full test finds feasible after
+    all becomes the new upper end and the walk goes on below it. Returns the
+    lowest such level and its design, or ``None`` if there was none.
     """
     if low <= lower or low <= max(proved):
         return None
     unproved = sorted({t.gamma for t in trials if not t.feasible and max(proved) < t.gamma <= low},
                       reverse=True)
+    found: tuple[float, Result] | None = None
     for level in unproved[:PROOF_ATTEMPTS]:
         if len(trials) >= max_trials:
             raise ConvergenceError(f"γ search used {max_trials} trials without converging")
@@ -140,13 +142,13 @@ def _prove_below(trials: list[GammaTrial], proved: list[float],
         except InfeasibleGammaError as exc:
             trials.append(GammaTrial(level, "infeasible", f"full test: {exc}"))
             proved.append(level)
-            return None
+            break
         except CLTRError as exc:
             trials.append(GammaTrial(level, "undecided", f"full test: {exc}"))
             continue
         trials.append(GammaTrial(level, "feasible", "full test: feasible after all"))
-        return level, candidate
-    return None
+        found = (level, candidate)
+    return found
 
 
 def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float,
@@ -252,11 +254,13 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
         found = _prove_below(trials, proved, prove, low, lower, max_trials)
         if found is None:
             break
-        # The screening was wrong there: go on below with the full test alone, down to
-        # the largest level proved infeasible (or the floor an optimum γ = 0 ends at).
-        level, candidate = found
+        # The screening was wrong there: the search goes on below the lowest level the
+        # full test found feasible, with the full test alone, from the largest level
+        # below it that is not feasible (or the floor an optimum γ = 0 ends at).
+        high, best = found
         test = prove
-        high, best, low = level, candidate, max(max(proved), FLOOR * level)
+        below = [t.gamma for t in trials if not t.feasible and t.gamma < high]
+        low = max(below, default=FLOOR * high)
     return GammaSearch(gamma=high, result=best, trials=tuple(trials), lower=lower,
                        gamma_lower=max(proved))
 
