@@ -55,7 +55,7 @@ from cltr.riccati import (
 from cltr.validation import as_matrix, unstable_region
 
 __all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "riccati_matrices",
-           "solve_at", "zhou_khargonekar_data"]
+           "solve_at", "state_feedback_gain", "zhou_khargonekar_data"]
 
 #: The ε grid of step (4) of section 2.6.2 (start at ε = 1 and decrease it until
 #: (2.6.2-1) has a positive definite solution): 1, 10⁻¹, …, 10⁻¹².

@@ -18,6 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cltr import (
+    CLTRError,
     GeneralizedPlant,
     InfeasibleGammaError,
     UndecidedGammaError,
@@ -25,6 +26,7 @@ from cltr import (
     hinf_cltr,
     hinf_dgkf,
     hinf_norm,
+    hinf_state_feedback,
     lqg_ltr,
     solve_care,
 )
@@ -32,7 +34,13 @@ from cltr.gamma_search import search_gamma
 from cltr.lti import frequency_response
 from cltr.norms import hinf_norm_below
 from cltr.realization import minimal_realization
-from cltr.riccati import certified_stable, hamiltonian_spectrum
+from cltr.riccati import RiccatiSolution, certified_stable, hamiltonian_spectrum, screen_care
+from cltr.state_feedback import (
+    EPSILONS,
+    riccati_matrices,
+    state_feedback_gain,
+    zhou_khargonekar_data,
+)
 from cltr.thesis.plants import TWO_BY_TWO_H, two_by_two_example
 
 TOL = 1e-4
@@ -334,3 +342,59 @@ def test_discrete_state_feedback_does_not_depend_on_units(exponents):
     base, scaled = hinf_state_feedback_discrete(P), hinf_state_feedback_discrete(Q)
     assert abs(scaled.gamma / 1e3 / base.gamma - 1) <= 2 * TOL
     assert scaled.closed_loop_norm < scaled.gamma and scaled.gamma_lower <= scaled.gamma
+
+
+def test_returned_designs_are_verified_not_screened():
+    """Screenings only steer the search: what a synthesis returns is solved and verified in full."""
+    cltr_design, dgkf_design = BASE["hinf_cltr"], BASE["hinf_dgkf"]
+    for X in (cltr_design.state_feedback.X, dgkf_design.X, dgkf_design.Y):
+        assert isinstance(X, RiccatiSolution) and X.relative_residual < 1e-8
+    assert cltr_design.state_feedback.closed_loop_norm < cltr_design.state_feedback.gamma
+    assert dgkf_design.closed_loop_norm < dgkf_design.gamma
+    # The bracket's lower end is proved by a full test, not by a screening.
+    last_proof = max((t for t in dgkf_design.trials if t.outcome == "infeasible"),
+                     key=lambda t: t.gamma)
+    assert dgkf_design.gamma_lower == last_proof.gamma
+    assert dgkf_design.gamma / dgkf_design.gamma_lower - 1 < 10 * TOL
+
+
+@given(seed=st.integers(0, 10_000))
+@settings(max_examples=25, deadline=None)
+def test_screening_agrees_with_the_verified_solver(seed):
+    """Where both return a solution, the Hamiltonian Schur form's X is scipy's refined X."""
+    rng = np.random.default_rng(seed)
+    n, m = int(rng.integers(1, 7)), int(rng.integers(1, 3))
+    A = rng.standard_normal((n, n))
+    B = rng.standard_normal((n, m))
+    C = rng.standard_normal((n, n))
+    Q = C @ C.T + 1e-3 * np.eye(n)
+    screened = screen_care(A, B, Q, np.eye(m))
+    verified = solve_care(A, B, Q, np.eye(m))
+    assert screened is not None and screened.stable
+    scale = max(float(np.linalg.norm(verified.X, 2)), 1.0)
+    assert np.linalg.norm(screened.X - verified.X, 2) <= 1e-7 * scale
+    assert screened.definiteness == verified.definiteness
+
+
+def test_final_epsilon_is_the_largest_of_the_grid_that_works():
+    """The galloping ε scan picks what the thesis's top-down scan (step (4)) picks."""
+    P = MIXED
+    level = 1.05 * BASE["hinf_cltr"].state_feedback.gamma
+    design = hinf_state_feedback(P, level)
+    largest = next(eps for eps in EPSILONS if _works(P, level, eps))
+    assert design.eps == largest
+
+
+def _works(P: GeneralizedPlant, level: float, eps: float) -> bool:
+    """Step (4) by hand, at one ε: (2.6.2-1) has a verified X ≥ 0 whose gain achieves the level."""
+    scaled, scaling = P.solving_form(True)
+    plant, unit = scaling.level_problem(scaled, level)
+    data = zhou_khargonekar_data(plant, unit)
+    try:
+        X = solve_care(*riccati_matrices(plant, data, eps, np.eye(P.n)), require="psd",
+                       certify_stability=False)
+    except CLTRError:
+        return False
+    Kc = scaling.state_gain(state_feedback_gain(data, eps, X.X))
+    closed = P.state_feedback_closed_loop(Kc)
+    return bool(np.all(closed.poles().real < 0)) and hinf_norm(closed).norm < level
