@@ -224,7 +224,8 @@ def table_4_3() -> FigureData:
     The thesis's K(s) is closed with the Table 4.2 plant, giving its level
     ‖T_zw‖∞; our H∞/CLTR design on the same (transcribed) plant gives the
     optimal level, and its compensator's poles, DC gain and norm are listed
-    beside the thesis's.
+    beside the thesis's. Poles are stored as real parts (``*_poles``) and
+    imaginary parts (``*_poles_imag``), sorted by real then imaginary part.
     """
     thesis_plant = thesis_table_4_2_plant()
     K_thesis = thesis_table_4_3_controller()
@@ -233,8 +234,8 @@ def table_4_3() -> FigureData:
     for label, K in (("thesis", K_thesis), ("ours", ours.controller)):
         closed = thesis_plant.closed_loop(K)
         arrays[f"{label}_level"] = floats(hinf_norm(closed).norm)
-        arrays[f"{label}_poles"] = np.sort(np.asarray(K.poles()).real)
-        arrays[f"{label}_closed_loop_poles"] = np.sort(np.asarray(closed.poles()).real)
+        for key, roots in (("poles", K.poles()), ("closed_loop_poles", closed.poles())):
+            arrays[f"{label}_{key}"], arrays[f"{label}_{key}_imag"] = _sorted_roots(roots)
         arrays[f"{label}_Kc_norm"] = floats(np.abs(K.C).max())
     arrays["ours_Kf"] = ours.Kf.ravel()
     Kc_thesis = -K_thesis.C.ravel()
@@ -251,6 +252,13 @@ def table_4_3() -> FigureData:
     return FigureData(name="table_4_3", title="Table 4.3 State-space matrices for K(s), "
                       "compared by invariants", arrays=arrays, diagnostics=diagnostics,
                       tolerances=tolerances)
+
+
+def _sorted_roots(roots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Real and imaginary parts of ``roots``, sorted by real part, then imaginary part."""
+    roots = np.asarray(roots, dtype=complex)
+    order = np.lexsort((roots.imag, roots.real))
+    return roots.real[order], roots.imag[order]
 
 
 def comparison_4_3_5() -> FigureData:
