@@ -118,14 +118,40 @@ FLOOR = 1e-12
 PROOF_ATTEMPTS = 3
 
 
+def _tried(test: Callable[[float], Result], gamma: float, trials: list[GammaTrial],
+           proved: list[float], max_trials: int, prefix: str = "",
+           describe: Callable[[Result], str] | None = None) -> Result | None:
+    """Run ``test`` at γ and log the trial: the one place where outcomes are classified.
+
+    A certificate (:class:`~cltr.errors.InfeasibleGammaError`) logs *infeasible*
+    and adds γ to ``proved``; any other :class:`~cltr.errors.CLTRError` logs
+    *undecided*; a design logs *feasible* and is returned. ``prefix`` starts the
+    recorded reason.
+    """
+    if len(trials) >= max_trials:
+        raise ConvergenceError(f"γ search used {max_trials} trials without converging")
+    try:
+        result = test(gamma)
+    except InfeasibleGammaError as exc:
+        trials.append(GammaTrial(gamma, "infeasible", f"{prefix}{exc}"))
+        proved.append(gamma)
+        return None
+    except CLTRError as exc:
+        trials.append(GammaTrial(gamma, "undecided", f"{prefix}{exc}"))
+        return None
+    trials.append(GammaTrial(gamma, "feasible",
+                             prefix + (describe(result) if describe else "feasible")))
+    return result
+
+
 def _prove_below(trials: list[GammaTrial], proved: list[float],
-                 prove: Callable[[float], Result], low: float, lower: float, max_trials: int
+                 full: Callable[[float], Result | None], low: float, lower: float
                  ) -> tuple[float, Result] | None:
     """Prove the bracket's lower end with the full test, walking down the screened levels.
 
     The levels at or below ``low`` that were not feasible and not proved are tried
-    from the top, ``PROOF_ATTEMPTS`` at most, until one is proved infeasible (its
-    trial and ``proved`` are updated). A level the full test finds feasible after
+    from the top with ``full`` (the full test, logged), ``PROOF_ATTEMPTS`` at most,
+    until one is proved infeasible. A level the full test finds feasible after
     all becomes the new upper end and the walk goes on below it. Returns the
     lowest such level and its design, or ``None`` if there was none.
     """
@@ -135,19 +161,11 @@ def _prove_below(trials: list[GammaTrial], proved: list[float],
                       reverse=True)
     found: tuple[float, Result] | None = None
     for level in unproved[:PROOF_ATTEMPTS]:
-        if len(trials) >= max_trials:
-            raise ConvergenceError(f"γ search used {max_trials} trials without converging")
-        try:
-            candidate = prove(level)
-        except InfeasibleGammaError as exc:
-            trials.append(GammaTrial(level, "infeasible", f"full test: {exc}"))
-            proved.append(level)
+        candidate = full(level)
+        if trials[-1].outcome == "infeasible":
             break
-        except CLTRError as exc:
-            trials.append(GammaTrial(level, "undecided", f"full test: {exc}"))
-            continue
-        trials.append(GammaTrial(level, "feasible", "full test: feasible after all"))
-        found = (level, candidate)
+        if candidate is not None:
+            found = (level, candidate)
     return found
 
 
@@ -197,19 +215,7 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
     test = attempt                         # becomes prove if a screening proves wrong
 
     def run(gamma: float) -> Result | None:
-        if len(trials) >= max_trials:
-            raise ConvergenceError(f"γ search used {max_trials} trials without converging")
-        try:
-            result = test(gamma)
-        except InfeasibleGammaError as exc:
-            trials.append(GammaTrial(gamma, "infeasible", str(exc)))
-            proved.append(gamma)
-            return None
-        except CLTRError as exc:
-            trials.append(GammaTrial(gamma, "undecided", str(exc)))
-            return None
-        trials.append(GammaTrial(gamma, "feasible", describe(result) if describe else "feasible"))
-        return result
+        return _tried(test, gamma, trials, proved, max_trials, describe=describe)
 
     high = max(start, 2.0 * lower) if start is not None else max(1.0, 2.0 * lower)
     ceiling = GAMMA_CEILING * max(1.0, lower, high)
@@ -251,7 +257,10 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
                 high, best = middle, candidate
         if prove is None or test is prove:
             break
-        found = _prove_below(trials, proved, prove, low, lower, max_trials)
+        found = _prove_below(
+            trials, proved, lambda level: _tried(prove, level, trials, proved, max_trials,
+                                                 "full test: ", lambda _: "feasible after all"),
+            low, lower)
         if found is None:
             break
         # The screening was wrong there: the search goes on below the lowest level the

@@ -212,6 +212,22 @@ class _Evaluation:
     closed_loop: NDArray[np.float64]
     terms: list[NDArray[np.float64]]
 
+    @property
+    def residual_norm(self) -> float:
+        """‖F(X)‖_F."""
+        return float(np.linalg.norm(self.residual, "fro"))
+
+    @property
+    def scale(self) -> float:
+        """The sum of the Frobenius norms of the equation's terms at X."""
+        return sum(float(np.linalg.norm(t, "fro")) for t in self.terms)
+
+    @property
+    def relative_residual(self) -> float:
+        """‖F(X)‖_F over the terms' scale (the residual itself if the scale is 0)."""
+        scale = self.scale
+        return self.residual_norm / scale if scale > 0 else self.residual_norm
+
 
 Evaluator = Callable[[NDArray[np.float64]], _Evaluation]
 Corrector = Callable[[NDArray[np.float64], NDArray[np.float64]], NDArray[np.float64]]
@@ -236,9 +252,8 @@ def _zero_floor(current: _Evaluation) -> float:
     eigenvalues give no scale; there scipy returned ±1.7e-13 against a Newton
     estimate of 6e-14.
     """
-    scale = sum(float(np.linalg.norm(t, "fro")) for t in current.terms)
-    return ZERO_RTOL * scale / max(float(np.linalg.norm(current.closed_loop, "fro")),
-                                   np.finfo(float).tiny)
+    return ZERO_RTOL * current.scale / max(float(np.linalg.norm(current.closed_loop, "fro")),
+                                           np.finfo(float).tiny)
 
 
 @dataclass(frozen=True)
@@ -300,9 +315,7 @@ def screen_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike,
     X = np.linalg.solve(U1.T, U2.T).T
     X = (X + X.T) / 2
     current = _continuous_evaluator(A, B, Q, R, S)(X)
-    norm = float(np.linalg.norm(current.residual, "fro"))
-    scale = sum(float(np.linalg.norm(t, "fro")) for t in current.terms)
-    relative = norm / scale if scale > 0 else norm
+    relative = current.relative_residual
     if not relative <= rtol:
         return None
     eigenvalues = sla.eigvals(T[:n, :n], check_finite=False)
@@ -342,7 +355,7 @@ def _refine(X: NDArray[np.float64], evaluate: Evaluator, correct: Corrector,
         trial = evaluate(candidate)
         step = float(np.linalg.norm(delta, "fro"))
         if not np.all(np.isfinite(candidate)) or (
-                np.linalg.norm(trial.residual) >= np.linalg.norm(current.residual)):
+                trial.residual_norm >= current.residual_norm):
             error = min(error, step)
             break
         X, current, error = candidate, trial, step
@@ -360,8 +373,7 @@ def _newton(X: NDArray[np.float64], evaluate: Evaluator, correct: Corrector,
     X = (X + X.T) / 2
     for _ in range(max_steps):
         current = evaluate(X)
-        scale = sum(float(np.linalg.norm(term, "fro")) for term in current.terms)
-        if float(np.linalg.norm(current.residual, "fro")) <= 1e-14 * max(scale, 1e-300):
+        if current.residual_norm <= 1e-14 * max(current.scale, 1e-300):
             break
         try:
             with warnings.catch_warnings():
@@ -378,9 +390,7 @@ def _newton(X: NDArray[np.float64], evaluate: Evaluator, correct: Corrector,
 def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, domain: Domain,
             require: Requirement, rtol: float, certify: bool = True) -> RiccatiSolution:
     """Check a refined solution and package it, raising where a check fails."""
-    norm = float(np.linalg.norm(current.residual, "fro"))
-    scale = sum(float(np.linalg.norm(t, "fro")) for t in current.terms)
-    relative = norm / scale if scale > 0 else norm
+    norm, relative = current.residual_norm, current.relative_residual
     eigenvalues, margins = _stability(current.closed_loop, domain)
     stabilizing = bool(np.all(margins > 0))
     if not np.isfinite(forward_error):
