@@ -26,15 +26,27 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from cltr.bilinear import w_to_z, z_to_w
+from cltr.diagnostics import recovery_cautions
 from cltr.errors import DimensionError, PlantAssumptionError
 from cltr.generalized import augment
-from cltr.lti import frequency_response, loop_sensitivities
-from cltr.ltr import KalmanEquality, LQRDesign, kalman_equality, lqr_design
-from cltr.norms import hinf_norm, linf_norm
+from cltr.lti import frequency_response, loop_sensitivities, named_controller
+from cltr.ltr import (
+    KalmanEquality,
+    LQRDesign,
+    Side,
+    check_side,
+    kalman_equality,
+    loop_design,
+    lqr_design,
+    non_minimum_phase_cautions,
+    transposed,
+)
+from cltr.norms import hinf_norm
 from cltr.observers import strictly_proper_plant
-from cltr.realization import minimal_realization
-from cltr.recovery import HinfCLTRDesign, hinf_cltr
+from cltr.recovery import HinfCLTRDesign, recovered_design
+from cltr.report import DesignReport
 from cltr.riccati import RiccatiSolution, solve_dare
+from cltr.state_feedback import HinfStateFeedback
 from cltr.validation import (
     SystemLike,
     as_matrix,
@@ -185,9 +197,9 @@ def one_step_delay_compensator(Gz: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -> 
                  np.zeros((m, plant.noutputs)), plant.dt)
 
 
-@dataclass(frozen=True)
-class DiscreteLQGLTR:
-    """A discrete LQG/LTR design.
+@dataclass(frozen=True, repr=False)
+class DiscreteLQGLTR(DesignReport):
+    """A discrete LQG/LTR design, recovered at the plant input or output.
 
     Attributes
     ----------
@@ -196,24 +208,33 @@ class DiscreteLQGLTR:
     Kf
         Current-estimator gain K_fᶠ.
     Kf_predictor
-        K_fᴾ = A K_fᶠ.
+        K_fᴾ = A K_fᶠ (output side: the dual's K_fᴾ, transposed).
     controller
-        K(z), used as u = K(z)e.
+        K(z), used as u = K(z)e (inputs ``e[i]``, outputs ``u[i]``).
     target_loop
-        L(z) (K_c(zI − A)⁻¹B, or the delayed loop of 3.4.2).
+        L(z): K_c(zI − A)⁻¹B, or the delayed loop of 3.4.2; on the output side
+        the transpose of the dual plant's.
     recovered_loop
-        K(z)G(z).
+        K(z)G(z) (input side) or G(z)K(z) (output side).
     recovery_error
-        sup over the unit circle of σ̄(L − KG), exact (``inf`` if an integrator
-        does not cancel).
+        sup over the unit circle of σ̄(L − recovered), exact (``inf`` if an
+        integrator does not cancel).
     recovery
         ``"perfect"`` (K_fᶠ = B(CB)⁻¹ on a minimum-phase plant) or ``"partial"``.
+    closed_loop
+        T(z) = GK(I + GK)⁻¹, from r to y.
+    closed_loop_norm
+        ‖T‖∞ on the unit circle, exact.
+    side
+        ``"input"`` (the thesis's) or ``"output"`` (the dual).
     minimum_phase
         Whether every transmission zero is inside the unit circle.
     delay
         Whether the one-step processing delay of section 3.4.2 is modelled.
     lqr
-        The LQR design.
+        The LQR design (output side: of the dual plant).
+    warnings
+        The :mod:`cltr.diagnostics` warnings the design issued, as text.
     """
 
     Kc: NDArray[np.float64]
@@ -224,59 +245,43 @@ class DiscreteLQGLTR:
     recovered_loop: ct.StateSpace
     recovery_error: float
     recovery: Literal["perfect", "partial"]
+    closed_loop: ct.StateSpace
+    closed_loop_norm: float
+    side: Side
     minimum_phase: bool
     delay: bool
     lqr: LQRDesign
+    warnings: tuple[str, ...] = ()
 
 
-#: A pole closer than this to the unit circle (relative) is treated as on it; the
-#: double integrator of the thesis's plants is a Jordan block, whose computed
-#: eigenvalues scatter by about √ε ≈ 1e-8 around z = 1.
-BOUNDARY_TOLERANCE = 1e-6
+def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | None = None,
+                     delay: bool = False, side: Side = "input") -> DiscreteLQGLTR:
+    """Discrete LQG/LTR with a current estimator (section 3.4), at the plant input or output.
 
-
-def _exact_difference_norm(first: ct.StateSpace, second: ct.StateSpace) -> float:
-    """Sup over the unit circle of σ̄(first − second), exact (:func:`cltr.norms.linf_norm`).
-
-    For an unstable plant L and KG share its unstable poles, which cancel in
-    the difference's transfer function; the L∞ norm measures it without
-    removing them. Poles on the unit circle (integrators) must cancel: they
-    are removed by a minimal realization, at the tightest rank tolerance that
-    removes them all. ``inf`` if one remains, never the huge finite value a
-    Jordan block's scattered eigenvalues would give.
-    """
-    def off_boundary(system: ct.StateSpace) -> bool:
-        return not np.any(np.abs(np.abs(system.poles()) - 1.0) <= BOUNDARY_TOLERANCE)
-
-    difference = first - second
-    if off_boundary(difference):
-        return linf_norm(difference).norm
-    for rtol in (1e-10, 1e-8, 1e-6):
-        reduced = minimal_realization(difference, rtol=rtol)
-        if reduced.nstates == 0:
-            return float(np.linalg.norm(reduced.D, 2))
-        if off_boundary(reduced):
-            return linf_norm(reduced).norm
-    return float("inf")
-
-
-def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, delay: bool = False,
-                     q: float | None = None) -> DiscreteLQGLTR:
-    """Discrete LQG/LTR with a current estimator (section 3.4).
+    The output side is the input-side design of the dual plant (Aᵀ, Cᵀ, Bᵀ),
+    transposed: G(z)K(z) recovers L(z) = C(zI − A)⁻¹F, F the dual's LQR gain
+    transposed.
 
     Parameters
     ----------
     Gz
         Square, strictly proper discrete plant.
     H, rho
-        LQR weights, Q = H_wᵀH_w and R = ρI.
-    delay
-        ``False``: negligible processing time (3.4.1); ``True``: one-step delay (3.4.2).
+        LQR weights, Q = H_wᵀH_w and R = ρI (output side: of the dual plant).
     q
         ``None`` uses the perfect-recovery gain K_fᶠ = B(CB)⁻¹ (needs det CB ≠ 0
         and, for a stable compensator, a minimum-phase plant); a number uses the
         Kalman filter with R_w = q²BBᵀ, R_v = I, as for non-minimum-phase plants,
         whose recovery is then partial.
+    delay
+        ``False``: negligible processing time (3.4.1); ``True``: one-step delay (3.4.2).
+    side
+        ``"input"`` or ``"output"``: where the loop is shaped and recovered.
+
+    Warns
+    -----
+    NonMinimumPhaseWarning
+        If ``q`` is given and the plant has zeros outside the unit circle.
 
     Raises
     ------
@@ -285,31 +290,37 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, delay: bool = 
     """
     plant = _discrete(Gz)
     require_square(plant)
-    lqr = discrete_lqr(plant, H, rho)
+    side = check_side(side)
+    shaped = plant if side == "input" else transposed(plant)
+    lqr = discrete_lqr(shaped, H, rho)
     zeros = plant.zeros() if plant.nstates else np.array([])
     zeros = zeros[np.isfinite(zeros)]
     minimum_phase = not bool(unstable_region(zeros, "discrete").any())
+    notes: tuple[str, ...] = ()
     if q is None:
         if not minimum_phase:
             raise PlantAssumptionError(
                 "the perfect-recovery gain B(CB)⁻¹ puts compensator poles on the plant's zeros "
                 "(" + ", ".join(f"{z:.4g}" for z in zeros[np.abs(zeros) >= 1]) + " are outside "
                 "the unit circle): give q for a Kalman filter and accept partial recovery")
-        Kf = perfect_recovery_gain(plant)
+        Kf = perfect_recovery_gain(shaped)
     else:
-        Kf, _ = current_estimator_gain(plant, q)
+        notes = non_minimum_phase_cautions(plant, "discrete_lqg_ltr")
+        Kf, _ = current_estimator_gain(shaped, q)
     if delay:
-        controller = one_step_delay_compensator(plant, lqr.Kc, Kf)
-        target = one_step_delay_loop(plant, lqr.Kc)
+        controller = one_step_delay_compensator(shaped, lqr.Kc, Kf)
+        target = one_step_delay_loop(shaped, lqr.Kc)
     else:
-        controller = negligible_delay_compensator(plant, lqr.Kc, Kf)
+        controller = negligible_delay_compensator(shaped, lqr.Kc, Kf)
         target = lqr.target_loop
-    recovered = controller * plant
-    error = _exact_difference_norm(target, recovered)
-    recovery = "perfect" if q is None else "partial"
-    return DiscreteLQGLTR(Kc=lqr.Kc, Kf=Kf, Kf_predictor=plant.A @ Kf, controller=controller,
-                          target_loop=target, recovered_loop=recovered, recovery_error=error,
-                          recovery=recovery, minimum_phase=minimum_phase, delay=delay, lqr=lqr)
+    Kc, predictor = lqr.Kc, shaped.A @ Kf
+    if side == "output":
+        controller, target = transposed(controller), transposed(target)
+        Kc, Kf, predictor = Kf.T, Kc.T, predictor.T
+    return loop_design(DiscreteLQGLTR, plant, named_controller(controller, "e"), target, side,
+                       Kc=Kc, Kf=Kf, Kf_predictor=predictor,
+                       recovery="perfect" if q is None else "partial",
+                       minimum_phase=minimum_phase, delay=delay, lqr=lqr, warnings=notes)
 
 
 @dataclass(frozen=True)
@@ -374,14 +385,15 @@ def simplified_siso_ltr(Gz: SystemLike, zeros: ArrayLike, gain: float | None = N
                              stable=bool(np.all(np.abs(closed.poles()) < 1)), zeros=chosen)
 
 
-@dataclass(frozen=True)
-class DiscreteHinfCLTR:
+@dataclass(frozen=True, repr=False)
+class DiscreteHinfCLTR(DesignReport):
     """A discrete H∞/CLTR design through the w-plane (section 3.6.2).
 
     Attributes
     ----------
     controller
-        K(z), the w-plane controller mapped back, used as u = K(z)e.
+        K(z), the w-plane controller mapped back, used as u = K(z)e (inputs
+        ``y[i]``, the measurement e = r − y_p, outputs ``u[i]``).
     w_plane
         The continuous design in the w-plane (:class:`cltr.recovery.HinfCLTRDesign`).
     alpha
@@ -396,6 +408,9 @@ class DiscreteHinfCLTR:
         ‖T_cs‖∞ on the unit circle, exact.
     recovery_error
         ‖T_c − T_cs‖∞ on the unit circle.
+    warnings
+        The :mod:`cltr.diagnostics` warnings the design issued, as text (the
+        recovery warnings measured on the unit circle).
     """
 
     controller: ct.StateSpace
@@ -406,6 +421,7 @@ class DiscreteHinfCLTR:
     closed_loop_norm: float
     state_feedback_norm: float
     recovery_error: float
+    warnings: tuple[str, ...] = ()
 
     @property
     def gamma(self) -> float:
@@ -417,11 +433,22 @@ class DiscreteHinfCLTR:
         """The largest state-feedback level proved infeasible in the w-plane."""
         return self.w_plane.gamma_lower
 
+    @property
+    def recovery(self) -> str:
+        """How the w-plane observer recovers T_cs: perfect, origin-shift or approximate."""
+        return self.w_plane.recovery
+
+    @property
+    def state_feedback(self) -> HinfStateFeedback:
+        """The w-plane state-feedback design of step 1."""
+        return self.w_plane.state_feedback
+
 
 def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = None,
                        alpha: float | None = None, gamma: float | None = None,
                        tol: float = 1e-4, origin_shift: float = -1e-3,
-                       observer_margin: float = 1.0, balance: bool = True) -> DiscreteHinfCLTR:
+                       observer_margin: float = 1.0, balance: bool = True,
+                       display: bool = False) -> DiscreteHinfCLTR:
     """H∞/CLTR for a discrete plant by the bilinear transformation (section 3.6.2).
 
     The plant is mapped to the w-plane (α = T/2 by default), the weights are
@@ -431,8 +458,15 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = 
     and the controller is mapped back. The closed loops T_c(z), T_cs(z) and
     their norms are computed on discrete systems: T_c(z) from the discrete
     loop with the discretized weights, T_cs(z) by mapping the w-plane one.
-    ``origin_shift``, ``observer_margin`` and ``balance`` are passed to
-    :func:`cltr.recovery.hinf_cltr`, and mean what they mean there.
+    ``origin_shift``, ``observer_margin``, ``balance`` and ``display`` are passed
+    to :func:`cltr.recovery.hinf_cltr`, and mean what they mean there.
+
+    Warns
+    -----
+    ApproximateRecoveryWarning, RecoveryErrorWarning
+        As :func:`cltr.recovery.hinf_cltr`, with the norms on the unit circle.
+    HighGainWarning
+        From the w-plane state feedback, if ‖K_c‖₂ > 10⁸.
 
     Examples
     --------
@@ -446,10 +480,10 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = 
     T = sample_period(plant)
     a = T / 2.0 if alpha is None else float(alpha)
     Gw = z_to_w(plant, a)
-    design = hinf_cltr(augment(Gw, ws=ws, wks=wks, wt=wt), gamma, tol=tol,
-                       origin_shift=origin_shift, observer_margin=observer_margin,
-                       balance=balance)
-    Kz = w_to_z(design.controller, a, plant.dt)
+    design = recovered_design(augment(Gw, ws=ws, wks=wks, wt=wt), gamma, tol=tol,
+                              origin_shift=origin_shift, observer_margin=observer_margin,
+                              balance=balance, display=display)
+    Kz = named_controller(w_to_z(design.controller, a, plant.dt), "y")
     S, Tz = loop_sensitivities(plant, Kz)
     blocks = [w_to_z(as_statespace(ws, name="ws"), a, plant.dt) * S]
     if wks is not None:
@@ -457,10 +491,12 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = 
     blocks.append(w_to_z(as_statespace(wt, name="wt"), a, plant.dt) * Tz)
     closed = _stack(blocks)
     target = w_to_z(design.state_feedback_loop, a, plant.dt)
+    reached, error = hinf_norm(closed).norm, hinf_norm(closed - target).norm
+    notes = recovery_cautions(design.recovery, design.gamma, reached, error)
     return DiscreteHinfCLTR(
         controller=Kz, w_plane=design, alpha=a, closed_loop=closed, state_feedback_loop=target,
-        closed_loop_norm=hinf_norm(closed).norm, state_feedback_norm=hinf_norm(target).norm,
-        recovery_error=hinf_norm(closed - target).norm)
+        closed_loop_norm=reached, state_feedback_norm=hinf_norm(target).norm,
+        recovery_error=error, warnings=design.warnings + notes)
 
 
 def _stack(blocks: Sequence[ct.StateSpace]) -> ct.StateSpace:

@@ -32,6 +32,7 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import NDArray
 
+from cltr.diagnostics import high_gain_cautions
 from cltr.errors import (
     CLTRError,
     InfeasibleGammaError,
@@ -42,7 +43,9 @@ from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gam
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm
+from cltr.report import DesignReport
 from cltr.riccati import RiccatiSolution, solve_dare
+from cltr.state_feedback import state_feedback_controller
 
 __all__ = ["DiscreteHinfStateFeedback", "hinf_state_feedback_discrete"]
 
@@ -51,8 +54,8 @@ __all__ = ["DiscreteHinfStateFeedback", "hinf_state_feedback_discrete"]
 DEFINITENESS_RTOL = 1e-8
 
 
-@dataclass(frozen=True)
-class DiscreteHinfStateFeedback:
+@dataclass(frozen=True, repr=False)
+class DiscreteHinfStateFeedback(DesignReport):
     """A discrete H∞ state-feedback design u = −K_c x.
 
     Attributes
@@ -72,6 +75,8 @@ class DiscreteHinfStateFeedback:
     gamma_lower
         The largest γ proved infeasible, or the a-priori bound σ̄(D₁₁): the
         optimum lies in [``gamma_lower``, ``gamma``].
+    warnings
+        The :mod:`cltr.diagnostics` warnings the design issued, as text.
     """
 
     gamma: float
@@ -81,6 +86,12 @@ class DiscreteHinfStateFeedback:
     closed_loop_norm: float
     trials: tuple[GammaTrial, ...]
     gamma_lower: float = 0.0
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def controller(self) -> ct.StateSpace:
+        """The static controller u = −K_c x[k], inputs ``x[i]``, outputs ``u[i]``."""
+        return state_feedback_controller(self.Kc)
 
 
 def _gain(P: GeneralizedPlant, X: NDArray, gamma: float) -> NDArray:
@@ -113,8 +124,8 @@ def _require_positive(M: NDArray, name: str, scale: float) -> None:
 
 
 def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None, *,
-                                 tol: float = 1e-4, balance: bool = True
-                                 ) -> DiscreteHinfStateFeedback:
+                                 tol: float = 1e-4, balance: bool = True,
+                                 display: bool = False) -> DiscreteHinfStateFeedback:
     """Discrete H∞ state feedback u = −K_c x by one discrete Riccati equation.
 
     During the γ bisection a level is feasible when the Riccati equation has a
@@ -136,6 +147,14 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
         (:meth:`~cltr.generalized.GeneralizedPlant.balanced`) and map K_c back
         (default), so that γ does not depend on units; ``False`` solves in the
         plant's own coordinates.
+    display
+        Print each γ tested, as it is tested (MATLAB ``hinfsyn`` style).
+
+    Warns
+    -----
+    HighGainWarning
+        If the gain N_uu⁻¹N_ux exceeds 10⁸ in the units the discrete Riccati
+        equation was solved in; the message names a larger γ that tames it.
 
     Raises
     ------
@@ -188,12 +207,17 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
         return DiscreteHinfStateFeedback(gamma=level, Kc=Kc, X=X, closed_loop=closed,
                                          closed_loop_norm=norm, trials=())
 
+    def cautions(design: DiscreteHinfStateFeedback) -> DiscreteHinfStateFeedback:
+        return replace(design, warnings=high_gain_cautions(
+            design.Kc, design.gamma, P.D12, lambda level: attempt(level, exact=True).Kc,
+            scaling.scaled_state_gain))
+
     lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
     if gamma is not None:
         design = attempt(check_gamma(gamma), exact=True)
-        return replace(design, trials=(GammaTrial(design.gamma, "feasible", "feasible"),),
-                       gamma_lower=lower)
+        return cautions(replace(design, trials=(GammaTrial(design.gamma, "feasible", "feasible"),),
+                                gamma_lower=lower))
     search = confirm_gamma(lambda level: attempt(level, exact=True),
-                           search_gamma(attempt, lower=lower, tol=tol,
-                                        start=scaling.search_start), tol)
-    return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)
+                           search_gamma(attempt, lower=lower, tol=tol, start=scaling.search_start,
+                                        display=display), tol, display=display)
+    return cautions(replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower))

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Generic, Literal, TypeVar
+from typing import ClassVar, Generic, Literal, TypeVar
 
 import numpy as np
 
@@ -40,7 +40,7 @@ from cltr.errors import (
 )
 from cltr.validation import as_real
 
-__all__ = ["GammaSearch", "GammaTrial", "Outcome", "check_gamma", "confirm_gamma",
+__all__ = ["GammaSearch", "GammaTrial", "Outcome", "TrialLog", "check_gamma", "confirm_gamma",
            "search_gamma"]
 
 Result = TypeVar("Result")
@@ -118,6 +118,29 @@ FLOOR = 1e-12
 PROOF_ATTEMPTS = 3
 
 
+class TrialLog(list[GammaTrial]):
+    """The trials of a search, printed one line each as they are logged when ``display``.
+
+    The display follows MATLAB's ``hinfsyn``: one line per γ tested, its outcome
+    (``p`` feasible, ``f`` infeasible by a certificate, ``?`` undecided) and why.
+    """
+
+    MARKS: ClassVar[dict[str, str]] = {"feasible": "p", "infeasible": "f", "undecided": "?"}
+
+    def __init__(self, trials: tuple[GammaTrial, ...] = (), display: bool = False) -> None:
+        super().__init__(trials)
+        self.display = display
+        if display and not trials:
+            print(f"  {'gamma':>12}  p/f  reason")
+
+    def append(self, trial: GammaTrial) -> None:
+        """Log ``trial``, and print it when displaying."""
+        super().append(trial)
+        if self.display:
+            reason = trial.reason if len(trial.reason) <= 90 else trial.reason[:87] + "..."
+            print(f"  {trial.gamma:12.6g}   {self.MARKS[trial.outcome]}   {reason}")
+
+
 def _tried(test: Callable[[float], Result], gamma: float, trials: list[GammaTrial],
            proved: list[float], max_trials: int, prefix: str = "",
            describe: Callable[[Result], str] | None = None) -> Result | None:
@@ -171,8 +194,8 @@ def _prove_below(trials: list[GammaTrial], proved: list[float],
 
 def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float,
                  start: float | None = None, prove: Callable[[float], Result] | None = None,
-                 max_trials: int = 200, describe: Callable[[Result], str] | None = None
-                 ) -> GammaSearch[Result]:
+                 max_trials: int = 200, describe: Callable[[Result], str] | None = None,
+                 display: bool = False) -> GammaSearch[Result]:
     """Find the smallest γ > ``lower`` at which ``attempt(γ)`` succeeds, to relative ``tol``.
 
     ``attempt`` returns a design, raises :class:`~cltr.errors.InfeasibleGammaError`
@@ -190,6 +213,7 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
     ``start`` is the first level tried (default max(1, 2·lower)); the syntheses
     pass the level the plant's units suggest, so that a plant whose z is in
     units 10⁸ times larger is searched from a level 10⁸ times larger.
+    ``display`` prints each trial as it is made (:class:`TrialLog`).
 
     Raises
     ------
@@ -210,7 +234,7 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
     (2.0, 2.0)
     """
     tol = _check_tol(tol)
-    trials: list[GammaTrial] = []
+    trials = TrialLog(display=display)
     proved = [float(lower)]
     test = attempt                         # becomes prove if a screening proves wrong
 
@@ -275,7 +299,7 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
 
 
 def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result], tol: float,
-                  steps: int = 3) -> GammaSearch[Result]:
+                  steps: int = 3, display: bool = False) -> GammaSearch[Result]:
     """Verify a search's γ with the exact test ``attempt``.
 
     At the optimum the closed-loop norm equals γ to round-off, so a γ the
@@ -284,7 +308,7 @@ def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result
     the cheaper test was wrong by more than round-off, and the search is
     resumed above the last failure with the exact test alone. The returned
     search reports the confirmed γ, its design, every trial and the proved
-    lower bound.
+    lower bound. ``display`` prints each check as it is made.
 
     Examples
     --------
@@ -298,7 +322,7 @@ def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result
     >>> round(confirm_gamma(exact, GammaSearch(1.5, 1.5, (), 0.0, 0.0), tol=1e-3).gamma, 2)
     2.0
     """
-    trials = list(search.trials)
+    trials = TrialLog(search.trials, display=display)
     gamma = search.gamma
     proved = search.gamma_lower
     for _ in range(steps):
@@ -315,7 +339,8 @@ def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result
         trials.append(GammaTrial(gamma, "feasible", "exact check passed"))
         return GammaSearch(gamma=gamma, result=result, trials=tuple(trials), lower=search.lower,
                            gamma_lower=proved)
-    resumed = search_gamma(attempt, lower=gamma / (1.0 + tol), tol=tol, start=gamma)
+    resumed = search_gamma(attempt, lower=gamma / (1.0 + tol), tol=tol, start=gamma,
+                           display=display)
     proved_resumed = max([proved] + [t.gamma for t in resumed.trials if t.outcome == "infeasible"])
     return GammaSearch(gamma=resumed.gamma, result=resumed.result,
                        trials=(*trials, *resumed.trials), lower=search.lower,

@@ -33,8 +33,10 @@ from cltr.validation import (
     SystemLike,
     as_matrix,
     as_statespace,
+    domain_of,
     require_detectable,
     require_stabilizable,
+    sample_period,
 )
 from cltr.weights import Weight, realize_weight
 
@@ -206,6 +208,10 @@ class PlantScaling:
     def state_gain(self, scaled_gain: NDArray) -> NDArray:
         """K_c of u = −K_c x from K̃_c of ũ = −K̃_c x̃: K_c = diag(u) K̃_c diag(states)⁻¹."""
         return self.u[:, None] * scaled_gain / self.states[None, :]
+
+    def scaled_state_gain(self, gain: NDArray) -> NDArray:
+        """K̃_c from K_c, the inverse of :meth:`state_gain`: the gain in balanced units."""
+        return gain / self.u[:, None] * self.states[None, :]
 
     def controller(self, scaled: ct.StateSpace) -> ct.StateSpace:
         """K(s) of u = K y from K̃(s) of ũ = K̃ ỹ: K = diag(u) K̃ diag(y)⁻¹."""
@@ -523,12 +529,20 @@ def augment(G: SystemLike, *, ws: object = None, wks: object = None, wt: object 
     Improper ``wt`` (e.g. s/2000 of section 4.5) is absorbed into C₁ and D₁₂
     through the plant's Markov parameters, which needs W_T G to be proper.
 
+    A discrete plant takes discrete weights with its sampling period (or
+    numbers), and gives a discrete plant (``dt`` = T) for
+    :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete`; discrete
+    weights must be proper. This is MATLAB's ``augw`` in either domain.
+
     Raises
     ------
     DimensionError
         If a weight has the wrong size or no weight is given.
     PlantAssumptionError
-        If ``ws`` or ``wks`` is improper, or W_T G is improper.
+        If ``ws`` or ``wks`` is improper, or W_T G is improper (or, for a
+        discrete plant, any weight is improper).
+    TimeDomainError
+        If a weight's time domain or sampling period is not the plant's.
 
     Examples
     --------
@@ -538,7 +552,8 @@ def augment(G: SystemLike, *, ws: object = None, wks: object = None, wt: object 
     >>> P.n, P.nz, P.ny, float(np.abs(P.D12).max())
     (5, 2, 1, 0.0)
     """
-    plant = as_statespace(G, name="G", domain="continuous")
+    plant = as_statespace(G, name="G")
+    dt = sample_period(plant) if domain_of(plant) == "discrete" else 0.0
     p, m = plant.noutputs, plant.ninputs
     if ws is None and wks is None and wt is None:
         raise DimensionError("augment needs at least one of ws, wks, wt")
@@ -546,10 +561,11 @@ def augment(G: SystemLike, *, ws: object = None, wks: object = None, wt: object 
     for name, spec, size in (("ws", ws, p), ("wks", wks, m), ("wt", wt, p)):
         if spec is None:
             continue
-        weight = realize_weight(spec, size, name)
-        if weight.polynomial and name != "wt":
+        weight = realize_weight(spec, size, name, dt)
+        if weight.polynomial and (name != "wt" or dt):
             raise PlantAssumptionError(
-                f"{name} must be proper; only the weight on T (wt) may be improper")
+                f"{name} must be proper; only the weight on T (wt) of a continuous plant may "
+                "be improper")
         parts.append((name, weight))
     n_p = plant.nstates
     offsets, total = [], n_p
@@ -591,4 +607,4 @@ def augment(G: SystemLike, *, ws: object = None, wks: object = None, wt: object 
     C2 = np.zeros((p, total))
     C2[:, :n_p] = -plant.C
     return GeneralizedPlant(A=A, B1=B1, B2=B2, C1=np.vstack(C1_list), D11=np.vstack(D11_list),
-                            D12=np.vstack(D12_list), C2=C2, D21=np.eye(p), D22=-plant.D)
+                            D12=np.vstack(D12_list), C2=C2, D21=np.eye(p), D22=-plant.D, dt=dt)

@@ -34,8 +34,9 @@ from cltr.errors import (
 )
 from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gamma
 from cltr.generalized import GeneralizedPlant, require_generalized
-from cltr.lti import is_stable
+from cltr.lti import is_stable, named_controller
 from cltr.norms import hinf_norm, hinf_norm_below
+from cltr.report import DesignReport
 from cltr.riccati import (
     RiccatiSolution,
     Screening,
@@ -46,8 +47,8 @@ from cltr.riccati import (
 __all__ = ["HinfDesign", "hinf_dgkf"]
 
 
-@dataclass(frozen=True)
-class HinfDesign:
+@dataclass(frozen=True, repr=False)
+class HinfDesign(DesignReport):
     """A two-Riccati H∞ design.
 
     Attributes
@@ -56,7 +57,8 @@ class HinfDesign:
         The level γ the controller was built for (the smallest γ proved
         feasible when searching).
     controller
-        The central controller K(s), used as u = K(s)y.
+        The central controller K(s), used as u = K(s)y (inputs ``y[i]``,
+        outputs ``u[i]``).
     X
         Verified solution of the control Riccati equation (2.5.5.2-1), for the
         balanced plant (:meth:`~cltr.generalized.GeneralizedPlant.balanced`).
@@ -74,6 +76,9 @@ class HinfDesign:
     gamma_lower
         The largest γ proved infeasible, or the a-priori feedthrough bound: the
         optimum lies in [``gamma_lower``, ``gamma``].
+    warnings
+        The :mod:`cltr.diagnostics` warnings the design issued (none so far: the
+        central controller's size is not checked).
     """
 
     gamma: float
@@ -85,6 +90,7 @@ class HinfDesign:
     closed_loop_norm: float
     trials: tuple[GammaTrial, ...]
     gamma_lower: float = 0.0
+    warnings: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -248,7 +254,7 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
 
 
 def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
-              balance: bool = True) -> HinfDesign:
+              balance: bool = True, display: bool = False) -> HinfDesign:
     """Two-Riccati H∞ output feedback: the central controller, or the optimal γ by a search.
 
     The search (:func:`cltr.gamma_search.search_gamma`) screens each level by
@@ -274,6 +280,8 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         (:meth:`~cltr.generalized.GeneralizedPlant.balanced`) and map the
         controller back (default), so that the result does not depend on units
         or realization; ``False`` solves in the plant's own coordinates.
+    display
+        Print each γ tested, as it is tested (MATLAB ``hinfsyn`` style).
 
     Raises
     ------
@@ -330,9 +338,9 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
                               closed_loop_norm=float("nan"), trials=())
         if np.any(at_level.D22):
             controller = ct.feedback(controller, ct.ss([], [], [], at_level.D22))
-        controller = scaling.controller(ct.ss(
+        controller = named_controller(scaling.controller(ct.ss(
             controller.A, controller.B @ at_level.y_scale, at_level.u_scale @ controller.C,
-            at_level.u_scale @ controller.D @ at_level.y_scale))
+            at_level.u_scale @ controller.D @ at_level.y_scale)), "y")
         closed = P.closed_loop(controller)
         # With X, Y verified and ρ(XY) < γ² the theorem makes the loop stable and
         # ‖T_zw‖∞ < γ: a failure of either here is round-off, not a proof.
@@ -358,8 +366,9 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         return replace(design, trials=(GammaTrial(level, "feasible", "feasible"),),
                        gamma_lower=lower)
     search = search_gamma(lambda level: attempt(level, screen=True), lower=lower, tol=tol,
-                          start=scaling.search_start, prove=attempt)
-    confirmed = confirm_gamma(lambda level: attempt(level, exact=True), search, tol)
+                          start=scaling.search_start, prove=attempt, display=display)
+    confirmed = confirm_gamma(lambda level: attempt(level, exact=True), search, tol,
+                              display=display)
     return replace(confirmed.result, trials=confirmed.trials, gamma_lower=confirmed.gamma_lower)
 
 

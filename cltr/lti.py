@@ -35,8 +35,31 @@ __all__ = [
     "internal_stability",
     "is_stable",
     "loop_sensitivities",
+    "named_controller",
     "singular_values",
 ]
+
+
+# ----------------------------------------------------------------------------- controllers
+
+def named_controller(K: ct.StateSpace, measured: str = "e") -> ct.StateSpace:
+    """``K`` with its signals named: inputs ``e[i]`` (or ``y[i]``), outputs ``u[i]``.
+
+    ``measured`` is ``"e"`` for a loop-shaping controller (u = K e, e = r − y) and
+    ``"y"`` for an H∞ controller of a generalized plant (u = K y, y the
+    measurement; for :func:`cltr.generalized.augment` y = e). The states are
+    ``xk[i]``. Connect it by these names with ``control.interconnect``.
+
+    Examples
+    --------
+    >>> K = named_controller(ct.ss([[-1.0]], [[1.0]], [[2.0]], [[0.0]]))
+    >>> K.input_labels, K.output_labels, K.name
+    (['e[0]'], ['u[0]'], 'K')
+    """
+    return ct.ss(K.A, K.B, K.C, K.D, K.dt, name="K",
+                 inputs=[f"{measured}[{i}]" for i in range(K.ninputs)],
+                 outputs=[f"u[{i}]" for i in range(K.noutputs)],
+                 states=[f"xk[{i}]" for i in range(K.nstates)])
 
 
 # ----------------------------------------------------------------------------- frequency response

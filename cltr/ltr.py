@@ -10,14 +10,18 @@ K(s)G(s) → L(s) as q → ∞ for minimum-phase square plants (Doyle–Stein [1
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal, TypeVar
 
 import control as ct
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.errors import DimensionError
-from cltr.lti import frequency_response
+from cltr.diagnostics import NonMinimumPhaseWarning, caution
+from cltr.errors import DimensionError, ParameterError
+from cltr.lti import frequency_response, loop_sensitivities, named_controller
+from cltr.norms import difference_norm, hinf_norm
 from cltr.observers import full_order_observer, state_feedback_loop, strictly_proper_plant
+from cltr.report import DesignReport
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
 from cltr.validation import (
     SystemLike,
@@ -28,20 +32,27 @@ from cltr.validation import (
     require_detectable,
     require_square,
     require_stabilizable,
+    unstable_region,
 )
+
+Design = TypeVar("Design")
 
 __all__ = [
     "KalmanBucyFilter",
     "KalmanEquality",
     "LQGLTRDesign",
     "LQRDesign",
+    "check_side",
     "crossover_estimate",
     "kalman_bucy_filter",
     "kalman_equality",
+    "loop_design",
     "lqg_compensator",
     "lqg_ltr",
     "lqr_design",
     "lqr_loop_shaping",
+    "non_minimum_phase_cautions",
+    "transposed",
 ]
 
 
@@ -235,9 +246,12 @@ def lqg_compensator(G: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -> ct.StateSpac
     return full_order_observer(G, Kc, Kf).compensator()
 
 
-@dataclass(frozen=True)
-class LQGLTRDesign:
-    """An LQG/LTR design (section 2.4).
+Side = Literal["input", "output"]
+
+
+@dataclass(frozen=True, repr=False)
+class LQGLTRDesign(DesignReport):
+    """An LQG/LTR design (section 2.4), recovered at the plant input or output.
 
     Attributes
     ----------
@@ -246,17 +260,35 @@ class LQGLTRDesign:
     Kf
         Filter gain K_f.
     controller
-        K(s) = K_c(sI − A + BK_c + K_fC)⁻¹K_f, used as u = K(s)e.
+        K(s) = K_c(sI − A + BK_c + K_fC)⁻¹K_f, used as u = K(s)e (inputs
+        ``e[i]``, outputs ``u[i]``).
     target_loop
-        L(s) = K_c(sI − A)⁻¹B.
+        Input side: L(s) = K_c(sI − A)⁻¹B. Output side: L(s) = C(sI − A)⁻¹K_f.
     recovered_loop
-        K(s)G(s), the loop broken at the plant input, which approaches L(s).
+        Input side: K(s)G(s), the loop broken at the plant input. Output side:
+        G(s)K(s), broken at the output. It approaches L(s) as q → ∞ on a
+        minimum-phase plant.
+    recovery_error
+        sup_ω σ̄(L(jω) − recovered(jω)), exact (:func:`cltr.norms.difference_norm`);
+        ``inf`` where an integrator of the plant does not cancel in the difference.
+    recovery
+        ``"partial"``: recovery is asymptotic in q (section 2.4.2.2).
+    closed_loop
+        T(s) = GK(I + GK)⁻¹, from r to y.
+    closed_loop_norm
+        ‖T‖∞, exact: the peak of the complementary sensitivity.
+    side
+        ``"input"`` (the thesis's) or ``"output"`` (the dual).
     lqr
-        The LQR design behind K_c.
+        Input side: the LQR design behind K_c. Output side: the loop-shaping
+        filter, as the LQR of the dual plant (Aᵀ, Cᵀ, Bᵀ) (its ``Kc`` is K_fᵀ).
     kbf
-        The Kalman–Bucy filter behind K_f.
+        Input side: the Kalman–Bucy filter behind K_f. Output side: the recovery
+        regulator, as the filter of the dual plant (its ``Kf`` is K_cᵀ).
     q
         The recovery parameter.
+    warnings
+        The :mod:`cltr.diagnostics` warnings the design issued, as text.
     """
 
     Kc: NDArray[np.float64]
@@ -264,12 +296,18 @@ class LQGLTRDesign:
     controller: ct.StateSpace
     target_loop: ct.StateSpace
     recovered_loop: ct.StateSpace
+    recovery_error: float
+    recovery: Literal["partial"]
+    closed_loop: ct.StateSpace
+    closed_loop_norm: float
+    side: Side
     lqr: LQRDesign
     kbf: KalmanBucyFilter
     q: float
+    warnings: tuple[str, ...] = ()
 
-    def recovery_error(self, omega: ArrayLike) -> float:
-        """Max over ``omega`` of σ̄(L(jω) − K(jω)G(jω)) / σ̄(L(jω)), on that grid."""
+    def relative_recovery_error_on(self, omega: ArrayLike) -> float:
+        """Max over the grid ``omega`` of σ̄(L(jω) − recovered(jω)) / σ̄(L(jω)) (a grid value)."""
         omega = np.asarray(omega, dtype=float)
         L = frequency_response(self.target_loop, omega)
         KG = frequency_response(self.recovered_loop, omega)
@@ -277,30 +315,94 @@ class LQGLTRDesign:
                             / np.linalg.norm(L, 2, axis=(1, 2))))
 
 
-def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, q: float) -> LQGLTRDesign:
-    """Design an LQG/LTR compensator: LQR loop shaping, then Kalman–Bucy recovery.
+def check_side(side: object) -> Side:
+    """Return ``side`` if it is ``"input"`` or ``"output"``, else raise ParameterError."""
+    if side not in ("input", "output"):
+        raise ParameterError(f"side must be 'input' or 'output' (where the loop is broken and "
+                             f"recovered), got {side!r}")
+    return side  # type: ignore[return-value]
+
+
+def transposed(G: ct.StateSpace) -> ct.StateSpace:
+    """The dual system Gᵀ, realized as (Aᵀ, Cᵀ, Bᵀ, Dᵀ) with the same sampling period."""
+    return ct.ss(G.A.T, G.C.T, G.B.T, G.D.T, G.dt)
+
+
+def non_minimum_phase_cautions(plant: ct.StateSpace, method: str) -> tuple[str, ...]:
+    """A :class:`~cltr.diagnostics.NonMinimumPhaseWarning` naming the plant's unstable zeros."""
+    zeros = plant.zeros() if plant.nstates else np.array([])
+    zeros = zeros[np.isfinite(zeros)]
+    unstable = zeros[unstable_region(zeros, domain_of(plant))] if zeros.size else zeros
+    if not unstable.size:
+        return ()
+    return (caution(NonMinimumPhaseWarning,
+                    f"{method}: the plant has zeros at {', '.join(f'{z:.4g}' for z in unstable)} "
+                    "in the unstable region; the compensator cannot cancel them, so the loop is "
+                    "not recovered there however large q is"),)
+
+
+def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, *, q: float,
+            side: Side = "input") -> LQGLTRDesign:
+    """Design an LQG/LTR compensator: loop shaping, then recovery, at the plant input or output.
+
+    Input side (the thesis's, section 2.4): an LQR gain shapes L(s) = K_c(sI − A)⁻¹B
+    and a Kalman–Bucy filter with R_w = q²BBᵀ recovers it at the plant input,
+    K(s)G(s) → L(s). Output side (the dual): a Kalman–Bucy filter with process
+    noise through Hᵀ and R_v = ρI shapes L(s) = C(sI − A)⁻¹K_f, and an LQR with
+    Q = q²CᵀC, R = I recovers it at the plant output, G(s)K(s) → L(s). The output
+    side is designed as the input side of the dual plant (Aᵀ, Cᵀ, Bᵀ), transposed.
 
     Parameters
     ----------
     G
         Square, strictly proper continuous plant (as many outputs as inputs).
     H, rho
-        Loop-shaping weights, Q = HᵀH and R = ρI (section 2.4.1).
+        Loop-shaping weights: Q = HᵀH, R = ρI (input side, section 2.4.1), or the
+        filter's R_w = HᵀH, R_v = ρI (output side).
     q
-        Recovery parameter: R_w = q²BBᵀ, R_v = I (section 2.4.2.2).
+        Recovery parameter: R_w = q²BBᵀ, R_v = I (input side, section 2.4.2.2), or
+        Q = q²CᵀC, R = I (output side).
+    side
+        ``"input"`` or ``"output"``: where the loop is shaped and recovered.
+
+    Warns
+    -----
+    NonMinimumPhaseWarning
+        If the plant has zeros in the right half-plane.
 
     Examples
     --------
     >>> plant = ([[0.0, 1.0], [-1.0, -1.0]], [[0.0], [1.0]], [[1.0, 1.0]], [[0.0]])
-    >>> design = lqg_ltr(plant, [[1.0, 1.0]], 1.0, 1e4)
-    >>> design.recovery_error([0.1, 1.0, 10.0]) < 1e-3
+    >>> design = lqg_ltr(plant, [[1.0, 1.0]], 1.0, q=1e4)
+    >>> bool(design.recovery_error < 1e-3)
     True
     """
     plant = strictly_proper_plant(G)
     require_square(plant)
-    lqr = lqr_loop_shaping(plant, H, rho)
-    kbf = kalman_bucy_filter(plant, q)
-    K = lqg_compensator(plant, lqr.Kc, kbf.Kf)
-    return LQGLTRDesign(Kc=lqr.Kc, Kf=kbf.Kf, controller=K, target_loop=lqr.target_loop,
-                        recovered_loop=K * plant, lqr=lqr, kbf=kbf, q=float(q))
+    side = check_side(side)
+    notes = non_minimum_phase_cautions(plant, "lqg_ltr")
+    shaped = plant if side == "input" else transposed(plant)
+    lqr = lqr_loop_shaping(shaped, H, rho)
+    kbf = kalman_bucy_filter(shaped, q)
+    K = lqg_compensator(shaped, lqr.Kc, kbf.Kf)
+    Kc, Kf, target = lqr.Kc, kbf.Kf, lqr.target_loop
+    if side == "output":
+        K, Kc, Kf, target = transposed(K), kbf.Kf.T, lqr.Kc.T, transposed(target)
+    return loop_design(LQGLTRDesign, plant, named_controller(K, "e"), target, side,
+                       Kc=Kc, Kf=Kf, recovery="partial", lqr=lqr, kbf=kbf, q=float(q),
+                       warnings=notes)
+
+
+def loop_design(cls: type[Design], plant: ct.StateSpace, K: ct.StateSpace,
+                target: ct.StateSpace, side: Side, **fields: object) -> Design:
+    """A loop-shaping design of class ``cls``: its recovered loop, error and closed loop.
+
+    One place for what continuous and discrete LQG/LTR share: the loop broken at
+    the ``side`` (KG or GK), ‖L − recovered‖ exact, T = GK(I + GK)⁻¹ and ‖T‖∞.
+    """
+    recovered = K * plant if side == "input" else plant * K
+    closed = loop_sensitivities(plant, K).T
+    return cls(controller=K, target_loop=target, recovered_loop=recovered,
+               recovery_error=difference_norm(target, recovered), closed_loop=closed,
+               closed_loop_norm=hinf_norm(closed).norm, side=side, **fields)
 

@@ -17,10 +17,11 @@ from numpy.typing import NDArray
 from cltr.bilinear import z_to_w
 from cltr.errors import ConvergenceError, UnstableSystemError
 from cltr.lti import is_stable
-from cltr.realization import balance_states
+from cltr.realization import balance_states, minimal_realization
 from cltr.validation import SystemLike, as_statespace, domain_of, sample_period, unstable_region
 
-__all__ = ["HinfNorm", "hinf_norm", "hinf_norm_below", "linf_norm"]
+__all__ = ["BOUNDARY_TOLERANCE", "HinfNorm", "difference_norm", "hinf_norm", "hinf_norm_below",
+           "linf_norm"]
 
 
 class HinfNorm(NamedTuple):
@@ -112,6 +113,51 @@ def linf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
     G = as_statespace(sys, name="sys")
     poles = np.linalg.eigvals(G.A) if G.nstates else np.zeros(0, dtype=complex)
     return _linf_norm(G, domain_of(G), poles, tol)
+
+
+#: A pole closer than this to the boundary (relative) is treated as on it; the
+#: double integrator of the thesis's plants is a Jordan block, whose computed
+#: eigenvalues scatter by about √ε ≈ 1e-8 around s = 0 or z = 1.
+BOUNDARY_TOLERANCE = 1e-6
+
+
+def _boundary_distance(poles: NDArray, domain: str) -> NDArray:
+    """|Re p| (continuous) or ||p| − 1| (discrete), relative to max(1, |p|)."""
+    distance = np.abs(poles.real) if domain == "continuous" else np.abs(np.abs(poles) - 1.0)
+    return distance / np.maximum(1.0, np.abs(poles))
+
+
+def difference_norm(first: ct.StateSpace, second: ct.StateSpace) -> float:
+    """Sup over the boundary of σ̄(first − second), exact (:func:`linf_norm`).
+
+    For an unstable plant L and KG share its unstable poles, which cancel in
+    the difference's transfer function; the L∞ norm measures it without
+    removing them. Poles on the boundary (integrators) must cancel: they are
+    removed by a minimal realization, at the tightest rank tolerance that
+    removes them all. ``inf`` if one remains, never the huge finite value a
+    Jordan block's scattered eigenvalues would give.
+
+    Examples
+    --------
+    >>> integrator = ct.ss([[0.0]], [[1.0]], [[1.0]], [[0.0]])
+    >>> difference_norm(integrator + 0.5, integrator), difference_norm(integrator, 0.0)
+    (0.5, inf)
+    """
+    domain = domain_of(first)
+
+    def off_boundary(system: ct.StateSpace) -> bool:
+        return not np.any(_boundary_distance(system.poles(), domain) <= BOUNDARY_TOLERANCE)
+
+    difference = first - second
+    if off_boundary(difference):
+        return linf_norm(difference).norm
+    for rtol in (1e-10, 1e-8, 1e-6):
+        reduced = minimal_realization(difference, rtol=rtol)
+        if reduced.nstates == 0:
+            return float(np.linalg.norm(reduced.D, 2))
+        if off_boundary(reduced):
+            return linf_norm(reduced).norm
+    return float("inf")
 
 
 def _linf_norm(G: ct.StateSpace, domain: str, poles: NDArray, tol: float) -> HinfNorm:

@@ -82,7 +82,7 @@ def minimal_realization(sys: SystemLike, rtol: float = 1e-9) -> ct.StateSpace:
 
     The states are balanced first (:func:`balance_states`, exact), then a rank
     decision counts a singular value as zero below ``rtol`` times the norm of
-    [A B] (or [Aᵀ Cᵀ]). The result is checked against the input: their
+    [A B; C 0]. The result is checked against the input: their
     frequency responses must agree to max(``RESPONSE_RTOL`` = 10⁻⁶, 10³·``rtol``)
     at the frequencies
     of every pole and on a grid spanning them. A reduction that fails the check
@@ -102,10 +102,11 @@ def minimal_realization(sys: SystemLike, rtol: float = 1e-9) -> ct.StateSpace:
         return G
     A0, B0, C0 = balance_states(G.A, G.B, G.C)
     points = _check_points(G)
+    scale = np.linalg.norm(np.block([[A0, B0], [C0, np.zeros((C0.shape[0], B0.shape[1]))]]), 2)
     for tolerance in (rtol, rtol * 1e-3, rtol * 1e-6):
-        V = _reachable_basis(A0, B0, tolerance)
+        V = _reachable_basis(A0, B0, tolerance, scale)
         A, B, C = V.T @ A0 @ V, V.T @ B0, C0 @ V
-        W = _reachable_basis(A.T, C.T, tolerance)
+        W = _reachable_basis(A.T, C.T, tolerance, scale)
         A, B, C = W.T @ A @ W, W.T @ B, C @ W
         if A.shape[0] == G.nstates:
             break                        # nothing to remove: keep the given realization
@@ -164,13 +165,15 @@ def _evaluate(A: NDArray, B: NDArray, C: NDArray, D: NDArray, point: complex) ->
     return C @ np.linalg.solve(shifted, B) + D
 
 
-def _reachable_basis(A: NDArray, B: NDArray, rtol: float) -> NDArray:
+def _reachable_basis(A: NDArray, B: NDArray, rtol: float, scale: float) -> NDArray:
     """Orthonormal basis of the reachable subspace of (A, B).
 
-    Block Krylov iteration with re-orthogonalization and SVD rank decisions.
+    Block Krylov iteration with re-orthogonalization and SVD rank decisions: a
+    singular value counts as zero below ``rtol`` · ``scale``, the scale of the
+    whole system (a reduced part whose [A B] is itself round-off must not set it).
     """
     n = A.shape[0]
-    scale = max(np.linalg.norm(np.hstack([A, B]), 2), np.finfo(float).tiny)
+    scale = max(scale, np.finfo(float).tiny)
     basis = np.zeros((n, 0))
     block = B
     while basis.shape[1] < n:

@@ -33,33 +33,39 @@ import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
+from cltr.diagnostics import recovery_cautions
 from cltr.errors import ParameterError, PlantAssumptionError, UnstableSystemError
 from cltr.generalized import GeneralizedPlant, require_generalized
-from cltr.lti import is_stable
+from cltr.lti import is_stable, named_controller
 from cltr.norms import hinf_norm
 from cltr.observer_design import MinimumNormGain, minimum_norm_observer_gain
+from cltr.report import DesignReport
 from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
 from cltr.validation import as_positive, unstable_region
 
-__all__ = ["HinfCLTRDesign", "hinf_cltr", "observer_compensator", "recovery_error_system"]
+__all__ = ["HinfCLTRDesign", "hinf_cltr", "observer_compensator", "recovered_design",
+           "recovery_error_system"]
 
 Recovery = Literal["perfect", "origin-shift", "approximate"]
 
 
-@dataclass(frozen=True)
-class HinfCLTRDesign:
+@dataclass(frozen=True, repr=False)
+class HinfCLTRDesign(DesignReport):
     """An H∞/CLTR design.
 
     Attributes
     ----------
     gamma
-        The state-feedback level γ.
+        The state-feedback level γ of step 1 (the upper end of the proved
+        bracket). The level the controller reaches is ``closed_loop_norm``: equal
+        to ‖T_cs‖∞ < γ for perfect recovery, above it for approximate recovery.
     Kc
         H∞ state-feedback gain (u = −K_c x̂).
     Kf
         Observer gain.
     controller
-        K(s) = −K_c(sI − A + B₂K_c + K_fC₂)⁻¹K_f, used as u = K(s)y.
+        K(s) = −K_c(sI − A + B₂K_c + K_fC₂)⁻¹K_f, used as u = K(s)y (inputs
+        ``y[i]``, outputs ``u[i]``).
     closed_loop
         T_c: the true plant closed by ``controller``.
     state_feedback_loop
@@ -74,6 +80,8 @@ class HinfCLTRDesign:
         The step-1 design (on the design model).
     observer_gain_design
         For approximate recovery, the minimum-norm correction and its baseline.
+    warnings
+        The :mod:`cltr.diagnostics` warnings the design issued, as text.
     """
 
     gamma: float
@@ -87,6 +95,7 @@ class HinfCLTRDesign:
     recovery: Recovery
     state_feedback: HinfStateFeedback
     observer_gain_design: MinimumNormGain | None
+    warnings: tuple[str, ...] = ()
 
     @property
     def gamma_lower(self) -> float:
@@ -151,7 +160,7 @@ def _origin_projector(M: NDArray, tol: float) -> NDArray:
 
 def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
               origin_shift: float = -1e-3, observer_margin: float = 1.0,
-              balance: bool = True) -> HinfCLTRDesign:
+              balance: bool = True, display: bool = False) -> HinfCLTRDesign:
     """Design an H∞/CLTR controller: H∞ state feedback, then closed-loop transfer recovery.
 
     Parameters
@@ -176,6 +185,17 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         Passed to :func:`cltr.state_feedback.hinf_state_feedback`: solve step 1
         in balanced units (default) or in the plant's own coordinates, where ε
         and Q = I mean what the thesis says.
+    display
+        Print each γ tested, as it is tested (MATLAB ``hinfsyn`` style).
+
+    Warns
+    -----
+    ApproximateRecoveryWarning
+        For approximate recovery, with ‖T_c‖∞ against γ.
+    RecoveryErrorWarning
+        If ‖T_c − T_cs‖∞ is at least half of ‖T_c‖∞.
+    HighGainWarning
+        From step 1, if ‖K_c‖₂ > 10⁸.
 
     Raises
     ------
@@ -194,6 +214,21 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     >>> design = hinf_cltr(P)
     >>> design.recovery, bool(design.recovery_error < 1e-8 * design.closed_loop_norm)
     ('perfect', True)
+    """
+    design = recovered_design(P, gamma, tol=tol, origin_shift=origin_shift,
+                              observer_margin=observer_margin, balance=balance, display=display)
+    notes = recovery_cautions(design.recovery, design.gamma, design.closed_loop_norm,
+                              design.recovery_error)
+    return replace(design, warnings=design.warnings + notes)
+
+
+def recovered_design(P: GeneralizedPlant, gamma: float | None, *, tol: float,
+                     origin_shift: float, observer_margin: float, balance: bool,
+                     display: bool) -> HinfCLTRDesign:
+    """What :func:`hinf_cltr` computes, before its recovery warnings are issued.
+
+    :func:`cltr.discrete.hinf_cltr_discrete` issues them for the loop on the unit
+    circle instead of the w-plane's.
     """
     P = require_generalized(P, "hinf_cltr")
     P.require_domain("continuous", "hinf_cltr")
@@ -224,9 +259,10 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
             recovery = "approximate"
             gain_design = minimum_norm_observer_gain(error_dynamics, P.C2, observer_margin)
             Kf = recovering_gain + gain_design.gain
-    state_feedback = hinf_state_feedback(design_plant, gamma, tol=tol, balance=balance)
+    state_feedback = hinf_state_feedback(design_plant, gamma, tol=tol, balance=balance,
+                                         display=display)
     Kc = state_feedback.Kc
-    controller = observer_compensator(design_plant, Kc, Kf)
+    controller = named_controller(observer_compensator(design_plant, Kc, Kf), "y")
     closed = P.closed_loop(controller)       # its state matrix is the loop's: plant + observer
     if not is_stable(closed):
         raise UnstableSystemError(
@@ -242,5 +278,6 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         gamma=state_feedback.gamma, Kc=Kc, Kf=Kf, controller=controller, closed_loop=closed,
         state_feedback_loop=target, recovery_error=error,
         closed_loop_norm=hinf_norm(closed).norm, recovery=recovery,
-        state_feedback=state_feedback, observer_gain_design=gain_design)
+        state_feedback=state_feedback, observer_gain_design=gain_design,
+        warnings=state_feedback.warnings)
 

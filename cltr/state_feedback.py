@@ -36,6 +36,7 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
+from cltr.diagnostics import high_gain_cautions
 from cltr.errors import (
     CLTRError,
     InfeasibleGammaError,
@@ -46,6 +47,7 @@ from cltr.errors import (
 from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gamma
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.norms import hinf_norm, hinf_norm_below
+from cltr.report import DesignReport
 from cltr.riccati import (
     RiccatiSolution,
     Screening,
@@ -55,7 +57,8 @@ from cltr.riccati import (
 from cltr.validation import as_matrix, unstable_region
 
 __all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "riccati_matrices",
-           "solve_at", "state_feedback_gain", "zhou_khargonekar_data"]
+           "solve_at", "state_feedback_controller", "state_feedback_gain",
+           "zhou_khargonekar_data"]
 
 #: The ε grid of step (4) of section 2.6.2 (start at ε = 1 and decrease it until
 #: (2.6.2-1) has a positive definite solution): 1, 10⁻¹, …, 10⁻¹².
@@ -95,8 +98,8 @@ class ZhouKhargonekarData:
     E_H: NDArray[np.float64]
 
 
-@dataclass(frozen=True)
-class HinfStateFeedback:
+@dataclass(frozen=True, repr=False)
+class HinfStateFeedback(DesignReport):
     """An H∞ state-feedback design u = −K_c x.
 
     Attributes
@@ -124,6 +127,8 @@ class HinfStateFeedback:
         [``gamma_lower``, ``gamma``], equal to ``gamma`` within ``tol`` when every
         trial was decided. For a singular problem (D₁₂ without full column rank)
         the infimum approached as ε → 0 can lie below ``gamma_lower``.
+    warnings
+        The :mod:`cltr.diagnostics` warnings the design issued, as text.
     """
 
     gamma: float
@@ -135,6 +140,12 @@ class HinfStateFeedback:
     data: ZhouKhargonekarData
     trials: tuple[GammaTrial, ...]
     gamma_lower: float = 0.0
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def controller(self) -> ct.StateSpace:
+        """The static controller u = −K_c x: inputs ``x[i]`` (the states), outputs ``u[i]``."""
+        return state_feedback_controller(self.Kc)
 
 
 def _psd_sqrt(M: NDArray) -> NDArray:
@@ -217,8 +228,22 @@ def solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDAr
     return state_feedback_gain(data, eps, X.X), X
 
 
+def state_feedback_controller(Kc: NDArray) -> ct.StateSpace:
+    """The static gain u = −K_c x as a system with inputs ``x[i]`` and outputs ``u[i]``.
+
+    Examples
+    --------
+    >>> state_feedback_controller(np.array([[2.0, 3.0]])).D
+    array([[-2., -3.]])
+    """
+    return ct.ss(np.zeros((0, 0)), np.zeros((0, Kc.shape[1])), np.zeros((Kc.shape[0], 0)), -Kc,
+                 name="K", inputs=[f"x[{i}]" for i in range(Kc.shape[1])],
+                 outputs=[f"u[{i}]" for i in range(Kc.shape[0])])
+
+
 def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
-                        Q: ArrayLike | None = None, balance: bool = True) -> HinfStateFeedback:
+                        Q: ArrayLike | None = None, balance: bool = True,
+                        display: bool = False) -> HinfStateFeedback:
     """H∞ state feedback u = −K_c x by the one-Riccati algorithm of section 2.6.2.
 
     Works for any rank of D₁₂, including D₁₂ = 0 (then Ξ_H = 0 and the gain is
@@ -272,6 +297,14 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         (default), so that γ does not depend on units or realization. ``False``
         solves it in the plant's own coordinates, where ε and Q = I have the
         meaning the thesis gives them (section 2.6.2).
+    display
+        Print each γ tested, as it is tested (MATLAB ``hinfsyn`` style).
+
+    Warns
+    -----
+    HighGainWarning
+        If ‖K_c‖₂ > 10⁸ in the units (2.6.2-1) was solved in, naming a larger γ
+        whose gain is below it.
 
     Raises
     ------
@@ -431,16 +464,22 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         return f"feasible with ε = {design.eps:.0e}"
 
 
+    def cautions(design: HinfStateFeedback) -> HinfStateFeedback:
+        return replace(design, warnings=high_gain_cautions(
+            design.Kc, design.gamma, P.D12, lambda level: attempt(level, exact=True).Kc,
+            scaling.scaled_state_gain))
+
     lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
     if gamma is not None:
         design = attempt(check_gamma(gamma), exact=True)
-        return replace(design, trials=(GammaTrial(design.gamma, "feasible", describe(design)),),
-                       gamma_lower=lower)
+        return cautions(replace(design, gamma_lower=lower,
+                                trials=(GammaTrial(design.gamma, "feasible", describe(design)),)))
     try:
         search = confirm_gamma(lambda level: attempt(level, exact=True),
                                search_gamma(lambda level: attempt(level, screen=True),
                                             lower=lower, tol=tol, describe=describe,
-                                            prove=attempt, start=scaling.search_start), tol)
+                                            prove=attempt, start=scaling.search_start,
+                                            display=display), tol, display=display)
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
         findings = P.axis_zero_findings(measured=False)
         if not findings:
@@ -449,4 +488,4 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         if isinstance(exc, UndecidedGammaError):
             raise UndecidedGammaError(str(exc) + note, exc.gamma_lower, exc.gamma_upper) from exc
         raise InfeasibleGammaError(str(exc) + note) from exc
-    return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)
+    return cautions(replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower))

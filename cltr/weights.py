@@ -62,15 +62,20 @@ def _split_siso(num: NDArray, den: NDArray) -> tuple[ct.StateSpace, list[float]]
     return ct.ss(A, B, C, D), higher
 
 
-def realize_weight(spec: object, size: int, name: str) -> Weight:
+def realize_weight(spec: object, size: int, name: str, dt: float = 0.0) -> Weight:
     """Turn a weight specification into a :class:`Weight` acting on ``size`` channels.
+
+    ``dt`` is the plant's: 0 for a continuous plant, whose weights are continuous,
+    or its sampling period T, whose weights are discrete with the same T (a
+    number is a static weight in either domain). A discrete weight must be
+    proper (causal).
 
     Raises
     ------
     DimensionError
         If the weight is neither SISO nor ``size`` × ``size``.
     TimeDomainError
-        If the weight is a discrete-time system.
+        If the weight's time domain or sampling period is not the plant's.
 
     Examples
     --------
@@ -78,17 +83,13 @@ def realize_weight(spec: object, size: int, name: str) -> Weight:
     >>> w.proper.nstates, [float(p[0, 0]) for p in w.polynomial]
     (0, [0.0005])
     """
-    if isinstance(spec, ct.LTI) and ct.isdtime(spec, strict=True):
-        raise TimeDomainError(
-            f"{name} is a discrete-time weight (dt={spec.dt}) but the plant is continuous; "
-            "give a continuous weight (for a discrete design, weights are w-plane transfer "
-            "functions: see cltr.hinf_cltr_discrete)")
+    if isinstance(spec, ct.LTI):
+        _require_weight_domain(spec, name, dt)
     if isinstance(spec, ct.TransferFunction):
         rows, cols = spec.noutputs, spec.ninputs
         entries = [[(spec.num[i][j], spec.den[i][j]) for j in range(cols)] for i in range(rows)]
     else:
-        sys = as_statespace(spec if not np.isscalar(spec) else float(spec), name=name,
-                            domain="continuous")
+        sys = as_statespace(spec if not np.isscalar(spec) else float(spec), name=name)
         rows, cols = sys.noutputs, sys.ninputs
         entries = None
     if (rows, cols) not in ((1, 1), (size, size)):
@@ -102,6 +103,22 @@ def realize_weight(spec: object, size: int, name: str) -> Weight:
         entries = [[entries[0][0] if i == j else (np.array([0.0]), np.array([1.0]))
                     for j in range(size)] for i in range(size)]
     return _assemble(entries, size, name)
+
+
+def _require_weight_domain(spec: ct.LTI, name: str, dt: float) -> None:
+    """Raise :class:`~cltr.errors.TimeDomainError` unless ``spec`` lives where the plant does."""
+    discrete = ct.isdtime(spec, strict=True)
+    if not dt and discrete:
+        raise TimeDomainError(
+            f"{name} is a discrete-time weight (dt={spec.dt}) but the plant is continuous; "
+            "give a continuous weight (or, for the w-plane design, a w-plane transfer "
+            "function: see cltr.hinf_cltr_discrete)")
+    if dt and not discrete and ct.ss(spec).nstates:
+        raise TimeDomainError(
+            f"{name} is a continuous-time weight but the plant is discrete (T = {dt}); "
+            "give a discrete weight with the same sampling period, e.g. ct.c2d(W, T, 'tustin')")
+    if dt and discrete and spec.dt is not True and not np.isclose(float(spec.dt), dt):
+        raise TimeDomainError(f"{name} has sampling period {spec.dt} but the plant has {dt}")
 
 
 def _assemble(entries: list[list[tuple[NDArray, NDArray]]], size: int, name: str) -> Weight:

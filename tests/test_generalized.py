@@ -80,8 +80,12 @@ def test_bad_weights_and_plants_are_refused():
         augment(G, ws=ct.ss(-np.eye(2), np.eye(2), np.eye(2), np.zeros((2, 2))))
     with pytest.raises(DimensionError, match="at least one"):
         augment(G)
-    with pytest.raises(TimeDomainError, match="discrete-time"):
+    with pytest.raises(TimeDomainError, match="continuous-time weight but the plant is discrete"):
         augment(ct.c2d(ct.ss(G), 0.1), ws=WS)
+    with pytest.raises(TimeDomainError, match="discrete-time weight"):
+        augment(G, ws=ct.c2d(WS, 0.1))
+    with pytest.raises(TimeDomainError, match=r"sampling period 0\.2"):
+        augment(ct.c2d(ct.ss(G), 0.1), ws=ct.c2d(WS, 0.2))
 
 
 def test_generalized_plant_checks_dimensions():

@@ -178,7 +178,7 @@ def test_minimal_realization_never_destroys_a_high_gain_controller():
     G = two_by_two_example()
     omega = np.logspace(-3, 4, 100)
     for q in (1e6, 1e10):
-        K = lqg_ltr(G, TWO_BY_TWO_H, 0.01, q).controller
+        K = lqg_ltr(G, TWO_BY_TWO_H, 0.01, q=q).controller
         for scaled in (K, ct.similarity_transform(K, np.diag([1e-6, 1.0, 1e6, 1.0]))):
             reduced = minimal_realization(scaled)
             assert reduced.nstates == 4

@@ -66,7 +66,7 @@ CHAPTER2_Q = 1e4
 def sensitivity_functions() -> FigureData:
     """Section 2.3: S, T and GK of the example LQG/LTR loop, and its internal stability."""
     G = two_by_two_example()
-    design = lqg_ltr(G, TWO_BY_TWO_H, CHAPTER2_RHO, CHAPTER2_Q)
+    design = lqg_ltr(G, TWO_BY_TWO_H, CHAPTER2_RHO, q=CHAPTER2_Q)
     S, T = loop_sensitivities(G, design.controller)
     loop = internal_stability(G, design.controller)
     w = CHAPTER2_OMEGA
@@ -129,7 +129,7 @@ def doyle_stein_recovery() -> FigureData:
     arrays: dict[str, NDArray[np.float64]] = {"omega": w, "q": floats(RECOVERY_QS)}
     direct_errors, formula_errors, filter_gains = [], [], []
     for i, q in enumerate(RECOVERY_QS):
-        design = lqg_ltr(G, TWO_BY_TWO_H, CHAPTER2_RHO, q)
+        design = lqg_ltr(G, TWO_BY_TWO_H, CHAPTER2_RHO, q=q)
         L = frequency_response(design.target_loop, w)
         KG = frequency_response(design.recovered_loop, w)
         observer = full_order_observer(G, design.Kc, design.Kf)
@@ -159,7 +159,7 @@ def observer_recovery() -> FigureData:
     """
     G = two_by_two_example()
     w = CHAPTER2_OMEGA
-    design = lqg_ltr(G, TWO_BY_TWO_H, CHAPTER2_RHO, CHAPTER2_Q)
+    design = lqg_ltr(G, TWO_BY_TWO_H, CHAPTER2_RHO, q=CHAPTER2_Q)
     observers = {
         "full": full_order_observer(G, design.Kc, design.Kf),
         "minimal": minimal_order_observer(G, design.Kc, minimal_order_recovery_gain(G)),

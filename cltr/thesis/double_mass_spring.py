@@ -54,7 +54,7 @@ def fit_rho(G: ct.StateSpace, H: np.ndarray, Kc: np.ndarray,
 @cache
 def mass_spring_design() -> LQGLTRDesign:
     """The section 4.2 LQG/LTR design on the computed nominal model."""
-    return lqg_ltr(double_mass_spring(), MASS_SPRING_H, MASS_SPRING_RHO, MASS_SPRING_Q)
+    return lqg_ltr(double_mass_spring(), MASS_SPRING_H, MASS_SPRING_RHO, q=MASS_SPRING_Q)
 
 
 def mass_spring_puzzle() -> FigureData:

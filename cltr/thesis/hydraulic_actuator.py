@@ -70,7 +70,7 @@ class HydraulicDesigns(ComparedDesigns):
 def hydraulic_designs() -> HydraulicDesigns:
     """Compute the LQG/LTR, H∞ and H∞/CLTR designs of section 4.3 (once per process)."""
     Go = hydraulic_actuator()
-    lqg = lqg_ltr(hydraulic_actuator_with_integrator(), HYDRAULIC_H, HYDRAULIC_RHO, HYDRAULIC_Q)
+    lqg = lqg_ltr(hydraulic_actuator_with_integrator(), HYDRAULIC_H, HYDRAULIC_RHO, q=HYDRAULIC_Q)
     integrator = ct.ss(ct.tf([1.0], [1.0, 0.0]))
     W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
     hinf = hinf_dgkf(augment(Go, ws=W1, wks=HYDRAULIC_WKS, wt=W2), tol=GAMMA_TOL, balance=False)

@@ -72,7 +72,7 @@ def _fit_q(G: ct.StateSpace, H: np.ndarray, rho: float) -> float:
     target = np.linalg.norm(printed(LSS_SOURCE, "lqg_Kf").values, 2)
 
     def mismatch(log_q: float) -> float:
-        return abs(np.log(np.linalg.norm(lqg_ltr(G, H, rho, 10.0**log_q).Kf, 2) / target))
+        return abs(np.log(np.linalg.norm(lqg_ltr(G, H, rho, q=10.0**log_q).Kf, 2) / target))
     return float(10.0 ** minimize_scalar(mismatch, bounds=(8.0, 12.0), method="bounded",
                                          options={"xatol": 1e-9}).x)
 
@@ -93,7 +93,7 @@ def lss_designs() -> LSSDesigns:
     H = balancing_weight(G)
     rho = fit_rho(Ga, H, printed(LSS_SOURCE, "lqg_Kc").values, log10_bounds=(-10.0, -4.0))
     q = _fit_q(Ga, H, rho)
-    lqg = lqg_ltr(Ga, H, rho, q)
+    lqg = lqg_ltr(Ga, H, rho, q=q)
     integrators = ct.ss(np.zeros((2, 2)), np.eye(2), np.eye(2), np.zeros((2, 2)))
     P = lss_plant()
     return LSSDesigns(lqg=lqg, lqg_controller=integrators * lqg.controller,

@@ -1,0 +1,164 @@
+"""The warnings of :mod:`cltr`: a design that returned, but not the design one might assume.
+
+A refusal is an exception (:mod:`cltr.errors`); a design that is returned but
+deserves a second look issues a :class:`CLTRWarning` subclass and records it in
+the design's ``warnings`` field, so that ``design.summary()`` repeats it. Each
+message names what happened and the numbers behind it.
+
+- :class:`ApproximateRecoveryWarning`: the observer cannot recover T_cs exactly
+  (unstable plant, eq. 2.6.3-10 with K_fD₂₁ ≠ B₁); the closed loop reaches a level
+  above the state-feedback γ.
+- :class:`RecoveryErrorWarning`: ‖T_c − T_cs‖∞ is close to ‖T_c‖∞, so T_cs says
+  little about the loop (poles at the origin moved by ``origin_shift``).
+- :class:`HighGainWarning`: gains above 10⁸ because the γ search approached an
+  optimum that is not attained (no control weight, D₁₂ without full column rank).
+- :class:`NonMinimumPhaseWarning`: LQG/LTR on a plant with zeros in the right
+  half-plane (outside the unit circle), where recovery cannot complete.
+
+Silence one with the standard library, e.g.
+``warnings.simplefilter("ignore", cltr.HighGainWarning)``; the design still
+records it.
+"""
+
+from __future__ import annotations
+
+import sys
+import warnings
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import NDArray
+
+from cltr.errors import CLTRError
+
+__all__ = [
+    "ApproximateRecoveryWarning",
+    "CLTRWarning",
+    "HighGainWarning",
+    "NonMinimumPhaseWarning",
+    "RecoveryErrorWarning",
+    "caution",
+    "high_gain_cautions",
+    "recovery_cautions",
+]
+
+#: ‖K_c‖₂ above which a searched design is flagged (gains of 10⁸–10¹⁰ are the
+#: thesis's own near-optimal designs; the conditioning suffers above this).
+HIGH_GAIN = 1e8
+#: ‖T_c − T_cs‖∞ / ‖T_c‖∞ above which the recovery error is flagged.
+RECOVERY_ERROR_RATIO = 0.5
+
+
+class CLTRWarning(UserWarning):
+    """Base class of every warning issued by :mod:`cltr`."""
+
+
+class ApproximateRecoveryWarning(CLTRWarning):
+    """The observer recovers T_cs only approximately; the level reached exceeds γ."""
+
+
+class RecoveryErrorWarning(CLTRWarning):
+    """The recovery error ‖T_c − T_cs‖∞ is close to the closed-loop norm ‖T_c‖∞."""
+
+
+class HighGainWarning(CLTRWarning):
+    """Gains above 10⁸: the searched optimum is approached but not attained."""
+
+
+class NonMinimumPhaseWarning(CLTRWarning):
+    """LQG/LTR on a non-minimum-phase plant: the loop cannot be fully recovered."""
+
+
+def _caller_stacklevel() -> int:
+    """The ``stacklevel`` of the first frame outside the library (cltr.thesis counts as outside).
+
+    So that a warning points at the user's call, however deep in :mod:`cltr` it arose.
+    """
+    frame, level = sys._getframe(2), 2      # the frame that called caution
+    while frame is not None:
+        module = frame.f_globals.get("__name__", "")
+        library = module == "cltr" or module.startswith("cltr.")
+        if not library or module.startswith(("cltr.thesis", "cltr.bench")):
+            return level
+        frame, level = frame.f_back, level + 1
+    return level
+
+
+def caution(category: type[CLTRWarning], message: str) -> str:
+    """Issue ``message`` as a ``category`` warning and return the text the design records.
+
+    The warning points at the first caller outside the library.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore")
+    ...     caution(HighGainWarning, "‖K_c‖ = 1e11")
+    'HighGainWarning: ‖K_c‖ = 1e11'
+    """
+    warnings.warn(message, category, stacklevel=_caller_stacklevel())
+    return f"{category.__name__}: {message}"
+
+
+def recovery_cautions(recovery: str, gamma: float, reached: float, error: float
+                      ) -> tuple[str, ...]:
+    """The recovery warnings of an H∞/CLTR design (eq. 2.6.3-10), issued and returned.
+
+    ``gamma`` is the state-feedback level, ``reached`` = ‖T_c‖∞ and ``error`` =
+    ‖T_c − T_cs‖∞.
+    """
+    notes = []
+    if recovery == "approximate":
+        notes.append(caution(
+            ApproximateRecoveryWarning,
+            f"approximate recovery (K_f D21 ≠ B1 on an unstable plant): the loop reaches "
+            f"‖T_c‖∞ = {reached:.6g} against the state-feedback level γ = {gamma:.6g} "
+            f"({reached / gamma - 1:+.1%}); ‖T_c − T_cs‖∞ = {error:.3g}"))
+    if reached > 0 and error >= RECOVERY_ERROR_RATIO * reached:
+        notes.append(caution(
+            RecoveryErrorWarning,
+            f"‖T_c − T_cs‖∞ = {error:.6g} is {error / reached:.0%} of ‖T_c‖∞ = {reached:.6g} "
+            f"({recovery} recovery): the state-feedback loop T_cs says little about this "
+            "loop (an integrating plant's origin shift recovers only above the shift)"))
+    return tuple(notes)
+
+
+#: The levels, relative to the searched γ, at which a tamer gain is looked for.
+TAMING_FACTORS = (1.01, 1.1, 1.5, 2.0, 4.0)
+
+
+def high_gain_cautions(gain: NDArray, gamma: float, D12: NDArray,
+                       redesign: Callable[[float], NDArray],
+                       units: Callable[[NDArray], NDArray] = np.asarray) -> tuple[str, ...]:
+    """A :class:`HighGainWarning` if ‖K_c‖₂ > 10⁸, naming a γ whose gain is below it.
+
+    The size is measured on ``units(K_c)``: the gain in the units the equations
+    were solved in (balanced units, :meth:`cltr.generalized.PlantScaling.scaled_state_gain`,
+    or the plant's own), so that a change of units alone never raises the warning.
+    ``redesign(γ')`` returns the gain at the level γ' (it may raise a
+    :class:`~cltr.errors.CLTRError`); the levels of ``TAMING_FACTORS`` are tried in
+    turn. Where D₁₂ lacks full column rank (no control weight) the optimum is
+    approached only as the gain grows without bound, and the message says so.
+    """
+    size = float(np.linalg.norm(units(gain), 2))
+    if not size > HIGH_GAIN:
+        return ()
+    rank_deficient = not D12.size or np.linalg.matrix_rank(D12) < D12.shape[1]
+    cause = ("D12 has no full column rank (no control weight), so the optimum is not "
+             "attained: the gain grows without bound as γ approaches it" if rank_deficient
+             else "the gain grows quickly as γ approaches the optimum")
+    advice = f"no γ up to {TAMING_FACTORS[-1]}·γ tried brings it below {HIGH_GAIN:.0e}"
+    for factor in TAMING_FACTORS:
+        try:
+            tamer = float(np.linalg.norm(units(redesign(factor * gamma)), 2))
+        except CLTRError:
+            continue
+        if tamer <= HIGH_GAIN:
+            advice = (f"the suboptimal γ = {factor * gamma:.6g} ({factor - 1:+.0%}) gives "
+                      f"‖K_c‖₂ = {tamer:.3g}")
+            break
+    plant_units = float(np.linalg.norm(gain, 2))
+    where = "" if np.isclose(plant_units, size) else f" ({plant_units:.3g} in the plant's units)"
+    return (caution(HighGainWarning, f"‖K_c‖₂ = {size:.3g}{where} at γ = {gamma:.6g}: {cause}; "
+                    f"{advice}"),)
