@@ -116,11 +116,15 @@ def recovery_cautions(recovery: str, gamma: float, reached: float, error: float
             f"‖T_c‖∞ = {reached:.6g} against the state-feedback level γ = {gamma:.6g} "
             f"({reached / gamma - 1:+.1%}); ‖T_c − T_cs‖∞ = {error:.3g}"))
     if reached > 0 and error >= RECOVERY_ERROR_RATIO * reached:
+        why = {"origin-shift": "; the origin shift of an integrating plant recovers T_cs only "
+                               "above the shifted eigenvalue's frequency",
+               "approximate": "; the observer correction of the unstable modes costs this much"
+               }.get(recovery, "")
         notes.append(caution(
             RecoveryErrorWarning,
             f"‖T_c − T_cs‖∞ = {error:.6g} is {error / reached:.0%} of ‖T_c‖∞ = {reached:.6g} "
             f"({recovery} recovery): the state-feedback loop T_cs says little about this "
-            "loop (an integrating plant's origin shift recovers only above the shift)"))
+            f"loop{why}"))
     return tuple(notes)
 
 

@@ -134,7 +134,12 @@ def perfect_recovery_gain(Gz: SystemLike) -> NDArray[np.float64]:
     require_square(plant)
     CB = plant.C @ plant.B
     if np.linalg.cond(CB) > 1e12:
-        raise PlantAssumptionError("the perfect-recovery gain B(CB)⁻¹ needs det CB ≠ 0")
+        raise PlantAssumptionError(
+            f"the perfect-recovery gain B(CB)⁻¹ needs det CB ≠ 0, and CB = "
+            f"{np.array2string(CB, precision=3)} is singular: G(z) has relative degree above one "
+            "in some channel (its first Markov parameter CB vanishes). A common cause is a "
+            "discrete integrator T/(z − 1) in series with a strictly proper plant; use "
+            "Tz/(z − 1) (cltr.integral_action does), or give q for a Kalman filter")
     return plant.B @ np.linalg.inv(CB)
 
 
@@ -219,6 +224,10 @@ class DiscreteLQGLTR(DesignReport):
     recovery_error
         sup over the unit circle of σ̄(L − recovered), exact (``inf`` if an
         integrator does not cancel).
+    relative_recovery_error
+        ‖E‖∞ on the unit circle, exact, E = (L − KG)(I + L)⁻¹ (output side
+        (I + L)⁻¹(L − GK)): I + KG = (I − E)(I + L), as for
+        :class:`cltr.ltr.LQGLTRDesign`.
     recovery
         ``"perfect"`` (K_fᶠ = B(CB)⁻¹ on a minimum-phase plant) or ``"partial"``.
     closed_loop
@@ -244,6 +253,7 @@ class DiscreteLQGLTR(DesignReport):
     target_loop: ct.StateSpace
     recovered_loop: ct.StateSpace
     recovery_error: float
+    relative_recovery_error: float
     recovery: Literal["perfect", "partial"]
     closed_loop: ct.StateSpace
     closed_loop_norm: float

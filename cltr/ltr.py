@@ -19,7 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 from cltr.diagnostics import NonMinimumPhaseWarning, caution
 from cltr.errors import DimensionError, ParameterError
 from cltr.lti import frequency_response, loop_sensitivities, named_controller
-from cltr.norms import difference_norm, hinf_norm
+from cltr.norms import cancelled_linf_norm, hinf_norm
 from cltr.observers import full_order_observer, state_feedback_loop, strictly_proper_plant
 from cltr.report import DesignReport
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
@@ -270,7 +270,13 @@ class LQGLTRDesign(DesignReport):
         minimum-phase plant.
     recovery_error
         sup_ω σ̄(L(jω) − recovered(jω)), exact (:func:`cltr.norms.difference_norm`);
-        ``inf`` where an integrator of the plant does not cancel in the difference.
+        ``inf`` where an integrator of the plant does not cancel in the difference
+        (then see ``relative_recovery_error``).
+    relative_recovery_error
+        ‖E‖∞, exact, for the factor E of the return differences,
+        I + KG = (I − E)(I + L) (input side; (I + L)(I − E) = I + GK on the
+        output side), i.e. E = (L − KG)(I + L)⁻¹: finite for integrating plants,
+        0 for perfect recovery, and → 0 as q → ∞ on a minimum-phase plant.
     recovery
         ``"partial"``: recovery is asymptotic in q (section 2.4.2.2).
     closed_loop
@@ -297,6 +303,7 @@ class LQGLTRDesign(DesignReport):
     target_loop: ct.StateSpace
     recovered_loop: ct.StateSpace
     recovery_error: float
+    relative_recovery_error: float
     recovery: Literal["partial"]
     closed_loop: ct.StateSpace
     closed_loop_norm: float
@@ -305,14 +312,6 @@ class LQGLTRDesign(DesignReport):
     kbf: KalmanBucyFilter
     q: float
     warnings: tuple[str, ...] = ()
-
-    def relative_recovery_error_on(self, omega: ArrayLike) -> float:
-        """Max over the grid ``omega`` of σ̄(L(jω) − recovered(jω)) / σ̄(L(jω)) (a grid value)."""
-        omega = np.asarray(omega, dtype=float)
-        L = frequency_response(self.target_loop, omega)
-        KG = frequency_response(self.recovered_loop, omega)
-        return float(np.max(np.linalg.norm(L - KG, 2, axis=(1, 2))
-                            / np.linalg.norm(L, 2, axis=(1, 2))))
 
 
 def check_side(side: object) -> Side:
@@ -398,11 +397,19 @@ def loop_design(cls: type[Design], plant: ct.StateSpace, K: ct.StateSpace,
     """A loop-shaping design of class ``cls``: its recovered loop, error and closed loop.
 
     One place for what continuous and discrete LQG/LTR share: the loop broken at
-    the ``side`` (KG or GK), ‖L − recovered‖ exact, T = GK(I + GK)⁻¹ and ‖T‖∞.
+    the ``side`` (KG or GK), ‖L − recovered‖∞ and ‖E‖∞ with
+    E = (L − KG)(I + L)⁻¹ (or (I + L)⁻¹(L − GK)) exact, T = GK(I + GK)⁻¹ and ‖T‖∞.
     """
     recovered = K * plant if side == "input" else plant * K
+    difference = target - recovered
+    identity = ct.ss(np.zeros((0, 0)), np.zeros((0, target.ninputs)), np.zeros((target.ninputs, 0)),
+                     np.eye(target.ninputs), plant.dt)
+    target_sensitivity = ct.feedback(identity, target)
+    factor = (difference * target_sensitivity if side == "input"
+              else target_sensitivity * difference)
     closed = loop_sensitivities(plant, K).T
     return cls(controller=K, target_loop=target, recovered_loop=recovered,
-               recovery_error=difference_norm(target, recovered), closed_loop=closed,
+               recovery_error=cancelled_linf_norm(difference),
+               relative_recovery_error=cancelled_linf_norm(factor), closed_loop=closed,
                closed_loop_norm=hinf_norm(closed).norm, side=side, **fields)
 

@@ -17,11 +17,11 @@ from numpy.typing import NDArray
 from cltr.bilinear import z_to_w
 from cltr.errors import ConvergenceError, UnstableSystemError
 from cltr.lti import is_stable
-from cltr.realization import balance_states, minimal_realization
+from cltr.realization import balance_states
 from cltr.validation import SystemLike, as_statespace, domain_of, sample_period, unstable_region
 
-__all__ = ["BOUNDARY_TOLERANCE", "HinfNorm", "difference_norm", "hinf_norm", "hinf_norm_below",
-           "linf_norm"]
+__all__ = ["BOUNDARY_TOLERANCE", "HinfNorm", "cancelled_linf_norm", "difference_norm",
+           "hinf_norm", "hinf_norm_below", "linf_norm"]
 
 
 class HinfNorm(NamedTuple):
@@ -127,15 +127,50 @@ def _boundary_distance(poles: NDArray, domain: str) -> NDArray:
     return distance / np.maximum(1.0, np.abs(poles))
 
 
+#: A boundary part of a difference counts as cancelled when its Markov parameters
+#: are below this fraction of the difference realization's ‖C‖‖B‖.
+CANCELLATION_RTOL = 1e-8
+
+
+def _without_boundary_modes(system: ct.StateSpace, domain: str) -> ct.StateSpace | None:
+    """``system`` with its boundary modes removed if they cancel, else ``None``.
+
+    An ordered real Schur form puts the modes on the boundary first, a Sylvester
+    equation decouples them from the rest, and the boundary part
+    C_b(sI − A_b)⁻¹B_b is dropped when its Markov parameters C_bA_bᵏB_b vanish to
+    ``CANCELLATION_RTOL`` of the realization's scale: the poles are then not poles of
+    the transfer function. (A minimal realization cannot decide this for a
+    difference that is itself round-off: its reduction check is relative to the
+    difference, not to the terms.)
+    """
+    def on_boundary(real: float, imag: float) -> bool:
+        return bool(_boundary_distance(np.array([real + 1j * imag]), domain)[0]
+                    <= BOUNDARY_TOLERANCE)
+
+    schur, Z, count = sla.schur(system.A, output="real", sort=on_boundary)
+    B, C = Z.T @ system.B, system.C @ Z
+    A11, A12, A22 = schur[:count, :count], schur[:count, count:], schur[count:, count:]
+    X = sla.solve_sylvester(A11, -A22, -A12)
+    B_b, C_b = B[:count] - X @ B[count:], C[:, :count]
+    scale = max(np.linalg.norm(system.C, 2) * np.linalg.norm(system.B, 2), np.finfo(float).tiny)
+    markov, power = [], np.eye(count)
+    for _ in range(count):
+        markov.append(np.linalg.norm(C_b @ power @ B_b, 2))
+        power = power @ A11
+    if max(markov) > CANCELLATION_RTOL * scale:
+        return None
+    return ct.ss(A22, B[count:], C_b @ X + C[:, count:], system.D, system.dt)
+
+
 def difference_norm(first: ct.StateSpace, second: ct.StateSpace) -> float:
     """Sup over the boundary of σ̄(first − second), exact (:func:`linf_norm`).
 
     For an unstable plant L and KG share its unstable poles, which cancel in
     the difference's transfer function; the L∞ norm measures it without
     removing them. Poles on the boundary (integrators) must cancel: they are
-    removed by a minimal realization, at the tightest rank tolerance that
-    removes them all. ``inf`` if one remains, never the huge finite value a
-    Jordan block's scattered eigenvalues would give.
+    decoupled and dropped when their part of the transfer function vanishes
+    (:func:`_without_boundary_modes`). ``inf`` if one remains, never the huge
+    finite value a Jordan block's scattered eigenvalues would give.
 
     Examples
     --------
@@ -143,21 +178,27 @@ def difference_norm(first: ct.StateSpace, second: ct.StateSpace) -> float:
     >>> difference_norm(integrator + 0.5, integrator), difference_norm(integrator, 0.0)
     (0.5, inf)
     """
-    domain = domain_of(first)
+    return cancelled_linf_norm(first - second)
 
-    def off_boundary(system: ct.StateSpace) -> bool:
-        return not np.any(_boundary_distance(system.poles(), domain) <= BOUNDARY_TOLERANCE)
 
-    difference = first - second
-    if off_boundary(difference):
-        return linf_norm(difference).norm
-    for rtol in (1e-10, 1e-8, 1e-6):
-        reduced = minimal_realization(difference, rtol=rtol)
-        if reduced.nstates == 0:
-            return float(np.linalg.norm(reduced.D, 2))
-        if off_boundary(reduced):
-            return linf_norm(reduced).norm
-    return float("inf")
+def cancelled_linf_norm(system: ct.StateSpace) -> float:
+    """L∞ norm of a system whose boundary poles cancel (``inf`` if one does not).
+
+    The boundary modes are dropped when their part of the transfer function
+    vanishes (:func:`_without_boundary_modes`); the rest is measured exactly by
+    :func:`linf_norm`.
+    """
+    domain = domain_of(system)
+    if system.nstates == 0:
+        return float(np.linalg.norm(system.D, 2))
+    if not np.any(_boundary_distance(system.poles(), domain) <= BOUNDARY_TOLERANCE):
+        return linf_norm(system).norm
+    reduced = _without_boundary_modes(system, domain)
+    if reduced is None:
+        return float("inf")
+    if reduced.nstates == 0:
+        return float(np.linalg.norm(reduced.D, 2))
+    return linf_norm(reduced).norm
 
 
 def _linf_norm(G: ct.StateSpace, domain: str, poles: NDArray, tol: float) -> HinfNorm:

@@ -75,7 +75,7 @@ def test_crossover_estimate_is_approached_as_rho_shrinks():
 def test_recovery_improves_as_q_grows_for_minimum_phase_plants(seed, n, m):
     G = minimum_phase_square_plant(seed, n, m)
     H = np.random.default_rng(seed).standard_normal((m, n))
-    errors = [lqg_ltr(G, H, 1.0, q=q).relative_recovery_error_on(W) for q in (1e2, 1e4, 1e6)]
+    errors = [lqg_ltr(G, H, 1.0, q=q).relative_recovery_error for q in (1e2, 1e4, 1e6)]
     assert errors[1] < errors[0] and errors[2] < errors[1]
     assert errors[2] < 1e-2
 
