@@ -24,6 +24,13 @@ measurement is y = e = r − y_p, so this is the same convention; the H∞/CLTR
 compensator is K(s) = −K_c(sI − A + B₂K_c + K_fC₂)⁻¹K_f, the thesis's formula
 of section 2.6.3, with C₂ = −C_p carrying the sign of e.
 
+Warnings
+--------
+A design that returns but deserves a second look issues a
+:class:`~cltr.diagnostics.CLTRWarning` (approximate recovery, a recovery error
+close to the level reached, gains above 10⁸, a non-minimum-phase LQG/LTR plant)
+and records it in its ``warnings``; ``design.summary()`` repeats them.
+
 Errors
 ------
 Every refusal is a :class:`~cltr.errors.CLTRError` whose message names the
@@ -37,7 +44,17 @@ the bracket [``gamma_lower``, ``gamma``] of what was proved.
 
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.comparison import SystemComparison, compare_systems
+from cltr.diagnostics import (
+    ApproximateRecoveryWarning,
+    CLTRWarning,
+    HighGainWarning,
+    NonMinimumPhaseWarning,
+    RecoveryErrorWarning,
+)
 from cltr.discrete import (
+    DiscreteHinfCLTR,
+    DiscreteLQGLTR,
+    SimplifiedSISOLTR,
     discrete_lqg_ltr,
     discrete_lqr,
     hinf_cltr_discrete,
@@ -74,6 +91,7 @@ from cltr.lti import (
     internal_stability,
     is_stable,
     loop_sensitivities,
+    named_controller,
     singular_values,
 )
 from cltr.ltr import (
@@ -88,7 +106,8 @@ from cltr.ltr import (
     lqg_ltr,
     lqr_loop_shaping,
 )
-from cltr.norms import HinfNorm, hinf_norm, linf_norm
+from cltr.mixed_sensitivity import mixed_sensitivity
+from cltr.norms import HinfNorm, difference_norm, hinf_norm, linf_norm
 from cltr.observer_design import appendix_a_observer, minimum_norm_observer_gain
 from cltr.observers import (
     LuenbergerObserver,
@@ -101,22 +120,30 @@ from cltr.observers import (
 from cltr.realization import minimal_realization
 from cltr.recovery import HinfCLTRDesign, hinf_cltr
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
+from cltr.shaping import IntegralAction, integral_action
 from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
+from cltr.storage import load_design, save_design
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "ApproximateRecoveryWarning",
     "ArgumentTypeError",
     "CLTRError",
+    "CLTRWarning",
     "ConvergenceError",
     "DimensionError",
+    "DiscreteHinfCLTR",
     "DiscreteHinfStateFeedback",
+    "DiscreteLQGLTR",
     "GeneralizedPlant",
+    "HighGainWarning",
     "HinfCLTRDesign",
     "HinfDesign",
     "HinfNorm",
     "HinfStateFeedback",
     "InfeasibleGammaError",
+    "IntegralAction",
     "InternalStability",
     "KalmanBucyFilter",
     "KalmanEquality",
@@ -124,12 +151,15 @@ __all__ = [
     "LQRDesign",
     "LuenbergerObserver",
     "NonFiniteError",
+    "NonMinimumPhaseWarning",
     "ParameterError",
     "PlantAssumptionError",
+    "RecoveryErrorWarning",
     "RiccatiAccuracyError",
     "RiccatiError",
     "RiccatiNoSolutionError",
     "RiccatiSolution",
+    "SimplifiedSISOLTR",
     "StabilizabilityError",
     "SystemComparison",
     "TimeDomainError",
@@ -141,6 +171,7 @@ __all__ = [
     "compare_systems",
     "crossing_frequencies",
     "crossover_estimate",
+    "difference_norm",
     "discrete_lqg_ltr",
     "discrete_lqr",
     "frequency_grid",
@@ -152,11 +183,13 @@ __all__ = [
     "hinf_norm",
     "hinf_state_feedback",
     "hinf_state_feedback_discrete",
+    "integral_action",
     "internal_stability",
     "is_stable",
     "kalman_bucy_filter",
     "kalman_equality",
     "linf_norm",
+    "load_design",
     "loop_sensitivities",
     "lqg_compensator",
     "lqg_ltr",
@@ -165,8 +198,11 @@ __all__ = [
     "minimal_order_recovery_gain",
     "minimal_realization",
     "minimum_norm_observer_gain",
+    "mixed_sensitivity",
     "multiplicative_uncertainty_bound",
+    "named_controller",
     "recovery_error",
+    "save_design",
     "simplified_siso_ltr",
     "singular_values",
     "solve_care",

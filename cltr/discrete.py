@@ -333,15 +333,32 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | Non
                        minimum_phase=minimum_phase, delay=delay, lqr=lqr, warnings=notes)
 
 
-@dataclass(frozen=True)
-class SimplifiedSISOLTR:
-    """The simplified SISO design of section 3.5: K(z) poles at the plant's n − 1 zeros."""
+@dataclass(frozen=True, repr=False)
+class SimplifiedSISOLTR(DesignReport):
+    """The simplified SISO design of section 3.5: K(z) poles at the plant's n − 1 zeros.
+
+    Attributes
+    ----------
+    controller
+        K(z) = k Π(z − z_k)/Π(z − z_g), used as u = K(z)e.
+    loop
+        L(z) = K(z)G(z), exactly the chosen loop.
+    closed_loop
+        L(z)/(1 + L(z)).
+    stable
+        Whether the closed loop is stable.
+    zeros
+        The chosen zeros z_k.
+    warnings
+        Always empty: the method has no approximation to warn about.
+    """
 
     controller: ct.TransferFunction
     loop: ct.TransferFunction
     closed_loop: ct.TransferFunction
     stable: bool
     zeros: NDArray[np.complex128]
+    warnings: tuple[str, ...] = ()
 
 
 def simplified_siso_ltr(Gz: SystemLike, zeros: ArrayLike, gain: float | None = None

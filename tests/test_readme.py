@@ -24,3 +24,7 @@ def test_readme_snippet_runs_and_its_numbers_hold(capsys):
     hinf = namespace["hinf"]
     assert hinf.gamma_lower <= hinf.gamma and hinf.closed_loop_norm <= hinf.gamma * (1 + 1e-6)
     assert "γ in [" in capsys.readouterr().out
+    K, T = namespace["K"], namespace["T"]
+    assert K.input_labels == ["e[0]"] and K.output_labels == ["u[0]"]
+    assert abs(T.dcgain() - 1.0) < 1e-8              # the integral action the snippet asks for
+    assert hinf.summary().startswith("HinfCLTRDesign")

@@ -1,0 +1,328 @@
+"""The user-facing API of issue 17: shared field names, summaries, saving, warnings,
+output-side LTR, discrete augment, one-call designs and integral action."""
+
+from __future__ import annotations
+
+import dataclasses
+import inspect
+import warnings
+
+import control as ct
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+import cltr
+from cltr.diagnostics import HIGH_GAIN
+from cltr.lti import frequency_response
+from cltr.report import DesignReport
+from tests.conftest import minimum_phase_square_plant
+
+WS = ct.tf([1.0], [1.0, 0.01])
+WT = ct.tf([1.0, 1.0], [0.01, 10.0])
+STABLE = ct.tf([10.0], [1.0, 3.0, 2.0])
+UNSTABLE = ct.tf([1.0], [1.0, -1.0])
+T_SAMPLE = 0.05
+
+
+def quietly(design, *args, **kwargs):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", cltr.CLTRWarning)
+        return design(*args, **kwargs)
+
+
+@pytest.fixture(scope="module")
+def designs() -> dict[str, DesignReport]:
+    """One design of every public design class."""
+    G = ct.ss(STABLE)
+    Gz = ct.c2d(G, T_SAMPLE)
+    P = cltr.augment(G, ws=WS, wks=0.1, wt=WT)
+    Pz = cltr.augment(Gz, ws=ct.c2d(WS, T_SAMPLE, "tustin"), wks=0.1)
+    return {
+        "LQGLTRDesign": quietly(cltr.lqg_ltr, G, G.C, 0.01, q=1e4),
+        "DiscreteLQGLTR": quietly(cltr.discrete_lqg_ltr, Gz, Gz.C, 0.01),
+        "HinfCLTRDesign": quietly(cltr.hinf_cltr, P),
+        "HinfDesign": quietly(cltr.hinf_dgkf, P),
+        "HinfStateFeedback": quietly(cltr.hinf_state_feedback, P),
+        "DiscreteHinfStateFeedback": quietly(cltr.hinf_state_feedback_discrete, Pz),
+        "DiscreteHinfCLTR": quietly(cltr.hinf_cltr_discrete, Gz, ws=WS, wt=WT),
+        "SimplifiedSISOLTR": cltr.simplified_siso_ltr(
+            ct.tf([1.0, -0.5], [1.0, -1.5, 0.56], 1.0), [0.2]),
+    }
+
+
+def public_design_classes() -> set[str]:
+    members = {name: getattr(cltr, name) for name in cltr.__all__}
+    return {name for name, member in members.items()
+            if inspect.isclass(member) and issubclass(member, DesignReport)}
+
+
+HINF = {"gamma", "gamma_lower", "closed_loop", "closed_loop_norm", "controller", "warnings"}
+RECOVERY = {"Kc", "Kf", "controller", "target_or_state_feedback_loop", "recovery",
+            "recovery_error", "closed_loop", "closed_loop_norm", "warnings"}
+SHARED = {
+    "LQGLTRDesign": RECOVERY | {"relative_recovery_error", "side"},
+    "DiscreteLQGLTR": RECOVERY | {"relative_recovery_error", "side"},
+    "HinfCLTRDesign": HINF | RECOVERY | {"state_feedback"},
+    "DiscreteHinfCLTR": HINF | {"recovery", "recovery_error", "state_feedback"},
+    "HinfDesign": HINF,
+    "HinfStateFeedback": HINF | {"Kc"},
+    "DiscreteHinfStateFeedback": HINF | {"Kc"},
+    "SimplifiedSISOLTR": {"controller", "closed_loop", "warnings"},
+}
+KINDS = {"gamma": float, "gamma_lower": float, "closed_loop_norm": float, "recovery_error": float,
+         "relative_recovery_error": float, "recovery": str, "warnings": tuple,
+         "Kc": np.ndarray, "Kf": np.ndarray}
+
+
+def test_every_public_design_class_is_covered(designs):
+    assert public_design_classes() == set(designs) == set(SHARED)
+
+
+@pytest.mark.parametrize("name", sorted(SHARED))
+def test_shared_fields_have_the_same_names_and_kinds(designs, name):
+    design = designs[name]
+    for field in SHARED[name]:
+        if field == "target_or_state_feedback_loop":
+            assert hasattr(design, "target_loop") or hasattr(design, "state_feedback_loop")
+            continue
+        assert hasattr(design, field), f"{name} has no {field}"
+        if field in KINDS:
+            assert isinstance(getattr(design, field), KINDS[field]), (name, field)
+    if "closed_loop_norm" in SHARED[name] and isinstance(design.closed_loop, ct.StateSpace):
+        assert design.closed_loop_norm == pytest.approx(cltr.hinf_norm(design.closed_loop).norm,
+                                                        rel=1e-8)
+
+
+@pytest.mark.parametrize("name", sorted(SHARED))
+def test_repr_is_short_and_summary_names_levels_and_warnings(designs, name):
+    design = designs[name]
+    assert len(repr(design)) < 300 and repr(design).startswith(name + "(")
+    text = design.summary()
+    assert text.splitlines()[0].startswith(name) and "warnings" in text
+    if hasattr(design, "gamma"):
+        assert f"{design.gamma:.6g}" in text and "level reached" in text
+
+
+def assert_same(saved, loaded, path="design"):
+    if isinstance(saved, np.ndarray):
+        assert isinstance(loaded, np.ndarray) and saved.dtype == loaded.dtype, path
+        assert np.array_equal(saved, loaded, equal_nan=True), path
+    elif isinstance(saved, ct.StateSpace):
+        for part in "ABCD":
+            assert_same(np.asarray(getattr(saved, part)), np.asarray(getattr(loaded, part)),
+                        f"{path}.{part}")
+        assert saved.dt == loaded.dt, path
+        assert (saved.input_labels, saved.output_labels, saved.state_labels) == (
+            loaded.input_labels, loaded.output_labels, loaded.state_labels), path
+    elif isinstance(saved, ct.TransferFunction):
+        for i in range(saved.noutputs):
+            for j in range(saved.ninputs):
+                assert_same(np.asarray(saved.num[i][j]), np.asarray(loaded.num[i][j]), path)
+                assert_same(np.asarray(saved.den[i][j]), np.asarray(loaded.den[i][j]), path)
+    elif dataclasses.is_dataclass(saved):
+        assert type(saved) is type(loaded), path
+        for field in dataclasses.fields(saved):
+            assert_same(getattr(saved, field.name), getattr(loaded, field.name),
+                        f"{path}.{field.name}")
+    elif isinstance(saved, (tuple, list)):
+        assert type(saved) is type(loaded) and len(saved) == len(loaded), path
+        for k, (a, b) in enumerate(zip(saved, loaded, strict=True)):
+            assert_same(a, b, f"{path}[{k}]")
+    elif isinstance(saved, float) and np.isnan(saved):
+        assert isinstance(loaded, float) and np.isnan(loaded), path
+    else:
+        assert saved == loaded and type(saved) is type(loaded), path
+
+
+@pytest.mark.parametrize("name", sorted(SHARED))
+def test_save_and_load_round_trip_exactly(designs, name, tmp_path):
+    design = designs[name]
+    design.save(tmp_path / "design.npz")
+    loaded = cltr.load_design(tmp_path / "design.npz")
+    assert_same(design, loaded)
+    assert repr(loaded) == repr(design)
+
+
+def test_load_refuses_other_files(tmp_path):
+    np.savez(tmp_path / "other.npz", x=np.ones(2))
+    with pytest.raises(cltr.ParameterError, match="not a 'cltr-design 1' file"):
+        cltr.load_design(tmp_path / "other.npz")
+
+
+@pytest.mark.parametrize("name", sorted(SHARED))
+def test_controllers_name_their_signals(designs, name):
+    K = designs[name].controller
+    if isinstance(K, ct.TransferFunction):
+        return
+    assert all(label.startswith("u[") for label in K.output_labels)
+    assert all(label[0] in "eyx" for label in K.input_labels)
+
+
+def test_approximate_recovery_warns_with_the_gap():
+    P = cltr.augment(UNSTABLE, ws=WS, wt=0.5)
+    with pytest.warns(cltr.ApproximateRecoveryWarning, match="against the state-feedback level"):
+        design = cltr.hinf_cltr(P)
+    assert design.recovery == "approximate" and design.closed_loop_norm > design.gamma
+    assert any(note.startswith("ApproximateRecoveryWarning") for note in design.warnings)
+    assert f"{design.closed_loop_norm:.6g}" in design.warnings[0]
+
+
+def test_integrating_plant_warns_that_the_recovery_error_is_near_the_level():
+    P = cltr.augment(ct.tf([1.0], [1.0, 1.0, 0.0]), ws=WS, wt=WT)
+    with pytest.warns(cltr.RecoveryErrorWarning, match="origin shift"):
+        design = cltr.hinf_cltr(P, tol=1e-3)
+    assert design.recovery == "origin-shift"
+    assert design.recovery_error >= 0.5 * design.closed_loop_norm
+
+
+def test_high_gains_warn_and_the_named_gamma_tames_them():
+    P = cltr.augment(STABLE, ws=WS, wt=WT)          # no control weight: D12 = 0
+    with pytest.warns(cltr.HighGainWarning, match="no full column rank") as record:
+        design = cltr.hinf_state_feedback(P, balance=False)
+    assert np.linalg.norm(design.Kc, 2) > HIGH_GAIN
+    message = str(record[0].message)
+    tamer = float(message.split("the suboptimal γ = ")[1].split(" ")[0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", cltr.HighGainWarning)
+        tamed = cltr.hinf_state_feedback(P, tamer, balance=False)
+    assert np.linalg.norm(tamed.Kc, 2) <= HIGH_GAIN and tamed.warnings == ()
+
+
+def test_a_change_of_units_alone_does_not_raise_the_gain_warning():
+    P = cltr.augment(STABLE, ws=WS, wks=0.1, wt=WT)
+    scaled = dataclasses.replace(P, B2=P.B2 * 1e-9, D12=P.D12 * 1e-9)    # u in units 1e9 larger
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", cltr.HighGainWarning)
+        design = cltr.hinf_state_feedback(scaled)
+    assert np.linalg.norm(design.Kc, 2) > HIGH_GAIN
+
+
+def test_lqg_ltr_warns_on_a_non_minimum_phase_plant():
+    G = ct.ss(ct.tf([-1.0, 1.0], [1.0, 3.0, 2.0]))
+    with pytest.warns(cltr.NonMinimumPhaseWarning, match="zeros at 1"):
+        design = cltr.lqg_ltr(G, G.C, 0.1, q=1e3)
+    assert design.warnings and design.relative_recovery_error > 0.1
+
+
+def test_q_is_a_keyword_everywhere():
+    G = ct.ss(STABLE)
+    with pytest.raises(TypeError):
+        cltr.lqg_ltr(G, G.C, 0.01, 1e4)
+    with pytest.raises(TypeError):
+        cltr.discrete_lqg_ltr(ct.c2d(G, T_SAMPLE), G.C, 0.01, 1e4)
+    with pytest.raises(cltr.ParameterError, match="side must be"):
+        cltr.lqg_ltr(G, G.C, 0.01, q=1e4, side="middle")
+
+
+@given(seed=st.integers(0, 10_000), n=st.integers(2, 5), m=st.integers(1, 2),
+       log_rho=st.floats(-2, 1))
+def test_output_side_filter_satisfies_the_kalman_filter_equality(seed, n, m, log_rho):
+    """(I + L)ρ(I + L)ᴴ = ρI + WWᴴ, L = C(jωI − A)⁻¹K_f, W = C(jωI − A)⁻¹Hᵀ (the dual of 2.4-6)."""
+    G = minimum_phase_square_plant(seed, n, m)
+    H = np.random.default_rng(seed).standard_normal((m, n))
+    rho = 10.0**log_rho
+    design = quietly(cltr.lqg_ltr, G, H, rho, q=10.0, side="output")
+    omega = np.logspace(-2, 2, 9)
+    L = frequency_response(ct.ss(G.A, design.Kf, G.C, 0), omega)
+    W = frequency_response(ct.ss(G.A, H.T, G.C, 0), omega)
+    I = np.eye(m)
+    lhs = (I + L) @ (rho * np.conj(np.swapaxes(I + L, 1, 2)))
+    rhs = rho * I + W @ np.conj(np.swapaxes(W, 1, 2))
+    assert np.max(np.abs(lhs - rhs)) <= 1e-8 * np.max(np.abs(rhs))
+    assert np.max(np.abs(frequency_response(design.target_loop, omega) - L)) <= 1e-8 * max(
+        1.0, np.max(np.abs(L)))
+
+
+@given(seed=st.integers(0, 10_000), n=st.integers(2, 5), m=st.integers(1, 2))
+def test_output_side_recovery_improves_as_q_grows(seed, n, m):
+    G = minimum_phase_square_plant(seed, n, m)
+    H = np.random.default_rng(seed).standard_normal((m, n))
+    errors = [quietly(cltr.lqg_ltr, G, H, 1.0, q=q, side="output").relative_recovery_error
+              for q in (1e2, 1e4, 1e6)]
+    assert errors[1] < errors[0] and errors[2] < errors[1] and errors[2] < 1e-2
+
+
+@given(seed=st.integers(0, 10_000), n=st.integers(2, 5), m=st.integers(1, 2))
+def test_discrete_output_side_recovers_exactly(seed, n, m):
+    """G(z)K(z) = L(z) to round-off with the dual's perfect gain, on minimum-phase plants."""
+    Gz = ct.c2d(minimum_phase_square_plant(seed, n, m), 0.1)
+    zeros = Gz.zeros()
+    if np.any(np.abs(zeros[np.isfinite(zeros)]) >= 0.999):
+        return                  # the discretization made a zero non-minimum phase
+    H = np.random.default_rng(seed).standard_normal((m, n))
+    design = cltr.discrete_lqg_ltr(Gz, H, 1.0, side="output")
+    scale = cltr.hinf_norm(design.target_loop).norm if np.all(
+        np.abs(design.target_loop.poles()) < 1) else 1.0
+    assert design.recovery_error <= 1e-7 * max(1.0, scale)
+    assert design.relative_recovery_error <= 1e-7
+
+
+def test_discrete_augment_is_the_mixed_sensitivity_plant():
+    Gz = ct.c2d(ct.ss(STABLE), T_SAMPLE)
+    Wz = ct.c2d(WS, T_SAMPLE, "tustin")
+    P = cltr.augment(Gz, ws=Wz, wks=0.1)
+    assert P.dt == T_SAMPLE
+    theta = np.linspace(0.01, np.pi - 0.01, 7) / T_SAMPLE
+    response = frequency_response(P.ss, theta)
+    G, W = frequency_response(Gz, theta), frequency_response(Wz, theta)
+    zero = np.zeros_like(G)
+    expected = np.block([[W, -W * G], [zero, zero + 0.1], [np.ones_like(G), -G]])
+    assert np.max(np.abs(response - expected)) <= 1e-10 * np.max(np.abs(expected))
+    design = quietly(cltr.hinf_state_feedback_discrete, P)
+    assert design.closed_loop_norm < design.gamma
+
+
+def test_display_prints_one_line_per_level_tested(capsys):
+    design = quietly(cltr.hinf_dgkf, cltr.augment(STABLE, ws=WS, wks=0.1, wt=WT), display=True)
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert "p/f" in lines[0]
+    assert len(lines) - 1 == len(design.trials)
+    assert [line.split()[1] for line in lines[1:]] == [
+        {"feasible": "p", "infeasible": "f", "undecided": "?"}[t.outcome] for t in design.trials]
+
+
+def test_mixed_sensitivity_is_augment_then_the_synthesis():
+    one_call = quietly(cltr.mixed_sensitivity, UNSTABLE, ws=WS, wks=0.1, method="dgkf")
+    by_hand = cltr.hinf_dgkf(cltr.augment(UNSTABLE, ws=WS, wks=0.1))
+    assert one_call.gamma == by_hand.gamma
+    assert one_call.controller.input_labels == ["e[0]"]
+    cltr_design = quietly(cltr.mixed_sensitivity, STABLE, ws=WS, wt=WT, observer_margin=2.0)
+    assert cltr_design.recovery == "perfect"
+    discrete = quietly(cltr.mixed_sensitivity, ct.c2d(ct.ss(STABLE), T_SAMPLE), ws=WS, wt=WT)
+    assert isinstance(discrete, cltr.DiscreteHinfCLTR)
+    with pytest.raises(cltr.PlantAssumptionError, match="needs D12 of full column rank"):
+        cltr.mixed_sensitivity(STABLE, ws=WS, wt=WT, method="dgkf")
+    with pytest.raises(cltr.ParameterError, match="w-plane"):
+        cltr.mixed_sensitivity(ct.c2d(ct.ss(STABLE), T_SAMPLE), ws=WS, wt=WT, method="dgkf")
+    with pytest.raises(cltr.ParameterError, match="method must be"):
+        cltr.mixed_sensitivity(STABLE, ws=WS, method="lqg")
+
+
+DISTILLATION = ct.tf([[[87.8], [-86.4]], [[108.2], [-109.6]]],
+                     [[[75.0, 1.0], [75.0, 1.0]], [[75.0, 1.0], [75.0, 1.0]]])
+
+
+@pytest.mark.parametrize("T", [0.0, 1.0])
+def test_integral_action_gives_zero_steady_state_error(T):
+    G = ct.ss(DISTILLATION) if T == 0 else ct.c2d(ct.ss(DISTILLATION), T)
+    shaped = cltr.integral_action(G)
+    omega = np.logspace(-3, 0, 5)
+    assert np.max(np.abs(frequency_response(shaped.design_plant, omega)
+                         - frequency_response(G * shaped.integrator, omega))) < 1e-9
+    design = (cltr.lqg_ltr(shaped.design_plant, shaped.H, 0.01, q=1e4) if T == 0
+              else cltr.discrete_lqg_ltr(shaped.design_plant, shaped.H, 0.01))
+    K = shaped.controller(design.controller)
+    closed = ct.feedback(G * K, np.eye(2))
+    assert cltr.is_stable(closed)
+    assert np.max(np.abs(closed.dcgain() - np.eye(2))) < 1e-8
+    if T:
+        assert design.recovery == "perfect" and design.relative_recovery_error < 1e-8
+
+
+def test_a_delayed_discrete_integrator_is_named_as_the_cause():
+    Gz = ct.c2d(ct.ss(ct.tf([1.0], [1.0, 1.0])), 0.1)
+    delayed = Gz * ct.tf([0.1], [1.0, -1.0], 0.1)
+    with pytest.raises(cltr.PlantAssumptionError, match=r"T/\(z − 1\)"):
+        cltr.discrete_lqg_ltr(ct.ss(delayed), [[1.0, 1.0]], 1.0)
