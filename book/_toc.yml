@@ -6,6 +6,14 @@ parts:
       - file: notation
       - file: scorecard
       - file: block_diagrams
+  - caption: User's guide — your own plant
+    chapters:
+      - file: guide/index
+        sections:
+          - file: guide/reading_a_design
+          - file: guide/distillation_ltr
+          - file: guide/mixed_sensitivity
+          - file: guide/sampled_data
   - caption: Chapter 2 — continuous-time LQG/LTR
     chapters:
       - file: ch2/index

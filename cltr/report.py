@@ -119,5 +119,5 @@ class DesignReport:
         return "\n".join(lines)
 
     def save(self, path: str | os.PathLike[str]) -> None:
-        """Write the design to ``path`` (``.npz``); :func:`cltr.load_design` reads it back."""
+        """Write the design to ``path`` (``.npz``); see :func:`cltr.storage.load_design`."""
         save_design(self, path)
