@@ -24,15 +24,13 @@ measurement is y = e = r − y_p, so this is the same convention; the H∞/CLTR
 compensator is K(s) = −K_c(sI − A + B₂K_c + K_fC₂)⁻¹K_f, the thesis's formula
 of section 2.6.3, with C₂ = −C_p carrying the sign of e.
 
-Warnings
---------
+Errors and warnings
+-------------------
 A design that returns but deserves a second look issues a
 :class:`~cltr.diagnostics.CLTRWarning` (approximate recovery, a recovery error
 close to the level reached, gains above 10⁸, a non-minimum-phase LQG/LTR plant)
 and records it in its ``warnings``; ``design.summary()`` repeats them.
 
-Errors
-------
 Every refusal is a :class:`~cltr.errors.CLTRError` whose message names the
 condition that failed (dimensions, NaN, time domain, stabilizability, Riccati
 verification, ...). A numerical failure is never reported as a verdict: a γ is

@@ -236,6 +236,8 @@ class DiscreteLQGLTR(DesignReport):
         ‖T‖∞ on the unit circle, exact.
     side
         ``"input"`` (the thesis's) or ``"output"`` (the dual).
+    plant
+        The realization of G(z) the design used: H, K_c and K_f refer to its states.
     minimum_phase
         Whether every transmission zero is inside the unit circle.
     delay
@@ -258,6 +260,7 @@ class DiscreteLQGLTR(DesignReport):
     closed_loop: ct.StateSpace
     closed_loop_norm: float
     side: Side
+    plant: ct.StateSpace
     minimum_phase: bool
     delay: bool
     lqr: LQRDesign
@@ -462,7 +465,7 @@ class DiscreteHinfCLTR(DesignReport):
 
     @property
     def recovery(self) -> str:
-        """How the w-plane observer recovers T_cs: perfect, origin-shift or approximate."""
+        """How the w-plane observer recovers T_cs (perfect, origin-shift or approximate)."""
         return self.w_plane.recovery
 
     @property

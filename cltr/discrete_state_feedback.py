@@ -90,7 +90,7 @@ class DiscreteHinfStateFeedback(DesignReport):
 
     @property
     def controller(self) -> ct.StateSpace:
-        """The static controller u = −K_c x[k], inputs ``x[i]``, outputs ``u[i]``."""
+        """The static controller u = −K_c x[k], with inputs ``x[i]`` and outputs ``u[i]``."""
         return state_feedback_controller(self.Kc)
 
 

@@ -285,6 +285,9 @@ class LQGLTRDesign(DesignReport):
         ‖T‖∞, exact: the peak of the complementary sensitivity.
     side
         ``"input"`` (the thesis's) or ``"output"`` (the dual).
+    plant
+        The realization of G the design used: H, K_c and K_f refer to its states
+        (for a transfer function, the one python-control's ``tf2ss`` chose).
     lqr
         Input side: the LQR design behind K_c. Output side: the loop-shaping
         filter, as the LQR of the dual plant (Aᵀ, Cᵀ, Bᵀ) (its ``Kc`` is K_fᵀ).
@@ -308,6 +311,7 @@ class LQGLTRDesign(DesignReport):
     closed_loop: ct.StateSpace
     closed_loop_norm: float
     side: Side
+    plant: ct.StateSpace
     lqr: LQRDesign
     kbf: KalmanBucyFilter
     q: float
@@ -411,5 +415,5 @@ def loop_design(cls: type[Design], plant: ct.StateSpace, K: ct.StateSpace,
     return cls(controller=K, target_loop=target, recovered_loop=recovered,
                recovery_error=cancelled_linf_norm(difference),
                relative_recovery_error=cancelled_linf_norm(factor), closed_loop=closed,
-               closed_loop_norm=hinf_norm(closed).norm, side=side, **fields)
+               closed_loop_norm=hinf_norm(closed).norm, side=side, plant=plant, **fields)
 

@@ -169,7 +169,7 @@ def difference_norm(first: ct.StateSpace, second: ct.StateSpace) -> float:
     the difference's transfer function; the L∞ norm measures it without
     removing them. Poles on the boundary (integrators) must cancel: they are
     decoupled and dropped when their part of the transfer function vanishes
-    (:func:`_without_boundary_modes`). ``inf`` if one remains, never the huge
+    (by an ordered Schur form and a Sylvester decoupling). ``inf`` if one remains, never the huge
     finite value a Jordan block's scattered eigenvalues would give.
 
     Examples
@@ -185,7 +185,7 @@ def cancelled_linf_norm(system: ct.StateSpace) -> float:
     """L∞ norm of a system whose boundary poles cancel (``inf`` if one does not).
 
     The boundary modes are dropped when their part of the transfer function
-    vanishes (:func:`_without_boundary_modes`); the rest is measured exactly by
+    vanishes (by an ordered Schur form and a Sylvester decoupling); the rest is measured exactly by
     :func:`linf_norm`.
     """
     domain = domain_of(system)

@@ -63,7 +63,7 @@ class IntegralAction:
     def controller(self, K: SystemLike) -> ct.StateSpace:
         """The controller for the real plant: integrator · K, used as u = (integrator·K) e.
 
-        ``K`` is a controller designed on :attr:`design_plant`; the result has
+        ``K`` is a controller designed on ``design_plant``; the result has
         inputs ``e[i]`` and outputs ``u[i]``.
         """
         design = as_statespace(K, name="K", domain=domain_of(self.plant))

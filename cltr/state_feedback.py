@@ -144,7 +144,7 @@ class HinfStateFeedback(DesignReport):
 
     @property
     def controller(self) -> ct.StateSpace:
-        """The static controller u = −K_c x: inputs ``x[i]`` (the states), outputs ``u[i]``."""
+        """The static controller u = −K_c x, with inputs ``x[i]`` and outputs ``u[i]``."""
         return state_feedback_controller(self.Kc)
 
 

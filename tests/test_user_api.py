@@ -62,8 +62,8 @@ HINF = {"gamma", "gamma_lower", "closed_loop", "closed_loop_norm", "controller",
 RECOVERY = {"Kc", "Kf", "controller", "target_or_state_feedback_loop", "recovery",
             "recovery_error", "closed_loop", "closed_loop_norm", "warnings"}
 SHARED = {
-    "LQGLTRDesign": RECOVERY | {"relative_recovery_error", "side"},
-    "DiscreteLQGLTR": RECOVERY | {"relative_recovery_error", "side"},
+    "LQGLTRDesign": RECOVERY | {"relative_recovery_error", "side", "plant"},
+    "DiscreteLQGLTR": RECOVERY | {"relative_recovery_error", "side", "plant"},
     "HinfCLTRDesign": HINF | RECOVERY | {"state_feedback"},
     "DiscreteHinfCLTR": HINF | {"recovery", "recovery_error", "state_feedback"},
     "HinfDesign": HINF,
@@ -204,6 +204,16 @@ def test_lqg_ltr_warns_on_a_non_minimum_phase_plant():
     with pytest.warns(cltr.NonMinimumPhaseWarning, match="zeros at 1"):
         design = cltr.lqg_ltr(G, G.C, 0.1, q=1e3)
     assert design.warnings and design.relative_recovery_error > 0.1
+
+
+def test_the_realization_h_refers_to_is_exposed():
+    design = cltr.lqg_ltr(STABLE, [[1.0, 0.0]], 0.01, q=1e4)        # a transfer function
+    plant = design.plant
+    target = ct.ss(plant.A, plant.B, design.Kc, 0)
+    omega = np.logspace(-2, 2, 9)
+    assert np.allclose(frequency_response(target, omega),
+                       frequency_response(design.target_loop, omega), rtol=1e-12)
+    assert np.allclose(frequency_response(plant, omega), frequency_response(STABLE, omega))
 
 
 def test_q_is_a_keyword_everywhere():
