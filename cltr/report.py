@@ -98,7 +98,7 @@ class DesignReport:
             error = fields["recovery_error"]
             relative = ""
             if "closed_loop_norm" in fields and fields["closed_loop_norm"] > 0:
-                relative = f" ({error / fields['closed_loop_norm']:.3g} of the level reached)"
+                relative = f" ({error / fields['closed_loop_norm']:.3g} × the level reached)"
             lines.append(f"  recovery error          {_number(error)}{relative}")
         for name in ("Kc", "Kf"):
             gain = getattr(self, name, None)
