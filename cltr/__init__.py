@@ -60,6 +60,7 @@ from cltr.discrete import (
     simplified_siso_ltr,
     zoh_family,
 )
+from cltr.discrete_recovery import DirectDiscreteHinfCLTR, hinf_cltr_direct
 from cltr.discrete_state_feedback import DiscreteHinfStateFeedback, hinf_state_feedback_discrete
 from cltr.errors import (
     ArgumentTypeError,
@@ -131,6 +132,7 @@ __all__ = [
     "CLTRWarning",
     "ConvergenceError",
     "DimensionError",
+    "DirectDiscreteHinfCLTR",
     "DiscreteHinfCLTR",
     "DiscreteHinfStateFeedback",
     "DiscreteLQGLTR",
@@ -176,6 +178,7 @@ __all__ = [
     "frequency_response",
     "full_order_observer",
     "hinf_cltr",
+    "hinf_cltr_direct",
     "hinf_cltr_discrete",
     "hinf_dgkf",
     "hinf_norm",

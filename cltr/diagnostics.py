@@ -118,8 +118,9 @@ def recovery_cautions(recovery: str, gamma: float, reached: float, error: float
     if reached > 0 and error >= RECOVERY_ERROR_RATIO * reached:
         why = {"origin-shift": "; the origin shift of an integrating plant recovers T_cs only "
                                "above the shifted eigenvalue's frequency",
-               "approximate": "; the observer correction of the unstable modes costs this much"
-               }.get(recovery, "")
+               "approximate": "; the observer correction of the unstable modes costs this much",
+               "current-estimator": "; a current estimator recovers the full-information loop "
+                                    "of u = −K_c x − K_c L D21 w, not T_cs"}.get(recovery, "")
         notes.append(caution(
             RecoveryErrorWarning,
             f"‖T_c − T_cs‖∞ = {error:.6g} is {error / reached:.0%} of ‖T_c‖∞ = {reached:.6g} "

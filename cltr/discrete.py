@@ -44,7 +44,7 @@ from cltr.ltr import (
 from cltr.norms import hinf_norm
 from cltr.observers import strictly_proper_plant
 from cltr.recovery import HinfCLTRDesign, recovered_design
-from cltr.report import DesignReport
+from cltr.report import DesignReport, RecoveredDesign
 from cltr.riccati import RiccatiSolution, solve_dare
 from cltr.state_feedback import HinfStateFeedback
 from cltr.validation import (
@@ -416,7 +416,7 @@ def simplified_siso_ltr(Gz: SystemLike, zeros: ArrayLike, gain: float | None = N
 
 
 @dataclass(frozen=True, repr=False)
-class DiscreteHinfCLTR(DesignReport):
+class DiscreteHinfCLTR(RecoveredDesign):
     """A discrete H∞/CLTR design through the w-plane (section 3.6.2).
 
     Attributes
@@ -457,11 +457,6 @@ class DiscreteHinfCLTR(DesignReport):
     def gamma(self) -> float:
         """The state-feedback level γ of the w-plane design (the bilinear map keeps norms)."""
         return self.w_plane.gamma
-
-    @property
-    def gamma_lower(self) -> float:
-        """The largest state-feedback level proved infeasible in the w-plane."""
-        return self.w_plane.gamma_lower
 
     @property
     def recovery(self) -> str:

@@ -28,7 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import minimize
 
 from cltr.errors import PlantAssumptionError
-from cltr.riccati import solve_care
+from cltr.riccati import solve_care, solve_dare
 from cltr.validation import as_matrix
 
 __all__ = ["AppendixAObserver", "MinimumNormGain", "appendix_a_observer",
@@ -107,9 +107,14 @@ class MinimumNormGain:
     observer_poles: NDArray[np.complex128]
 
 
-def minimum_norm_observer_gain(M: ArrayLike, C: ArrayLike, margin: float = 1e-2
-                               ) -> MinimumNormGain:
+def minimum_norm_observer_gain(M: ArrayLike, C: ArrayLike, margin: float = 1e-2,
+                               sample_period: float = 0.0) -> MinimumNormGain:
     """Smallest ΔK (Frobenius norm) making M − ΔK C stable with margin (section 2.6.3).
+
+    ``sample_period`` T > 0 makes M a discrete error dynamics: the unstable modes
+    are those with |z| ≥ 1, and they are moved inside the radius e^{−margin·T}
+    (the image of Re s ≤ −margin under z = e^{sT}) by the discrete mirrored-pole
+    Riccati injection (the appendix-A search over real poles is continuous only).
 
     Raises
     ------
@@ -125,17 +130,28 @@ def minimum_norm_observer_gain(M: ArrayLike, C: ArrayLike, margin: float = 1e-2
     M = as_matrix("M", M)
     n = M.shape[0]
     C = as_matrix("C", C, (None, n))
-    T, Z, k = sla.schur(M, output="real", sort=lambda re, im: re >= 0.0)
+    discrete = sample_period > 0
+
+    def unstable(re: float, im: float) -> bool:
+        return bool(np.hypot(re, im) >= 1.0) if discrete else re >= 0.0
+
+    T, Z, k = sla.schur(M, output="real", sort=unstable)
     Q_u, A_u, C_u = Z[:, :k], T[:k, :k], C @ Z[:, :k]
     if np.linalg.matrix_rank(ct.obsv(A_u, C_u)) < k:
         raise PlantAssumptionError(
             "an unstable mode of A − B1 C2 is unobservable from C2: no observer gain stabilizes it")
-    shifted = A_u + margin * np.eye(k)
-    riccati = solve_care(shifted.T, C_u.T, np.zeros((k, k)), np.eye(C_u.shape[0]), require=None)
-    baseline = riccati.gain.T
+    zero, identity = np.zeros((k, k)), np.eye(C_u.shape[0])
+    if discrete:
+        # The mirror of A_u/r puts the poles at r²/λ̄, inside the radius r.
+        radius = float(np.exp(-margin * sample_period))
+        riccati = solve_dare((A_u / radius).T, C_u.T, zero, identity, require=None)
+        baseline = radius * riccati.gain.T
+    else:
+        riccati = solve_care((A_u + margin * np.eye(k)).T, C_u.T, zero, identity, require=None)
+        baseline = riccati.gain.T
     candidates = {"Riccati baseline": baseline}
     appendix_norm = None
-    if C_u.shape[0] == 1:
+    if C_u.shape[0] == 1 and not discrete:
         optimum = _appendix_a_optimum(A_u, C_u, margin, baseline)
         candidates["appendix A"] = optimum
         appendix_norm = float(np.linalg.norm(optimum))

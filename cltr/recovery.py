@@ -27,7 +27,7 @@ A − B₁D₂₁⁻¹C₂ is not stable:
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import control as ct
 import numpy as np
@@ -39,18 +39,18 @@ from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable, named_controller
 from cltr.norms import hinf_norm
 from cltr.observer_design import MinimumNormGain, minimum_norm_observer_gain
-from cltr.report import DesignReport
+from cltr.report import RecoveredDesign
 from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
 from cltr.validation import as_positive, unstable_region
 
-__all__ = ["HinfCLTRDesign", "hinf_cltr", "observer_compensator", "recovered_design",
-           "recovery_error_system"]
+__all__ = ["HinfCLTRDesign", "ObserverPlan", "hinf_cltr", "observer_compensator",
+           "observer_plan", "recovered_design", "recovery_error_system"]
 
 Recovery = Literal["perfect", "origin-shift", "approximate"]
 
 
 @dataclass(frozen=True, repr=False)
-class HinfCLTRDesign(DesignReport):
+class HinfCLTRDesign(RecoveredDesign):
     """An H∞/CLTR design.
 
     Attributes
@@ -97,11 +97,6 @@ class HinfCLTRDesign(DesignReport):
     observer_gain_design: MinimumNormGain | None
     warnings: tuple[str, ...] = ()
 
-    @property
-    def gamma_lower(self) -> float:
-        """The largest state-feedback level γ proved infeasible, the lower end of the bracket."""
-        return self.state_feedback.gamma_lower
-
 
 def observer_compensator(P: GeneralizedPlant, Kc: NDArray, Kf: NDArray) -> ct.StateSpace:
     """K(s) = −K_c(sI − A + B₂K_c + K_fC₂ − K_fD₂₂K_c)⁻¹K_f from (2.6.1-2), (2.6.1-3).
@@ -119,7 +114,7 @@ def observer_compensator(P: GeneralizedPlant, Kc: NDArray, Kf: NDArray) -> ct.St
     """
     P.require_measurement()
     A_K = P.A - P.B2 @ Kc - Kf @ P.C2 + Kf @ P.D22 @ Kc
-    return ct.ss(A_K, Kf, -Kc, np.zeros((P.nu, P.ny)))
+    return ct.ss(A_K, Kf, -Kc, np.zeros((P.nu, P.ny)), P.dt)
 
 
 def recovery_error_system(P: GeneralizedPlant, Kc: NDArray, Kf: NDArray) -> ct.StateSpace:
@@ -146,13 +141,76 @@ def recovery_error_system(P: GeneralizedPlant, Kc: NDArray, Kf: NDArray) -> ct.S
     A = np.block([[P.A - P.B2 @ Kc, P.B2 @ Kc], [np.zeros((n, n)), P.A - Kf @ P.C2]])
     B = np.vstack([np.zeros((n, P.nw)), P.B1 - Kf @ P.D21])
     C = np.hstack([P.C1 - P.D12 @ Kc, P.D12 @ Kc])
-    return ct.ss(A, B, C, np.zeros((P.nz, P.nw)))
+    return ct.ss(A, B, C, np.zeros((P.nz, P.nw)), P.dt)
 
 
-def _origin_projector(M: NDArray, tol: float) -> NDArray:
-    """Spectral projector of M onto the eigenvalues at the origin."""
+class ObserverPlan(NamedTuple):
+    """The observer step of H∞/CLTR, chosen before the state feedback is designed.
+
+    ``design_plant`` is P, or P with its boundary eigenvalues of A − B₁D₂₁⁻¹C₂
+    shifted (origin shift); ``Kf`` the observer gain (predictor form); ``gain_design``
+    the minimum-norm correction of approximate recovery.
+    """
+
+    design_plant: GeneralizedPlant
+    recovery: Recovery
+    Kf: NDArray[np.float64]
+    gain_design: MinimumNormGain | None
+
+
+def observer_plan(P: GeneralizedPlant, method: str, origin_shift: float,
+                  observer_margin: float) -> ObserverPlan:
+    """The recovery case of section 2.6.3 for P, continuous or discrete, and its observer gain.
+
+    K_f = B₁D₂₁⁻¹ makes the error dynamics A − K_fC₂ = A − B₁D₂₁⁻¹C₂, in either
+    domain (eq. 2.6.3-10 and its discrete counterpart). If that matrix is stable
+    the recovery is **perfect**. If its only unstable eigenvalues lie on the
+    boundary at s = 0 (z = 1 in discrete time), they are moved in the design
+    model to λ = ``origin_shift`` (to z = e^{λT}): **origin-shift**. Otherwise
+    K_f = B₁D₂₁⁻¹ + ΔK with the minimum-norm ΔK that moves the unstable modes to
+    Re s ≤ −``observer_margin`` (|z| ≤ e^{−margin·T}): **approximate**.
+
+    Raises
+    ------
+    ParameterError
+        If ``origin_shift`` is not a finite λ < 0 or ``observer_margin`` ≤ 0.
+    PlantAssumptionError
+        If D₂₁ is not square and invertible.
+    StabilizabilityError
+        If (A, B₂) is not stabilizable or (A, C₂) not detectable.
+    """
+    P.require_measurement()
+    if not (np.isfinite(origin_shift) and origin_shift < 0):
+        raise ParameterError(f"origin_shift must be a finite λ < 0 (the point the origin "
+                             f"eigenvalues move to), got {origin_shift}")
+    observer_margin = as_positive("observer_margin", observer_margin)
+    if P.ny != P.nw or np.linalg.cond(P.D21) > 1e12:
+        raise PlantAssumptionError(
+            f"{method} needs D21 square and invertible (D21 = I for a mixed-sensitivity plant), "
+            f"so that K_f D21 = B1 can recover T_cs; D21 is {P.D21.shape[0]}×{P.D21.shape[1]}")
+    P.require_hinf_assumptions(method, measured=True)
+    recovering_gain = P.B1 @ np.linalg.inv(P.D21)
+    error_dynamics = P.A - recovering_gain @ P.C2
+    eigenvalues = np.linalg.eigvals(error_dynamics)
+    unstable = unstable_region(eigenvalues, P.domain)
+    if not unstable.any():
+        return ObserverPlan(P, "perfect", recovering_gain, None)
+    scale = max(1.0, float(np.abs(eigenvalues).max()))
+    boundary_point = 1.0 if P.dt else 0.0            # s = 0 or z = 1
+    on_point = np.abs(eigenvalues - boundary_point) <= 1e-9 * scale
+    if np.all(on_point[unstable]):
+        target = np.exp(origin_shift * P.dt) if P.dt else origin_shift
+        projector = _eigen_projector(error_dynamics, boundary_point, 1e-9 * scale)
+        shifted = replace(P, A=P.A + (target - boundary_point) * projector)
+        return ObserverPlan(shifted, "origin-shift", recovering_gain, None)
+    gain_design = minimum_norm_observer_gain(error_dynamics, P.C2, observer_margin, P.dt)
+    return ObserverPlan(P, "approximate", recovering_gain + gain_design.gain, gain_design)
+
+
+def _eigen_projector(M: NDArray, point: float, tol: float) -> NDArray:
+    """Spectral projector of M onto its eigenvalues at ``point`` (0, or 1 in discrete time)."""
     values, right = np.linalg.eig(M)
-    at_origin = np.abs(values) <= tol
+    at_origin = np.abs(values - point) <= tol
     left = np.linalg.inv(right)
     projector = right[:, at_origin] @ left[at_origin, :]
     return np.real_if_close(projector, tol=1e6).real
@@ -232,33 +290,8 @@ def recovered_design(P: GeneralizedPlant, gamma: float | None, *, tol: float,
     """
     P = require_generalized(P, "hinf_cltr")
     P.require_domain("continuous", "hinf_cltr")
-    P.require_measurement()
-    if not (np.isfinite(origin_shift) and origin_shift < 0):
-        raise ParameterError(f"origin_shift must be a finite λ < 0 (the point the origin "
-                             f"eigenvalues move to), got {origin_shift}")
-    observer_margin = as_positive("observer_margin", observer_margin)
-    if P.ny != P.nw or np.linalg.cond(P.D21) > 1e12:
-        raise PlantAssumptionError(
-            "H∞/CLTR needs D21 square and invertible (D21 = I for a mixed-sensitivity plant), "
-            f"so that K_f D21 = B1 can recover T_cs; D21 is {P.D21.shape[0]}×{P.D21.shape[1]}")
-    P.require_hinf_assumptions("hinf_cltr", measured=True)
-    recovering_gain = P.B1 @ np.linalg.inv(P.D21)
-    error_dynamics = P.A - recovering_gain @ P.C2
-    eigenvalues = np.linalg.eigvals(error_dynamics)
-    unstable = unstable_region(eigenvalues, "continuous")
-    scale = max(1.0, float(np.abs(eigenvalues).max()))
-    design_plant, recovery, gain_design = P, "perfect", None
-    Kf = recovering_gain
-    if unstable.any():
-        at_origin = np.abs(eigenvalues) <= 1e-9 * scale
-        if np.all(at_origin[unstable]):
-            recovery = "origin-shift"
-            shift = origin_shift * _origin_projector(error_dynamics, 1e-9 * scale)
-            design_plant = replace(P, A=P.A + shift)
-        else:
-            recovery = "approximate"
-            gain_design = minimum_norm_observer_gain(error_dynamics, P.C2, observer_margin)
-            Kf = recovering_gain + gain_design.gain
+    plan = observer_plan(P, "hinf_cltr", origin_shift, observer_margin)
+    design_plant, recovery, Kf, gain_design = plan
     state_feedback = hinf_state_feedback(design_plant, gamma, tol=tol, balance=balance,
                                          display=display)
     Kc = state_feedback.Kc

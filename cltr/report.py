@@ -23,7 +23,7 @@ import numpy as np
 
 from cltr.storage import save_design
 
-__all__ = ["DesignReport"]
+__all__ = ["DesignReport", "RecoveredDesign"]
 
 
 def _number(value: float) -> str:
@@ -121,3 +121,12 @@ class DesignReport:
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the design to ``path`` (``.npz``); see :func:`cltr.storage.load_design`."""
         save_design(self, path)
+
+
+class RecoveredDesign(DesignReport):
+    """Mixin of the two-step designs: the γ bracket is that of the step-1 ``state_feedback``."""
+
+    @property
+    def gamma_lower(self) -> float:
+        """The largest state-feedback level γ proved infeasible, the lower end of the bracket."""
+        return self.state_feedback.gamma_lower

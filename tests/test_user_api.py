@@ -47,6 +47,8 @@ def designs() -> dict[str, DesignReport]:
         "HinfStateFeedback": quietly(cltr.hinf_state_feedback, P),
         "DiscreteHinfStateFeedback": quietly(cltr.hinf_state_feedback_discrete, Pz),
         "DiscreteHinfCLTR": quietly(cltr.hinf_cltr_discrete, Gz, ws=WS, wt=WT),
+        "DirectDiscreteHinfCLTR": quietly(
+            cltr.hinf_cltr_direct, cltr.augment(Gz, ws=ct.c2d(WS, T_SAMPLE, "tustin"), wks=0.1)),
         "SimplifiedSISOLTR": cltr.simplified_siso_ltr(
             ct.tf([1.0, -0.5], [1.0, -1.5, 0.56], 1.0), [0.2]),
     }
@@ -66,6 +68,7 @@ SHARED = {
     "DiscreteLQGLTR": RECOVERY | {"relative_recovery_error", "side", "plant"},
     "HinfCLTRDesign": HINF | RECOVERY | {"state_feedback"},
     "DiscreteHinfCLTR": HINF | {"recovery", "recovery_error", "state_feedback"},
+    "DirectDiscreteHinfCLTR": HINF | RECOVERY | {"state_feedback", "estimator"},
     "HinfDesign": HINF,
     "HinfStateFeedback": HINF | {"Kc"},
     "DiscreteHinfStateFeedback": HINF | {"Kc"},
