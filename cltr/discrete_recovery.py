@@ -55,12 +55,12 @@ from numpy.typing import NDArray
 
 from cltr.diagnostics import recovery_cautions
 from cltr.discrete_state_feedback import DiscreteHinfStateFeedback, hinf_state_feedback_discrete
-from cltr.errors import ParameterError, PlantAssumptionError, UnstableSystemError
+from cltr.errors import ParameterError, PlantAssumptionError
 from cltr.generalized import GeneralizedPlant, require_generalized
-from cltr.lti import is_stable, named_controller
+from cltr.lti import named_controller
 from cltr.norms import hinf_norm
 from cltr.observer_design import MinimumNormGain
-from cltr.recovery import Recovery, observer_compensator, observer_plan, recovery_error_system
+from cltr.recovery import Recovery, observer_compensator, observer_plan, recovery_loops
 from cltr.report import RecoveredDesign
 
 __all__ = ["DirectDiscreteHinfCLTR", "current_estimator_compensator",
@@ -216,8 +216,8 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
     P.require_domain("discrete", "hinf_cltr_direct")
     if estimator not in ("predictor", "current"):
         raise ParameterError(f"estimator must be 'predictor' or 'current', got {estimator!r}")
-    design_plant, recovery, Kf, gain_design = observer_plan(P, "hinf_cltr_direct", origin_shift,
-                                                            observer_margin)
+    plan = observer_plan(P, "hinf_cltr_direct", origin_shift, observer_margin)
+    design_plant, recovery, Kf, gain_design = plan
     L = None
     if estimator == "current":
         if np.any(P.D22):
@@ -237,17 +237,8 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
         compensator = current_estimator_compensator(design_plant, Kc, L)
         recovered = full_information_loop(P, Kc, Kc @ L @ P.D21)
     controller = named_controller(compensator, "y")
-    closed = P.closed_loop(controller)
-    if not is_stable(closed):
-        raise UnstableSystemError(
-            f"the direct discrete H∞/CLTR loop closed on the true plant is not stable "
-            f"({recovery} recovery, {estimator} estimator); largest closed-loop |z| "
-            f"{np.abs(closed.poles()).max():.6g}")
-    target = P.state_feedback_closed_loop(Kc)
-    if L is None and design_plant is P and not np.any(P.D22):
-        error = hinf_norm(recovery_error_system(P, Kc, Kf)).norm
-    else:
-        error = hinf_norm(closed - target).norm
+    closed, target, error = recovery_loops(P, plan, controller, Kc, predictor=L is None,
+                                           label=f"direct discrete H∞/CLTR ({estimator} estimator)")
     reached = hinf_norm(closed).norm
     notes = recovery_cautions(recovery if L is None else "current-estimator",
                               state_feedback.gamma, reached, error)

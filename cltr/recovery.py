@@ -44,7 +44,7 @@ from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
 from cltr.validation import as_positive, unstable_region
 
 __all__ = ["HinfCLTRDesign", "ObserverPlan", "hinf_cltr", "observer_compensator",
-           "observer_plan", "recovered_design", "recovery_error_system"]
+           "observer_plan", "recovered_design", "recovery_error_system", "recovery_loops"]
 
 Recovery = Literal["perfect", "origin-shift", "approximate"]
 
@@ -207,6 +207,35 @@ def observer_plan(P: GeneralizedPlant, method: str, origin_shift: float,
     return ObserverPlan(P, "approximate", recovering_gain + gain_design.gain, gain_design)
 
 
+def recovery_loops(P: GeneralizedPlant, plan: ObserverPlan, controller: ct.StateSpace,
+                   Kc: NDArray, *, predictor: bool, label: str
+                   ) -> tuple[ct.StateSpace, ct.StateSpace, float]:
+    """T_c (checked stable), T_cs and ‖T_c − T_cs‖∞ for an observer controller on the true P.
+
+    The error is computed from the 2n-state :func:`recovery_error_system` where
+    the predictor observer's model is the plant's, and from the full difference
+    otherwise (origin shift, D₂₂ ≠ 0, a current estimator).
+
+    Raises
+    ------
+    UnstableSystemError
+        If the loop closed on the true plant is not internally stable.
+    """
+    closed = P.closed_loop(controller)       # its state matrix is the loop's: plant + observer
+    if not is_stable(closed):
+        poles = closed.poles()
+        worst = (f"max |z| = {np.abs(poles).max():.6g}" if P.dt
+                 else f"max Re s = {poles.real.max():.3g}")
+        raise UnstableSystemError(f"the {label} loop closed on the true plant is not internally "
+                                  f"stable ({plan.recovery} recovery); {worst}")
+    target = P.state_feedback_closed_loop(Kc)
+    if predictor and plan.design_plant is P and not np.any(P.D22):
+        error = hinf_norm(recovery_error_system(P, Kc, plan.Kf)).norm
+    else:
+        error = hinf_norm(closed - target).norm
+    return closed, target, error
+
+
 def _eigen_projector(M: NDArray, point: float, tol: float) -> NDArray:
     """Spectral projector of M onto its eigenvalues at ``point`` (0, or 1 in discrete time)."""
     values, right = np.linalg.eig(M)
@@ -296,17 +325,8 @@ def recovered_design(P: GeneralizedPlant, gamma: float | None, *, tol: float,
                                          display=display)
     Kc = state_feedback.Kc
     controller = named_controller(observer_compensator(design_plant, Kc, Kf), "y")
-    closed = P.closed_loop(controller)       # its state matrix is the loop's: plant + observer
-    if not is_stable(closed):
-        raise UnstableSystemError(
-            f"the H∞/CLTR loop closed on the true plant is not internally stable "
-            f"({recovery} recovery); largest closed-loop eigenvalue real part "
-            f"{closed.poles().real.max():.3g}")
-    target = P.state_feedback_closed_loop(Kc)
-    if design_plant is P and not np.any(P.D22):
-        error = hinf_norm(recovery_error_system(P, Kc, Kf)).norm
-    else:                                  # the observer's model is not the plant's
-        error = hinf_norm(closed - target).norm
+    closed, target, error = recovery_loops(P, plan, controller, Kc, predictor=True,
+                                           label="H∞/CLTR")
     return HinfCLTRDesign(
         gamma=state_feedback.gamma, Kc=Kc, Kf=Kf, controller=controller, closed_loop=closed,
         state_feedback_loop=target, recovery_error=error,
