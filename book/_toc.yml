@@ -46,6 +46,7 @@ parts:
       - file: ch5/index
         sections:
           - file: ch5/direct_discrete_state_feedback
+          - file: ch5/direct_discrete_hinf_cltr
           - file: ch5/performance
   - caption: Appendices
     chapters:

@@ -20,8 +20,8 @@ T_cs exactly**, admissible when A − B₁D₂₁⁻¹C₂ is Schur stable. The 
 K(z) = −K_c(zI − A + B₂K_c + K_fC₂ − K_fD₂₂K_c)⁻¹K_f, strictly proper: u[k]
 does not use y[k].
 
-**Current estimator** x̄[k] = x̂[k] + L(y[k] − C₂x̂[k]), u[k] = −K_c x̄[k],
-x̂[k+1] = Ax̄[k] + B₂u[k] (D₂₂ = 0). Now
+**Current estimator** x̄[k] = x̂[k] + L(y[k] − C₂x̂[k] − D₂₂u[k]), u[k] = −K_c x̄[k],
+x̂[k+1] = Ax̄[k] + B₂u[k] (D₂₂ cancels from the error). Now
 
     e[k+1] = A(I − LC₂)e[k] + (B₁ − ALD₂₁)w[k],
     u[k] = −K_c x[k] + K_c(I − LC₂)e[k] − K_cLD₂₁ w[k],
@@ -129,10 +129,17 @@ class DirectDiscreteHinfCLTR(RecoveredDesign):
 
 def current_estimator_compensator(P: GeneralizedPlant, Kc: NDArray, L: NDArray
                                   ) -> ct.StateSpace:
-    """K(z) of the current estimator: u[k] = −K_c x̄[k], x̄[k] = x̂[k] + L(y[k] − C₂x̂[k]).
+    """K(z) of the current estimator: u[k] = −K_c x̄[k], x̄[k] = x̂[k] + L(y[k] − C₂x̂[k] − D₂₂u[k]).
 
-    With x̂[k+1] = Ax̄[k] + B₂u[k]: A_K = (A − B₂K_c)(I − LC₂), B_K = (A − B₂K_c)L,
-    C_K = −K_c(I − LC₂), D_K = −K_cL (D₂₂ = 0).
+    With x̂[k+1] = Ax̄[k] + B₂u[k]. The measurement update uses u[k] through D₂₂,
+    an algebraic loop solved by M = (I − K_cLD₂₂)⁻¹: u = M(−K_c(I − LC₂)x̂ − K_cLy).
+    For D₂₂ = 0: A_K = (A − B₂K_c)(I − LC₂), B_K = (A − B₂K_c)L,
+    C_K = −K_c(I − LC₂), D_K = −K_cL. The error dynamics do not depend on D₂₂.
+
+    Raises
+    ------
+    PlantAssumptionError
+        If I − K_cLD₂₂ is singular (the loop through D₂₂ is ill-posed).
 
     Examples
     --------
@@ -141,9 +148,15 @@ def current_estimator_compensator(P: GeneralizedPlant, Kc: NDArray, L: NDArray
     >>> current_estimator_compensator(P, np.array([[0.2]]), np.array([[2.0]])).D
     array([[-0.4]])
     """
-    I = np.eye(P.n)
-    closed = P.A - P.B2 @ Kc
-    return ct.ss(closed @ (I - L @ P.C2), closed @ L, -Kc @ (I - L @ P.C2), -Kc @ L, P.dt)
+    loop = np.eye(P.nu) - Kc @ L @ P.D22
+    if np.linalg.cond(loop) > 1e12:
+        raise PlantAssumptionError("the current estimator's loop through D22 is ill-posed: "
+                                   "I − K_c L D22 is singular")
+    M = np.linalg.inv(loop)
+    update = np.eye(P.n) - L @ P.C2
+    C_K, D_K = -M @ Kc @ update, -M @ Kc @ L
+    drive = P.B2 - P.A @ L @ P.D22                    # x̂[k+1] = A x̄ + B2 u
+    return ct.ss(P.A @ update + drive @ C_K, P.A @ L + drive @ D_K, C_K, D_K, P.dt)
 
 
 def full_information_loop(P: GeneralizedPlant, Kc: NDArray, Kw: NDArray) -> ct.StateSpace:
@@ -197,8 +210,8 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
     ParameterError
         If ``estimator`` is unknown.
     PlantAssumptionError
-        If D₂₁ is not invertible, or, for the current estimator, D₂₂ ≠ 0 or A is
-        singular (L = A⁻¹K_fᴾ).
+        If D₂₁ is not invertible, or, for the current estimator, A is singular
+        (L = A⁻¹K_fᴾ) or I − K_cLD₂₂ is.
     UnstableSystemError
         If the loop closed on the true plant is not stable.
 
@@ -220,8 +233,6 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
     design_plant, recovery, Kf, gain_design = plan
     L = None
     if estimator == "current":
-        if np.any(P.D22):
-            raise PlantAssumptionError("the current estimator needs D22 = 0 (u[k] uses y[k])")
         if np.linalg.cond(design_plant.A) > 1e12:
             raise PlantAssumptionError(
                 "the current estimator needs A invertible (L = A⁻¹K_f with K_f D21 = B1); "

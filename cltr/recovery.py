@@ -213,8 +213,9 @@ def recovery_loops(P: GeneralizedPlant, plan: ObserverPlan, controller: ct.State
     """T_c (checked stable), T_cs and ‖T_c − T_cs‖∞ for an observer controller on the true P.
 
     The error is computed from the 2n-state :func:`recovery_error_system` where
-    the predictor observer's model is the plant's, and from the full difference
-    otherwise (origin shift, D₂₂ ≠ 0, a current estimator).
+    the predictor observer's model is the plant's (its error dynamics do not depend
+    on D₂₂, which the observer subtracts), and from the full difference otherwise
+    (origin shift, a current estimator).
 
     Raises
     ------
@@ -229,7 +230,7 @@ def recovery_loops(P: GeneralizedPlant, plan: ObserverPlan, controller: ct.State
         raise UnstableSystemError(f"the {label} loop closed on the true plant is not internally "
                                   f"stable ({plan.recovery} recovery); {worst}")
     target = P.state_feedback_closed_loop(Kc)
-    if predictor and plan.design_plant is P and not np.any(P.D22):
+    if predictor and plan.design_plant is P:
         error = hinf_norm(recovery_error_system(P, Kc, plan.Kf)).norm
     else:
         error = hinf_norm(closed - target).norm

@@ -29,6 +29,7 @@ solves and verifies.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import control as ct
@@ -197,10 +198,12 @@ def riccati_matrices(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float,
                      ) -> tuple[NDArray, NDArray, NDArray, NDArray]:
     """(A, B, Q, R) of (2.6.2-1) at ε in the form AᵀX + XA − XBR⁻¹BᵀX + Q = 0.
 
-    B = [D_H B_H] and R = diag(−I, M⁻¹) with M = Ξ_H + ΦᵀΦ/ε.
+    B = [D_H B_H] and R = diag(−I, M⁻¹) with M = Ξ_H + ΦᵀΦ/ε. ε = 0 is admissible when
+    D₁₂ has full column rank (Φ is empty): then it is the standard state-feedback
+    H∞ equation, with no ε-term at all.
     """
     H = data
-    M = H.Xi + H.Phi.T @ H.Phi / eps
+    M = H.Xi + (H.Phi.T @ H.Phi / eps if H.Phi.size else 0.0)
     A_bar = H.A_H - H.B_H @ H.Xi @ H.E_H.T @ H.C_H
     Q_bar = H.C_H.T @ (np.eye(P.nz) - H.E_H @ H.Xi @ H.E_H.T) @ H.C_H + eps * Q
     B_bar = np.hstack([H.D_H, H.B_H])
@@ -211,7 +214,8 @@ def riccati_matrices(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float,
 def state_feedback_gain(data: ZhouKhargonekarData, eps: float, X: NDArray) -> NDArray:
     """The gain (2.6.2-2), K_c = ((1/2ε)ΦᵀΦ + Ξ_H)B_HᵀX + Ξ_HE_HᵀC_H."""
     H = data
-    return (H.Phi.T @ H.Phi / (2 * eps) + H.Xi) @ H.B_H.T @ X + H.Xi @ H.E_H.T @ H.C_H
+    singular = H.Phi.T @ H.Phi / (2 * eps) if H.Phi.size else 0.0
+    return (singular + H.Xi) @ H.B_H.T @ X + H.Xi @ H.E_H.T @ H.C_H
 
 
 def solve_at(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray,
@@ -333,7 +337,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         raise ParameterError("Q of (2.6.2-1) must be positive definite")
     # Solve in balanced units (states, u, and one factor each for z and w) and map the
     # gain back, so that the result does not depend on units or realization.
-    scaled, scaling = P.solving_form(balance)
+    form = list(P.solving_form(balance))    # [plant solved, scaling]; see the retry below
 
     neighbours: dict[float, NDArray] = {}    # X at each ε, from the last γ that had one
 
@@ -355,7 +359,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
             except RiccatiNoSolutionError as exc:
                 raise _NoSolutionAtEpsError(str(exc), proved=True) from exc
         neighbours[eps] = X.X
-        Kc = scaling.state_gain(state_feedback_gain(data, eps, X.X))
+        Kc = form[1].state_gain(state_feedback_gain(data, eps, X.X))
         # The theorem makes A − B2 Kc stable and ‖T_cs‖∞ < γ when X > 0; a failure of
         # either with a verified X is round-off, not a proof.
         if unstable_region(np.linalg.eigvals(P.A - P.B2 @ Kc), "continuous").any():
@@ -372,8 +376,28 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=None,
                                  closed_loop_norm=float("nan"), data=data, trials=())
 
+    def limit_design(level: float, plant: GeneralizedPlant, data: ZhouKhargonekarData
+                     ) -> HinfStateFeedback:
+        """The design at ε = 0 (D₁₂ of full column rank), or a verdict valid for every ε."""
+        try:
+            return design_at(level, plant, data, 0.0)
+        except _NoSolutionAtEpsError as exc:
+            raise InfeasibleGammaError(
+                f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any ε ≥ 0 "
+                f"(D12 has full column rank, so its ε = 0 form decides): {exc}") from exc
+        except CLTRError as exc:
+            raise UndecidedGammaError(f"γ = {level:.6g}: ε = 0: {exc}") from exc
+
+    def verified(candidate: HinfStateFeedback, level: float) -> HinfStateFeedback:
+        closed = P.state_feedback_closed_loop(candidate.Kc)
+        norm = hinf_norm(closed).norm
+        if not norm < level:
+            raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_cs‖∞ = {norm:.6g} is not below γ "
+                                      "although X ≥ 0 (round-off)")
+        return replace(candidate, closed_loop=closed, closed_loop_norm=norm)
+
     def attempt(level: float, exact: bool = False, screen: bool = False) -> HinfStateFeedback:
-        plant, unit = scaling.level_problem(scaled, level)
+        plant, unit = form[1].level_problem(form[0], level)
         data = zhou_khargonekar_data(plant, unit)
         reasons: dict[int, str] = {}
         proved: set[int] = set()
@@ -414,6 +438,15 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                 found = (index, design)
                 break
             if index in proved and index == PROBES[0]:
+                if not data.Phi.size:
+                    # D12 has full column rank: ε = 0 is admissible and its equation
+                    # decides γ in any units. A certificate at ε = 1e-12 alone is none:
+                    # εQ need not be small where Ξ_H is large (a tiny D12 in the
+                    # units solved in), and was seen to refuse a feasible γ.
+                    limit = limit_design(level, plant, data)
+                    if not exact:
+                        return limit
+                    return verified(limit, level)
                 # A certificate at the smallest ε holds for every ε of the grid.
                 raise InfeasibleGammaError(
                     f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any "
@@ -448,17 +481,16 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                 works[middle], index = candidate, middle
         # The returned design is verified in full and its norm computed exactly
         # (largest ε first, the verified ε of the probes last).
-        norm = float("nan")
+        failure: CLTRError | None = None
         for trial in sorted(works):
             candidate = works[trial] if trial == found[0] else feasible_at(trial)
             if candidate is None:
                 continue
-            closed = P.state_feedback_closed_loop(candidate.Kc)
-            norm = hinf_norm(closed).norm
-            if norm < level:
-                return replace(candidate, closed_loop=closed, closed_loop_norm=norm)
-        raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_cs‖∞ = {norm:.6g} is not below γ "
-                                  "although X ≥ 0 (round-off)")
+            try:
+                return verified(candidate, level)
+            except UndecidedGammaError as exc:
+                failure = exc
+        raise failure or UndecidedGammaError(f"γ = {level:.6g}: no ε of the scan verified")
 
     def describe(design: HinfStateFeedback) -> str:
         return f"feasible with ε = {design.eps:.0e}"
@@ -467,19 +499,36 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     def cautions(design: HinfStateFeedback) -> HinfStateFeedback:
         return replace(design, warnings=high_gain_cautions(
             design.Kc, design.gamma, P.D12, lambda level: attempt(level, exact=True).Kc,
-            scaling.scaled_state_gain))
+            form[1].scaled_state_gain))
+
+    def in_plant_units() -> None:
+        # Another formulation of the same problem: the plant's own coordinates.
+        form[:] = P.solving_form(False)
+        neighbours.clear()
 
     lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
     if gamma is not None:
-        design = attempt(check_gamma(gamma), exact=True)
+        level = check_gamma(gamma)
+        try:
+            design = attempt(level, exact=True)
+        except UndecidedGammaError:
+            if not balance:
+                raise
+            in_plant_units()                 # undecided in balanced units: retry
+            design = attempt(level, exact=True)
         return cautions(replace(design, gamma_lower=lower,
                                 trials=(GammaTrial(design.gamma, "feasible", describe(design)),)))
-    try:
+
+    def searched() -> HinfStateFeedback:
         search = confirm_gamma(lambda level: attempt(level, exact=True),
                                search_gamma(lambda level: attempt(level, screen=True),
                                             lower=lower, tol=tol, describe=describe,
-                                            prove=attempt, start=scaling.search_start,
+                                            prove=attempt, start=form[1].search_start,
                                             display=display), tol, display=display)
+        return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)
+
+    try:
+        design = retried(searched, in_plant_units, tol) if balance else searched()
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
         findings = P.axis_zero_findings(measured=False)
         if not findings:
@@ -488,4 +537,39 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         if isinstance(exc, UndecidedGammaError):
             raise UndecidedGammaError(str(exc) + note, exc.gamma_lower, exc.gamma_upper) from exc
         raise InfeasibleGammaError(str(exc) + note) from exc
-    return cautions(replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower))
+    return cautions(design)
+
+
+#: A search whose bracket [gamma_lower, gamma] is wider than this many tolerances left
+#: levels undecided at its lower end, and is retried in another formulation.
+OPEN_BRACKET = 3
+
+
+def retried(search: Callable[[], HinfStateFeedback], switch: Callable[[], None], tol: float
+            ) -> HinfStateFeedback:
+    """Run ``search``; if it stays undecided or its bracket stays open, ``switch`` and run again.
+
+    Balanced units make most problems better conditioned, not every one (a tiny D₁₂
+    at unit level makes R of (2.6.2-1) singular to working precision). Both runs'
+    proofs are about the same problem, so the result is the lower feasible level of
+    the two with the higher proved lower end, and every trial of both.
+    """
+    try:
+        first: HinfStateFeedback | None = search()
+    except UndecidedGammaError:
+        first = None
+    if first is not None and first.gamma <= max(first.gamma_lower, 0.0) * (1 + tol) ** OPEN_BRACKET:
+        return first
+    switch()
+    try:
+        second = search()
+    except UndecidedGammaError:
+        if first is None:
+            raise
+        return first
+    if first is None:
+        return second
+    best = min(first, second, key=lambda design: design.gamma)
+    proved = max(d.gamma_lower for d in (first, second) if d.gamma_lower <= best.gamma)
+    marked = tuple(replace(t, reason=f"plant units: {t.reason}") for t in second.trials)
+    return replace(best, trials=first.trials + marked, gamma_lower=proved)

@@ -23,8 +23,8 @@ from cltr.recovery import observer_compensator
 T = 0.1
 
 
-def random_plant(seed: int, n: int, radius: float = 0.9) -> GeneralizedPlant:
-    """A stable discrete plant with D21 = I and A − B1C2 Schur stable."""
+def random_plant(seed: int, n: int, radius: float = 0.9, d22: bool = False) -> GeneralizedPlant:
+    """A stable discrete plant with D21 = I and A − B1C2 Schur stable (D22 ≠ 0 if ``d22``)."""
     rng = np.random.default_rng(seed)
     while True:
         A = rng.standard_normal((n, n))
@@ -36,7 +36,8 @@ def random_plant(seed: int, n: int, radius: float = 0.9) -> GeneralizedPlant:
     return GeneralizedPlant(A=A, B1=B1, B2=rng.standard_normal((n, 1)),
                             C1=np.vstack([rng.standard_normal((1, n)), np.zeros((1, n))]),
                             D11=np.zeros((2, 1)), D12=np.array([[0.0], [1.0]]), C2=C2,
-                            D21=np.eye(1), dt=T)
+                            D21=np.eye(1), D22=0.3 * rng.standard_normal((1, 1)) if d22 else None,
+                            dt=T)
 
 
 def dlqr_gain(A: np.ndarray, B: np.ndarray) -> np.ndarray:
@@ -84,10 +85,10 @@ def test_predictor_with_kf_d21_equal_b1_recovers_tcs_exactly(seed, n):
     assert design.closed_loop_norm < design.gamma
 
 
-@given(seed=st.integers(0, 10_000), n=st.integers(1, 5))
-def test_current_estimator_closed_loop_formula(seed, n):
-    """T_c = T_fi + β(z)(zI − A(I − LC₂))⁻¹(B₁ − ALD₂₁) with K_w = K_cLD₂₁, any L."""
-    P = random_plant(seed, n)
+@given(seed=st.integers(0, 10_000), n=st.integers(1, 5), d22=st.booleans())
+def test_current_estimator_closed_loop_formula(seed, n, d22):
+    """T_c = T_fi + β(z)(zI − A(I − LC₂))⁻¹(B₁ − ALD₂₁) with K_w = K_cLD₂₁, any L, any D₂₂."""
+    P = random_plant(seed, n, d22=d22)
     Kc = dlqr_gain(P.A, P.B2)
     L = np.linalg.solve(P.A, dlqr_gain(P.A.T, P.C2.T).T) if abs(np.linalg.det(P.A)) > 1e-6 \
         else 0.1 * np.ones((n, 1))
@@ -154,3 +155,18 @@ def test_direct_discrete_design_refuses_what_it_cannot_do():
     delayed = cltr.augment(ct.ss([[0.0]], [[1.0]], [[1.0]], [[0.0]], T), ws=0.5, wks=0.1)
     with pytest.raises(cltr.PlantAssumptionError, match="A invertible"):
         hinf_cltr_direct(delayed, estimator="current")
+
+
+@given(seed=st.integers(0, 10_000), n=st.integers(1, 5))
+def test_the_2n_state_error_system_is_the_loop_difference_for_any_d22(seed, n):
+    """recovery_error_system = T_c − T_cs, D₂₂ ≠ 0 included (the observer subtracts D₂₂u)."""
+    from cltr.recovery import recovery_error_system
+
+    P = random_plant(seed, n, d22=True)
+    Kc = dlqr_gain(P.A, P.B2)
+    Kf = dlqr_gain(P.A.T, P.C2.T).T
+    difference = P.closed_loop(observer_compensator(P, Kc, Kf)) - P.state_feedback_closed_loop(Kc)
+    omega = on_circle(seed)
+    exact = frequency_response(recovery_error_system(P, Kc, Kf), omega)
+    assert np.max(np.abs(frequency_response(difference, omega) - exact)) <= 1e-9 * max(
+        1.0, np.max(np.abs(exact)))

@@ -398,3 +398,30 @@ def _works(P: GeneralizedPlant, level: float, eps: float) -> bool:
     Kc = scaling.state_gain(state_feedback_gain(data, eps, X.X))
     closed = P.state_feedback_closed_loop(Kc)
     return bool(np.all(closed.poles().real < 0)) and hinf_norm(closed).norm < level
+
+
+def _w_plane_plant_with_tiny_balanced_d12() -> GeneralizedPlant:
+    """A w-plane plant (sampled, lightly damped) whose balanced D12 is ~1e-7 at unit level.
+
+    Found by the chapter-5 comparison of the direct discrete design with the w-plane route:
+    in balanced units a certificate at ε = 1e-12 refused γ = 3 (feasible: ‖T_cs‖∞ = 2.40 in
+    the plant's units), and above γ ≈ 50 every level was undecided.
+    """
+    from cltr.bench import random_stable_system
+    from cltr.thesis.chapter5 import bilinear_image
+
+    T = 0.05
+    Gz = ct.c2d(random_stable_system(2, 4)[0, 0], T)
+    Pz = augment(Gz, ws=ct.c2d(ct.tf([0.5, 1.0], [1.0, 1e-3]), T, "tustin"), wks=0.1)
+    return bilinear_image(Pz, T / 2)
+
+
+def test_full_rank_d12_is_decided_at_eps_zero_in_any_units():
+    P = _w_plane_plant_with_tiny_balanced_d12()
+    balanced = hinf_state_feedback(P, 3.0)                   # once refused with a "proof"
+    assert balanced.closed_loop_norm < 3.0
+    plain = hinf_state_feedback(P, tol=1e-4, balance=False)
+    searched = hinf_state_feedback(P, tol=1e-4)
+    assert searched.gamma_lower <= plain.gamma and plain.gamma_lower <= searched.gamma
+    assert searched.gamma == pytest.approx(plain.gamma, rel=3e-4)
+    assert searched.gamma <= searched.gamma_lower * (1 + 1e-4) ** 3     # the bracket closed
