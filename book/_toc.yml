@@ -47,6 +47,7 @@ parts:
         sections:
           - file: ch5/direct_discrete_state_feedback
           - file: ch5/direct_discrete_hinf_cltr
+          - file: ch5/delayed_loop_shaping
           - file: ch5/performance
   - caption: Appendices
     chapters:

@@ -42,6 +42,7 @@ the bracket [``gamma_lower``, ``gamma``] of what was proved.
 
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.comparison import SystemComparison, compare_systems
+from cltr.delayed_loop import DelayedLoopShaping, delayed_loop_shaping
 from cltr.diagnostics import (
     ApproximateRecoveryWarning,
     CLTRWarning,
@@ -131,6 +132,7 @@ __all__ = [
     "CLTRError",
     "CLTRWarning",
     "ConvergenceError",
+    "DelayedLoopShaping",
     "DimensionError",
     "DirectDiscreteHinfCLTR",
     "DiscreteHinfCLTR",
@@ -171,6 +173,7 @@ __all__ = [
     "compare_systems",
     "crossing_frequencies",
     "crossover_estimate",
+    "delayed_loop_shaping",
     "difference_norm",
     "discrete_lqg_ltr",
     "discrete_lqr",
