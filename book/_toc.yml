@@ -48,6 +48,7 @@ parts:
           - file: ch5/direct_discrete_state_feedback
           - file: ch5/direct_discrete_hinf_cltr
           - file: ch5/delayed_loop_shaping
+          - file: ch5/sampled_data_specifications
           - file: ch5/performance
   - caption: Appendices
     chapters:

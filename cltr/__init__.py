@@ -120,6 +120,7 @@ from cltr.observers import (
 from cltr.realization import minimal_realization
 from cltr.recovery import HinfCLTRDesign, hinf_cltr
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
+from cltr.sampled_data import SampledDataGain, prewarped_weight, sampled_data_gain
 from cltr.shaping import IntegralAction, integral_action
 from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
 from cltr.storage import load_design, save_design
@@ -161,6 +162,7 @@ __all__ = [
     "RiccatiError",
     "RiccatiNoSolutionError",
     "RiccatiSolution",
+    "SampledDataGain",
     "SimplifiedSISOLTR",
     "StabilizabilityError",
     "SystemComparison",
@@ -205,7 +207,9 @@ __all__ = [
     "mixed_sensitivity",
     "multiplicative_uncertainty_bound",
     "named_controller",
+    "prewarped_weight",
     "recovery_error",
+    "sampled_data_gain",
     "save_design",
     "simplified_siso_ltr",
     "singular_values",

@@ -99,17 +99,24 @@ def frequency_response(sys: SystemLike, omega: ArrayLike) -> NDArray[np.complex1
     """Complex frequency response, shape ``(len(omega), outputs, inputs)``.
 
     Continuous systems are evaluated at s = jω, discrete ones at z = e^{jωT}
-    (python-control's ``frequency_response``).
+    (python-control's ``frequency_response``), in the order ``omega`` is given
+    (python-control sorts the frequencies; negative ones are allowed).
 
     Examples
     --------
     >>> frequency_response(([[-1.0]], [[1.0]], [[1.0]], [[0.0]]), [1.0]).round(6)
     array([[[0.5-0.5j]]])
+    >>> frequency_response(([[-1.0]], [[1.0]], [[1.0]], [[0.0]]), [1.0, -1.0])[:, 0, 0].round(6)
+    array([0.5-0.5j, 0.5+0.5j])
     """
     G = as_statespace(sys, name="sys")
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    response = G.frequency_response(omega, squeeze=False)
-    return np.moveaxis(np.asarray(response.complex), -1, 0)
+    order = np.argsort(omega, kind="stable")
+    response = G.frequency_response(omega[order], squeeze=False)
+    values = np.moveaxis(np.asarray(response.complex), -1, 0)
+    result = np.empty_like(values)
+    result[order] = values
+    return result
 
 
 def singular_values(sys: SystemLike, omega: ArrayLike) -> NDArray[np.float64]:
