@@ -22,7 +22,7 @@ weight:
 
 so σ̲(I + L_d(e^{jθ})) ≥ √(ρ / λ_max Γ(e^{jθ})) ≥ √(ρ/σ̄(ρI + BᵀP_cB)) / (1 + σ̄(K_cB)):
 guaranteed margins that the delay erodes by the factor 1 + σ̄(K_cB), and where
-|L| ≫ 1, L_d ≈ (I + z⁻¹K_cB)⁻¹L — the delay-free shape seen through a known filter.
+∣L∣ ≫ 1, L_d ≈ (I + z⁻¹K_cB)⁻¹L — the delay-free shape seen through a known filter.
 :func:`delayed_loop_shaping` uses this to place the delayed loop's crossover.
 """
 

@@ -196,7 +196,7 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
         The λ < 0 to which eigenvalues of A − B₁D₂₁⁻¹C₂ at z = 1 are moved, as
         z = e^{λT}, in the design model.
     observer_margin
-        Other unstable modes are moved inside |z| ≤ e^{−margin·T}.
+        Other unstable modes are moved inside ∣z∣ ≤ e^{−margin·T}.
 
     Warns
     -----

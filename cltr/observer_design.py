@@ -112,7 +112,7 @@ def minimum_norm_observer_gain(M: ArrayLike, C: ArrayLike, margin: float = 1e-2,
     """Smallest ΔK (Frobenius norm) making M − ΔK C stable with margin (section 2.6.3).
 
     ``sample_period`` T > 0 makes M a discrete error dynamics: the unstable modes
-    are those with |z| ≥ 1, and they are moved inside the radius e^{−margin·T}
+    are those with ∣z∣ ≥ 1, and they are moved inside the radius e^{−margin·T}
     (the image of Re s ≤ −margin under z = e^{sT}) by the discrete mirrored-pole
     Riccati injection (the appendix-A search over real poles is continuous only).
 

@@ -168,7 +168,7 @@ def observer_plan(P: GeneralizedPlant, method: str, origin_shift: float,
     boundary at s = 0 (z = 1 in discrete time), they are moved in the design
     model to λ = ``origin_shift`` (to z = e^{λT}): **origin-shift**. Otherwise
     K_f = B₁D₂₁⁻¹ + ΔK with the minimum-norm ΔK that moves the unstable modes to
-    Re s ≤ −``observer_margin`` (|z| ≤ e^{−margin·T}): **approximate**.
+    Re s ≤ −``observer_margin`` (∣z∣ ≤ e^{−margin·T}): **approximate**.
 
     Raises
     ------

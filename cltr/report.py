@@ -31,7 +31,7 @@ def _number(value: float) -> str:
 
 
 def _stability_text(system: ct.StateSpace) -> str:
-    """The slowest pole of ``system``: max Re p (continuous) or max |p| (discrete)."""
+    """The slowest pole of ``system``: max Re p (continuous) or max ∣p∣ (discrete)."""
     poles = system.poles() if system.nstates else np.array([])
     if not poles.size:
         return "no poles"

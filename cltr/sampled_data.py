@@ -24,7 +24,7 @@ loop meets. Three pieces:
   unit-energy inputs — the sampled-data L₂ gain needs an anti-aliasing filter before the
   sampler. What is bounded, and what a specification on S and T means for a sinusoidal
   reference, is the response to one sinusoid r = e^{jωt}: its column of the harmonic
-  transfer function, whose norm √(Σ_m |W(jω_m)·output_m|²) is the RMS of the weighted
+  transfer function, whose norm √(Σ_m ∣W(jω_m)·output_m∣²) is the RMS of the weighted
   output, intersample ripple included (the *sinusoidal gain*; the harmonics decay with
   the plant's roll-off, so N harmonics converge). Its m = 0 entry alone,
   1 − G(jω)H̃(jω)K S_d for e, is the same-frequency sensitivity. The discrete design's
@@ -109,12 +109,12 @@ class SampledDataGain:
     omega
         The base frequencies (rad/s), up to the Nyquist frequency.
     discrete
-        |[W_S(jω)S_d; W_T(jω)T_d]| at z = e^{jωT}: the specification, at the true
+        ∣[W_S(jω)S_d; W_T(jω)T_d]∣ at z = e^{jωT}: the specification, at the true
         frequency, on the loop seen at the sample instants only.
     fundamental
-        |[W_S(jω)(1 − y₀); W_T(jω)y₀]| for r = e^{jωt}: same frequency in and out.
+        ∣[W_S(jω)(1 − y₀); W_T(jω)y₀]∣ for r = e^{jωt}: same frequency in and out.
     sinusoidal
-        The sinusoidal gain: the RMS of the weighted output, all harmonics |m| ≤ N, for
+        The sinusoidal gain: the RMS of the weighted output, all harmonics ∣m∣ ≤ N, for
         r = e^{jωt} (the n = 0 column of the harmonic transfer function).
     norm
         sup_ω of ``sinusoidal``: the largest grid value, refined by a bounded scalar
