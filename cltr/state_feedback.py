@@ -563,10 +563,10 @@ def retried(search: Callable[[], HinfStateFeedback], switch: Callable[[], None],
     switch()
     try:
         second = search()
-    except UndecidedGammaError:
+    except (UndecidedGammaError, InfeasibleGammaError):
         if first is None:
             raise
-        return first
+        return first                         # a verified design outranks the other run
     if first is None:
         return second
     best = min(first, second, key=lambda design: design.gamma)

@@ -425,3 +425,32 @@ def test_full_rank_d12_is_decided_at_eps_zero_in_any_units():
     assert searched.gamma_lower <= plain.gamma and plain.gamma_lower <= searched.gamma
     assert searched.gamma == pytest.approx(plain.gamma, rel=3e-4)
     assert searched.gamma <= searched.gamma_lower * (1 + 1e-4) ** 3     # the bracket closed
+
+
+def test_a_retry_never_discards_a_verified_design():
+    from dataclasses import dataclass
+
+    from cltr.state_feedback import retried
+
+    @dataclass(frozen=True)
+    class Found:
+        gamma: float
+        gamma_lower: float
+        trials: tuple = ()
+
+    def second() -> Found:
+        raise InfeasibleGammaError("plant units: every level refused")
+
+    first = Found(gamma=2.0, gamma_lower=0.5)              # an open bracket: retried
+    calls = iter([first, Found(gamma=1.5, gamma_lower=1.4999)])
+    merged = retried(lambda: next(calls), lambda: None, 1e-4)
+    assert (merged.gamma, merged.gamma_lower) == (1.5, 1.4999)
+    outcomes = iter([first])
+
+    def run() -> Found:
+        try:
+            return next(outcomes)
+        except StopIteration:
+            return second()
+
+    assert retried(run, lambda: None, 1e-4) is first
