@@ -35,11 +35,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
-from cltr.discrete import discrete_lqr, one_step_delay_loop
+from cltr.discrete import discrete_lqr, discrete_plant, one_step_delay_loop
 from cltr.errors import ConvergenceError, ParameterError
 from cltr.lti import crossing_frequencies, frequency_response
 from cltr.ltr import KalmanEquality, LQRDesign
-from cltr.observers import strictly_proper_plant
 from cltr.validation import SystemLike, as_matrix, as_positive, sample_period
 
 __all__ = ["DelayedLoopShaping", "delay_factor", "delayed_kalman_equality",
@@ -58,29 +57,28 @@ def delay_factor(Gz: SystemLike, Kc: ArrayLike) -> ct.StateSpace:
     >>> float(delay_factor(G, [[0.25]]).dcgain())          # 1/(1 + 0.25)
     0.8
     """
-    plant = strictly_proper_plant(Gz, "Gz", domain="discrete")
+    plant = discrete_plant(Gz)
     m = plant.ninputs
     KB = as_matrix("Kc", Kc, (m, plant.nstates)) @ plant.B
     return ct.ss(-KB, np.eye(m), -KB, np.eye(m), plant.dt)
 
 
-def delayed_kalman_equality(Gz: SystemLike, H: ArrayLike, rho: float, design: LQRDesign,
-                            omega: ArrayLike) -> KalmanEquality:
+def delayed_kalman_equality(Gz: SystemLike, design: LQRDesign, omega: ArrayLike
+                            ) -> KalmanEquality:
     """Both sides of (I + L_d)ᴴΓ(I + L_d) = ρI + WᴴW at z = e^{jωT} (module docstring).
 
-    ``design`` is the LQR design of (Gz, H, ρ), whose P_c enters Γ.
+    ``design`` is the LQR design of Gz; its H, ρ and P_c enter W and Γ.
 
     Examples
     --------
     >>> G = ct.ss([[1.2]], [[1.0]], [[1.0]], [[0.0]], 0.1)
     >>> d = discrete_lqr(G, [[1.0]], 0.5)
-    >>> delayed_kalman_equality(G, [[1.0]], 0.5, d, [0.5, 5.0, 30.0]).relative_error < 1e-12
+    >>> delayed_kalman_equality(G, d, [0.5, 5.0, 30.0]).relative_error < 1e-12
     True
     """
-    plant = strictly_proper_plant(Gz, "Gz", domain="discrete")
-    n, m = plant.nstates, plant.ninputs
-    H = as_matrix("H", H, (None, n))
-    rho = as_positive("rho", rho)
+    plant = discrete_plant(Gz)
+    m = plant.ninputs
+    H, rho = design.H, design.rho
     omega = np.asarray(omega, dtype=float)
     delayed = frequency_response(one_step_delay_loop(plant, design.Kc), omega)
     W = frequency_response(ct.ss(plant.A, plant.B, H, np.zeros((H.shape[0], m)), plant.dt),
@@ -96,8 +94,12 @@ def delayed_weight(plant: ct.StateSpace, design: LQRDesign, omega: NDArray
                    ) -> NDArray[np.complex128]:
     """Γ(e^{jωT}) = (I + z⁻¹K_cB)ᴴ(ρI + BᵀP_cB)(I + z⁻¹K_cB) on ``omega``."""
     factor = np.linalg.inv(frequency_response(delay_factor(plant, design.Kc), omega))
-    weight = design.rho * np.eye(plant.ninputs) + plant.B.T @ design.riccati.X @ plant.B
-    return np.conj(np.swapaxes(factor, 1, 2)) @ weight @ factor
+    return np.conj(np.swapaxes(factor, 1, 2)) @ _return_difference_weight(plant, design) @ factor
+
+
+def _return_difference_weight(plant: ct.StateSpace, design: LQRDesign) -> NDArray[np.float64]:
+    """ρI + BᵀP_cB, the weight of the discrete Kalman equality (3.4.1-1)."""
+    return design.rho * np.eye(plant.ninputs) + plant.B.T @ design.riccati.X @ plant.B
 
 
 def delayed_margin_bound(Gz: SystemLike, design: LQRDesign) -> float:
@@ -109,8 +111,8 @@ def delayed_margin_bound(Gz: SystemLike, design: LQRDesign) -> float:
     >>> round(delayed_margin_bound(G, discrete_lqr(G, [[1.0]], 0.5)), 4)
     0.2594
     """
-    plant = strictly_proper_plant(Gz, "Gz", domain="discrete")
-    weight = design.rho * np.eye(plant.ninputs) + plant.B.T @ design.riccati.X @ plant.B
+    plant = discrete_plant(Gz)
+    weight = _return_difference_weight(plant, design)
     return float(np.sqrt(design.rho / np.linalg.norm(weight, 2))
                  / (1.0 + np.linalg.norm(design.Kc @ plant.B, 2)))
 
@@ -173,7 +175,7 @@ def delayed_loop_shaping(Gz: SystemLike, H: ArrayLike, crossover: float, *,
     >>> round(shaped.crossover, 6)
     2.0
     """
-    plant = strictly_proper_plant(Gz, "Gz", domain="discrete")
+    plant = discrete_plant(Gz)
     T = sample_period(plant)
     crossover = as_positive("crossover", crossover)
     if crossover >= np.pi / T:

@@ -40,6 +40,7 @@ from cltr.ltr import (
     lqr_design,
     non_minimum_phase_cautions,
     transposed,
+    unstable_zeros,
 )
 from cltr.norms import hinf_norm
 from cltr.observers import strictly_proper_plant
@@ -55,7 +56,6 @@ from cltr.validation import (
     require_detectable,
     require_square,
     sample_period,
-    unstable_region,
 )
 
 __all__ = [
@@ -66,6 +66,7 @@ __all__ = [
     "discrete_kalman_equality",
     "discrete_lqg_ltr",
     "discrete_lqr",
+    "discrete_plant",
     "hinf_cltr_discrete",
     "multiplicative_uncertainty_bound",
     "negligible_delay_compensator",
@@ -77,7 +78,8 @@ __all__ = [
 ]
 
 
-def _discrete(G: SystemLike, name: str = "Gz") -> ct.StateSpace:
+def discrete_plant(G: SystemLike, name: str = "Gz") -> ct.StateSpace:
+    """``G`` as a checked, strictly proper, discrete ``StateSpace`` (the plants of chapter 3)."""
     return strictly_proper_plant(G, name, domain="discrete")
 
 
@@ -93,7 +95,7 @@ def discrete_lqr(Gz: SystemLike, H: ArrayLike, rho: float) -> LQRDesign:
     >>> round(float(design.Kc[0, 0]), 6)      # (√5 − 1)/2
     0.618034
     """
-    return lqr_design(_discrete(Gz), H, rho)
+    return lqr_design(discrete_plant(Gz), H, rho)
 
 
 def discrete_kalman_equality(Gz: SystemLike, H: ArrayLike, rho: float, Kc: ArrayLike,
@@ -113,7 +115,7 @@ def discrete_kalman_equality(Gz: SystemLike, H: ArrayLike, rho: float, Kc: Array
     >>> check.relative_error < 1e-12
     True
     """
-    return kalman_equality(_discrete(Gz), H, rho, Kc, omega, Pc=Pc)
+    return kalman_equality(discrete_plant(Gz), H, rho, Kc, omega, Pc=Pc)
 
 
 def perfect_recovery_gain(Gz: SystemLike) -> NDArray[np.float64]:
@@ -130,7 +132,7 @@ def perfect_recovery_gain(Gz: SystemLike) -> NDArray[np.float64]:
     >>> perfect_recovery_gain(ct.ss([[0.5]], [[2.0]], [[1.0]], [[0.0]], 1.0))
     array([[1.]])
     """
-    plant = _discrete(Gz)
+    plant = discrete_plant(Gz)
     require_square(plant)
     CB = plant.C @ plant.B
     if np.linalg.cond(CB) > 1e12:
@@ -148,7 +150,7 @@ def current_estimator_gain(Gz: SystemLike, q: float) -> tuple[NDArray, RiccatiSo
 
     The predictor gain is K_fᴾ = A K_fᶠ (measurement and time update, 3.4.2-2/3).
     """
-    plant = _discrete(Gz)
+    plant = discrete_plant(Gz)
     q = as_positive("q", q)
     require_detectable(plant.A, plant.C, domain="discrete")
     riccati = solve_dare(plant.A.T, plant.C.T, q**2 * plant.B @ plant.B.T,
@@ -170,7 +172,7 @@ def negligible_delay_compensator(Gz: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -
     PlantAssumptionError
         If A is singular (the thesis assumes a sampled continuous plant, A = e^{A_cT}).
     """
-    plant = _discrete(Gz)
+    plant = discrete_plant(Gz)
     n, m = plant.nstates, plant.ninputs
     Kc = as_matrix("Kc", Kc, (m, n))
     Kf = as_matrix("Kf", Kf, (n, plant.noutputs))
@@ -184,7 +186,7 @@ def negligible_delay_compensator(Gz: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -
 
 def one_step_delay_loop(Gz: SystemLike, Kc: ArrayLike) -> ct.StateSpace:
     """L(z) = K_c(zI + BK_c)⁻¹A(zI − A)⁻¹B of the delayed control law (3.4.2-1)."""
-    plant = _discrete(Gz)
+    plant = discrete_plant(Gz)
     n, m = plant.nstates, plant.ninputs
     Kc = as_matrix("Kc", Kc, (m, n))
     delay = ct.ss(-plant.B @ Kc, plant.A, Kc, np.zeros((m, n)), plant.dt)
@@ -194,7 +196,7 @@ def one_step_delay_loop(Gz: SystemLike, Kc: ArrayLike) -> ct.StateSpace:
 
 def one_step_delay_compensator(Gz: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -> ct.StateSpace:
     """K(z) = K_c(zI − A + BK_c + K_fᴾC)⁻¹K_fᴾ with K_fᴾ = AK_fᶠ (section 3.4.2)."""
-    plant = _discrete(Gz)
+    plant = discrete_plant(Gz)
     n, m = plant.nstates, plant.ninputs
     Kc = as_matrix("Kc", Kc, (m, n))
     Kp = plant.A @ as_matrix("Kf", Kf, (n, plant.noutputs))
@@ -301,24 +303,23 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | Non
     PlantAssumptionError
         If ``q`` is ``None`` and CB is singular or the plant is not minimum phase.
     """
-    plant = _discrete(Gz)
+    plant = discrete_plant(Gz)
     require_square(plant)
     side = check_side(side)
     shaped = plant if side == "input" else transposed(plant)
     lqr = discrete_lqr(shaped, H, rho)
-    zeros = plant.zeros() if plant.nstates else np.array([])
-    zeros = zeros[np.isfinite(zeros)]
-    minimum_phase = not bool(unstable_region(zeros, "discrete").any())
+    unstable = unstable_zeros(plant)
+    minimum_phase = not unstable.size
     notes: tuple[str, ...] = ()
     if q is None:
         if not minimum_phase:
             raise PlantAssumptionError(
                 "the perfect-recovery gain B(CB)⁻¹ puts compensator poles on the plant's zeros "
-                "(" + ", ".join(f"{z:.4g}" for z in zeros[np.abs(zeros) >= 1]) + " are outside "
+                "(" + ", ".join(f"{z:.4g}" for z in unstable) + " are outside "
                 "the unit circle): give q for a Kalman filter and accept partial recovery")
         Kf = perfect_recovery_gain(shaped)
     else:
-        notes = non_minimum_phase_cautions(plant, "discrete_lqg_ltr")
+        notes = non_minimum_phase_cautions(unstable, "discrete_lqg_ltr")
         Kf, _ = current_estimator_gain(shaped, q)
     if delay:
         controller = one_step_delay_compensator(shaped, lqr.Kc, Kf)

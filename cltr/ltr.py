@@ -53,6 +53,7 @@ __all__ = [
     "lqr_loop_shaping",
     "non_minimum_phase_cautions",
     "transposed",
+    "unstable_zeros",
 ]
 
 
@@ -331,11 +332,16 @@ def transposed(G: ct.StateSpace) -> ct.StateSpace:
     return ct.ss(G.A.T, G.C.T, G.B.T, G.D.T, G.dt)
 
 
-def non_minimum_phase_cautions(plant: ct.StateSpace, method: str) -> tuple[str, ...]:
-    """A :class:`~cltr.diagnostics.NonMinimumPhaseWarning` naming the plant's unstable zeros."""
-    zeros = plant.zeros() if plant.nstates else np.array([])
+def unstable_zeros(plant: ct.StateSpace) -> NDArray[np.complex128]:
+    """The finite transmission zeros of ``plant`` in the unstable region of its domain."""
+    zeros = plant.zeros() if plant.nstates else np.array([], dtype=complex)
     zeros = zeros[np.isfinite(zeros)]
-    unstable = zeros[unstable_region(zeros, domain_of(plant))] if zeros.size else zeros
+    return zeros[unstable_region(zeros, domain_of(plant))] if zeros.size else zeros
+
+
+def non_minimum_phase_cautions(unstable: NDArray[np.complex128], method: str
+                               ) -> tuple[str, ...]:
+    """A :class:`~cltr.diagnostics.NonMinimumPhaseWarning` naming the plant's unstable zeros."""
     if not unstable.size:
         return ()
     return (caution(NonMinimumPhaseWarning,
@@ -383,7 +389,7 @@ def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, *, q: float,
     plant = strictly_proper_plant(G)
     require_square(plant)
     side = check_side(side)
-    notes = non_minimum_phase_cautions(plant, "lqg_ltr")
+    notes = non_minimum_phase_cautions(unstable_zeros(plant), "lqg_ltr")
     shaped = plant if side == "input" else transposed(plant)
     lqr = lqr_loop_shaping(shaped, H, rho)
     kbf = kalman_bucy_filter(shaped, q)

@@ -144,7 +144,8 @@ def _loop(G: SystemLike, Kz: SystemLike, ws: SystemLike, wt: SystemLike | None
     plant = as_statespace(G, name="G", domain="continuous")
     K = as_statespace(Kz, name="Kz", domain="discrete")
     if (plant.ninputs, plant.noutputs, K.ninputs, K.noutputs) != (1, 1, 1, 1):
-        raise DimensionError("sampled_data_gain takes a SISO plant and controller")
+        raise DimensionError("a sampled-data loop here is SISO: one plant input and output, "
+                             "and a SISO controller")
     T = sample_period(K)
     weights, outputs = [as_statespace(ws, name="ws", domain="continuous")], ["e"]
     if wt is not None:

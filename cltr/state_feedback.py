@@ -382,6 +382,8 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         try:
             return design_at(level, plant, data, 0.0)
         except _NoSolutionAtEpsError as exc:
+            if not exc.proved:
+                raise UndecidedGammaError(f"γ = {level:.6g}: ε = 0: {exc}") from exc
             raise InfeasibleGammaError(
                 f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any ε ≥ 0 "
                 f"(D12 has full column rank, so its ε = 0 form decides): {exc}") from exc

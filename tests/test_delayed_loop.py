@@ -54,7 +54,7 @@ def test_delayed_kalman_equality_holds_for_the_lqr_gain(seed, n, m, log_rho):
     H = np.random.default_rng(seed + 2).standard_normal((m, n))
     rho = 10.0**log_rho
     design = discrete_lqr(G, H, rho)
-    assert delayed_kalman_equality(G, H, rho, design, points(seed)).relative_error < 1e-8
+    assert delayed_kalman_equality(G, design, points(seed)).relative_error < 1e-8
 
 
 @given(seed=st.integers(0, 10_000), n=st.integers(1, 5), m=st.integers(1, 2),
