@@ -27,6 +27,7 @@ from cltr.validation import (
     SystemLike,
     as_matrix,
     as_positive,
+    as_psd_matrix,
     as_statespace,
     domain_of,
     require_detectable,
@@ -211,13 +212,23 @@ class KalmanBucyFilter:
     Rv: NDArray[np.float64]
 
 
-def kalman_bucy_filter(G: SystemLike, q: float) -> KalmanBucyFilter:
-    """The LTR Kalman–Bucy filter with R_w = q²BBᵀ and R_v = I (section 2.4.2.2).
+def kalman_bucy_filter(G: SystemLike, q: float, process_noise: ArrayLike | None = None
+                       ) -> KalmanBucyFilter:
+    """The LTR Kalman–Bucy filter with R_w = Ξ + q²BBᵀ and R_v = I (section 2.4.2.2).
+
+    ``process_noise`` is Ξ, the nominal process-noise intensity the recovery term
+    q²BBᵀ is added to (Ξ = 0, the thesis's R_w = q²BBᵀ, when omitted; the
+    1988 Robust-Control Toolbox's ``ltru`` writes the same filter as
+    Xi + r·BBᵀ with r = q²).
 
     Raises
     ------
     StabilizabilityError
         If (A, C) is not detectable or (A, B) not stabilizable.
+    DimensionError
+        If Ξ is not n × n.
+    ParameterError
+        If Ξ is not symmetric positive semidefinite.
 
     Examples
     --------
@@ -230,6 +241,8 @@ def kalman_bucy_filter(G: SystemLike, q: float) -> KalmanBucyFilter:
     require_detectable(plant.A, plant.C)
     require_stabilizable(plant.A, plant.B)
     Rw = q**2 * plant.B @ plant.B.T
+    if process_noise is not None:
+        Rw = Rw + as_psd_matrix("process_noise", process_noise, plant.nstates)
     Rv = np.eye(plant.noutputs)
     riccati = solve_care(plant.A.T, plant.C.T, Rw, Rv)
     return KalmanBucyFilter(Kf=riccati.gain.T, riccati=riccati, Rw=Rw, Rv=Rv)
@@ -351,7 +364,7 @@ def non_minimum_phase_cautions(unstable: NDArray[np.complex128], method: str
 
 
 def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, *, q: float,
-            side: Side = "input") -> LQGLTRDesign:
+            side: Side = "input", process_noise: ArrayLike | None = None) -> LQGLTRDesign:
     """Design an LQG/LTR compensator: loop shaping, then recovery, at the plant input or output.
 
     Input side (the thesis's, section 2.4): an LQR gain shapes L(s) = K_c(sI − A)⁻¹B
@@ -373,6 +386,9 @@ def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, *, q: float,
         Q = q²CᵀC, R = I (output side).
     side
         ``"input"`` or ``"output"``: where the loop is shaped and recovered.
+    process_noise
+        Ξ, added to the recovery filter's R_w = q²BBᵀ (input side only; see
+        :func:`cltr.ltr.kalman_bucy_filter`).
 
     Warns
     -----
@@ -390,9 +406,12 @@ def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, *, q: float,
     require_square(plant)
     side = check_side(side)
     notes = non_minimum_phase_cautions(unstable_zeros(plant), "lqg_ltr")
+    if process_noise is not None and side == "output":
+        raise ParameterError("process_noise (Ξ) belongs to the input-side recovery filter; the "
+                        "output side recovers with an LQR (Q = q²CᵀC)")
     shaped = plant if side == "input" else transposed(plant)
     lqr = lqr_loop_shaping(shaped, H, rho)
-    kbf = kalman_bucy_filter(shaped, q)
+    kbf = kalman_bucy_filter(shaped, q, process_noise)
     K = lqg_compensator(shaped, lqr.Kc, kbf.Kf)
     Kc, Kf, target = lqr.Kc, kbf.Kf, lqr.target_loop
     if side == "output":

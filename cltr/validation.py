@@ -78,6 +78,29 @@ def as_matrix(name: str, value: ArrayLike, shape: tuple[int | None, int | None] 
     return array
 
 
+def as_psd_matrix(name: str, value: ArrayLike, n: int) -> NDArray[np.float64]:
+    """Return ``value`` as a symmetric positive semidefinite n × n matrix (a noise intensity).
+
+    Symmetry and definiteness are checked relative to the matrix's size, so a
+    covariance assembled in floating point passes and a sign error does not.
+
+    Examples
+    --------
+    >>> as_psd_matrix("Xi", [[2.0, 0.0], [0.0, 0.0]], 2)
+    array([[2., 0.],
+           [0., 0.]])
+    """
+    matrix = as_matrix(name, value, (n, n))
+    size = max(float(np.abs(matrix).max()), np.finfo(float).tiny)
+    if np.abs(matrix - matrix.T).max() > 1e-12 * size:
+        raise ParameterError(f"{name} must be symmetric (a noise intensity)")
+    smallest = float(np.linalg.eigvalsh((matrix + matrix.T) / 2).min())
+    if smallest < -1e-12 * size:
+        raise ParameterError(f"{name} must be positive semidefinite; its smallest eigenvalue "
+                             f"is {smallest:.3g}")
+    return (matrix + matrix.T) / 2
+
+
 def _real_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
     """``value`` as a float array, refusing ragged, text and complex entries by name."""
     try:

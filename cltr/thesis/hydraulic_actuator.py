@@ -40,12 +40,30 @@ from cltr.thesis.plants import (
 )
 from cltr.thesis.printed import printed
 
-__all__ = ["FIGURES", "HYDRAULIC_GAMMA", "HYDRAULIC_H", "HYDRAULIC_Q", "HYDRAULIC_RHO",
-           "HYDRAULIC_WKS", "HydraulicDesigns", "cltr_closed_loops", "comparison_4_3_5",
-           "hinf_closed_loop", "hydraulic_cltr_puzzle", "hydraulic_designs",
-           "hydraulic_lqg_puzzle", "lqg_loops", "lqg_target_loop", "table_4_1", "table_4_2",
-           "table_4_3", "thesis_table_4_2_plant", "thesis_table_4_3_controller",
-           "weights_figure"]
+__all__ = [
+    "FIGURES",
+    "HYDRAULIC_GAMMA",
+    "HYDRAULIC_H",
+    "HYDRAULIC_Q",
+    "HYDRAULIC_RHO",
+    "HYDRAULIC_WKS",
+    "HydraulicDesigns",
+    "cltr_closed_loops",
+    "comparison_4_3_5",
+    "hinf_closed_loop",
+    "hydraulic_cltr_puzzle",
+    "hydraulic_designs",
+    "hydraulic_lqg_puzzle",
+    "lqg_loops",
+    "lqg_target_loop",
+    "table_4_1",
+    "table_4_2",
+    "table_4_3",
+    "thesis_procedure_gain",
+    "thesis_table_4_2_plant",
+    "thesis_table_4_3_controller",
+    "weights_figure",
+]
 
 SOURCE = "section_4_3_hydraulic"
 #: The LQR weight on the integrator state that reproduces the printed K_c.
@@ -313,35 +331,71 @@ def hydraulic_lqg_puzzle() -> FigureData:
 
 
 def hydraulic_cltr_puzzle() -> FigureData:
-    """Search the (γ, ε) family of (2.6.2-1) for the printed H∞/CLTR gain, on Table 4.2's plant.
+    """The printed H∞/CLTR K_c of section 4.3.4 by the thesis's own procedure, on Table 4.2.
 
-    The realization is fixed by the transcribed Table 4.2, so the gains are
-    compared entry by entry: for γ on a log grid from the optimum to 50 and
-    ε = 10⁰ … 10⁻¹⁴, the largest relative entry difference (entries 2–5; the
-    first is printed with one digit) to the printed K_c and to Table 4.3's.
+    The recipe: Table 4.2's plant (with its recorded correction, W₁ = 24/(s + .001)),
+    the toolbox's level γ = 1, Q = I, and ε by step (4) of section 2.6.2 — decades
+    from ε = 1 downward, stopping at the first with X > 0 (``eps_decade``). The
+    realization is fixed by the table, so the gain is compared entry by entry:
+    ``direction`` is K_c/K_c(5) against the printed K_c/K_c(5) (entries 2–5;
+    the first is printed with one digit), ``scale`` the printed K_c(5) over ours.
+    The scale of a gain taken at the first ε with X > 0 sits where X blows up, so
+    ``scale_spread`` repeats the recipe on 40 plants whose Table 4.2 entries are
+    moved uniformly within half a unit of their printed digit (5th, 50th, 95th
+    percentiles). Both printed gains (4.3.4 and Table 4.3's −C_K) are compared.
     """
     plant = thesis_table_4_2_plant()
+    gain, decade = thesis_procedure_gain(plant)
     targets = {"printed": printed(SOURCE, "cltr_Kc").values,
                "table_4_3": -printed(SOURCE, "table_4_3_CK").values}
-    best = {name: (np.inf, 0.0, 0.0) for name in targets}
-    for gamma in np.geomspace(2.45, 50.0, 31):
-        data = zhou_khargonekar_data(plant, float(gamma))
-        for log_eps in np.arange(-14.0, 0.01, 0.5):
-            try:
-                Kc, _ = solve_at(plant, data, 10.0**log_eps, np.eye(plant.n))
-            except RiccatiError:
-                continue
-            for name, target in targets.items():
-                mismatch = float(np.max(np.abs(Kc.ravel()[1:] / target[1:] - 1.0)))
-                if mismatch < best[name][0]:
-                    best[name] = (mismatch, float(gamma), float(log_eps))
-    arrays = {f"{name}_best": floats(value) for name, value in best.items()}
+    arrays: dict[str, np.ndarray] = {"Kc": gain, "eps_decade": floats(decade)}
     for name, target in targets.items():
+        arrays[f"{name}_direction_difference"] = floats(np.max(np.abs(
+            (gain[1:] / gain[-1]) / (target[1:] / target[-1]) - 1.0)))
+        arrays[f"{name}_scale"] = floats(target[-1] / gain[-1])
         T = plant.state_feedback_closed_loop(target[None, :])
         arrays[f"{name}_state_feedback_level"] = floats(hinf_norm(T).norm)
+    arrays["scale_spread"] = np.percentile(_rounding_scales(plant), [5.0, 50.0, 95.0])
     return FigureData(name="ch4_hydraulic_cltr_puzzle", title="Section 4.3.4: the printed H∞/CLTR "
-                      "gain against the (γ, ε) family", arrays=arrays,
-                      tolerances={"printed_best": 1e-6, "table_4_3_best": 1e-6})
+                      "gain by the thesis's procedure", arrays=arrays,
+                      tolerances={"Kc": 1e-6, "printed_scale": 1e-6, "table_4_3_scale": 1e-6,
+                                  "printed_direction_difference": 1e-5,
+                                  "table_4_3_direction_difference": 1e-5,
+                                  "scale_spread": 1e-6})
+
+
+def thesis_procedure_gain(plant: GeneralizedPlant, level: float = 1.0) -> tuple[np.ndarray, int]:
+    """K_c of (2.6.2-2) at ``level`` with Q = I and ε from step (4): the first decade with X > 0.
+
+    Returns the gain and k of ε = 10⁻ᵏ. Raises RiccatiError if no decade down
+    to 10⁻¹⁴ gives X > 0.
+    """
+    data = zhou_khargonekar_data(plant, level)
+    for k in range(15):
+        try:
+            Kc, _ = solve_at(plant, data, 10.0**-k, np.eye(plant.n))
+        except RiccatiError:
+            continue
+        return Kc.ravel(), k
+    raise RiccatiError(f"(2.6.2-1) has no X > 0 at γ = {level} for ε = 1 … 1e-14")
+
+
+def _rounding_scales(plant: GeneralizedPlant, trials: int = 40) -> np.ndarray:
+    """The printed K_c(5) over the recipe's K_c(5) on plants moved within Table 4.2's rounding."""
+    rng = np.random.default_rng(0)
+    A, C1, C2 = (printed(SOURCE, key) for key in ("table_4_2_A", "table_4_2_C1", "table_4_2_C2"))
+    target = printed(SOURCE, "cltr_Kc").values[-1]
+
+    def moved(value: object) -> np.ndarray:
+        shape = np.shape(value.text)
+        step = value.half_units.reshape(shape) * rng.uniform(-1.0, 1.0, shape)
+        return value.values.reshape(shape) + step * (value.values.reshape(shape) != 0)
+    scales = []
+    for _ in range(trials):
+        moved_plant = GeneralizedPlant(A=moved(A), B1=plant.B1, B2=plant.B2, C1=moved(C1),
+                                       C2=moved(C2).reshape(1, -1), D21=plant.D21)
+        scales.append(target / thesis_procedure_gain(moved_plant)[0][-1])
+    return np.array(scales)
 
 
 def _times_mirror(p: np.ndarray) -> np.ndarray:

@@ -1,13 +1,15 @@
 """Data behind section 4.5 (large space structure) and Appendix B: Figs 4.26–4.36.
 
 Three designs for the 4-state reduced model G(s) = C_g(sI − A_g)⁻¹B_g
-(:func:`cltr.thesis.plants.large_space_structure`, A_g reconstructed from the OCR
-damage as recorded in the transcription):
+(:func:`cltr.thesis.plants.large_space_structure`, the toolbox demo's matrices,
+which the thesis's printed ones round once their OCR damage is corrected):
 
 - LQG/LTR on G_α = G·I/s (:func:`cltr.thesis.plants.lss_with_integrators`, the
   integrator states first, which is the ordering of the printed gains) with
-  the balancing weight of section 4.5.2 (:func:`balancing_weight`), ρ fitted
-  to the printed K_c and q fitted to the printed K_f's scale;
+  the balancing weight of section 4.5.2 (:func:`balancing_weight`), ρ = 3·10⁻⁷
+  and the toolbox's recovery filter R_w = Ξ + r·BBᵀ with Ξ = 10¹⁵I, r = q² = 10²⁰
+  (none of the three is printed; they are the round values the printed gains'
+  scales point at, and with them the printed K_c and K_f come out);
 - H∞ (DGKF) with W₁ at γ = 1.5 and W₂ = s/2000 (the improper W₂ gives the
   D₁₂ = C_gB_g/2000 that DGKF needs, so no control weight is added);
 - H∞/CLTR with the same weights, K_f = B₁.
@@ -21,7 +23,7 @@ from functools import cache
 
 import control as ct
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
+from scipy.optimize import brentq
 
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
@@ -31,16 +33,29 @@ from cltr.norms import hinf_norm
 from cltr.realization import balance_states
 from cltr.recovery import hinf_cltr
 from cltr.riccati import RiccatiSolution
+from cltr.state_feedback import hinf_state_feedback
 from cltr.thesis.double_mass_spring import fit_rho
 from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats
-from cltr.thesis.plants import LSS_SOURCE, large_space_structure, lss_weights, lss_with_integrators
+from cltr.thesis.plants import (
+    LSS_SOURCE,
+    large_space_structure,
+    lss_transcription_excess,
+    lss_weights,
+    lss_with_integrators,
+)
 from cltr.thesis.printed import printed
 
-__all__ = ["FIGURES", "LSS_GAMMA", "LSSDesigns", "balancing_weight", "conditioning_report",
-           "evaluation_agreement", "lss_designs", "lss_plant", "optimal_weight_scale"]
+__all__ = ["FIGURES", "LSS_GAMMA", "LSS_Q", "LSS_RHO", "LSS_XI", "LSSDesigns",
+           "balancing_weight", "conditioning_report", "evaluation_agreement", "lss_designs",
+           "lss_plant", "optimal_weight_scale"]
 
 #: The W₁ scaling γ = 1.5 of the figures (section 4.5.1).
 LSS_GAMMA = 1.5
+#: The LQR weight R = ρI behind the printed K_c (not printed; one significant digit).
+LSS_RHO = 3e-7
+#: The recovery filter behind the printed K_f: R_w = Ξ + q²BBᵀ (toolbox ``ltru``: Xi + r·BBᵀ).
+LSS_Q = 1e10
+LSS_XI = 1e15
 OMEGA_LSS = np.logspace(-2, 6, 321)
 GAMMA_TOL = 1e-4
 
@@ -67,19 +82,9 @@ def lss_plant(gamma: float = LSS_GAMMA) -> GeneralizedPlant:
     return augment(large_space_structure(), ws=W1, wt=W2)
 
 
-def _fit_q(G: ct.StateSpace, H: np.ndarray, rho: float) -> float:
-    """The q whose K_f has the printed largest singular value (the printed K_f is ≈ qI)."""
-    target = np.linalg.norm(printed(LSS_SOURCE, "lqg_Kf").values, 2)
-
-    def mismatch(log_q: float) -> float:
-        return abs(np.log(np.linalg.norm(lqg_ltr(G, H, rho, q=10.0**log_q).Kf, 2) / target))
-    return float(10.0 ** minimize_scalar(mismatch, bounds=(8.0, 12.0), method="bounded",
-                                         options={"xatol": 1e-9}).x)
-
-
 @dataclass(frozen=True)
 class LSSDesigns(ComparedDesigns):
-    """The three section-4.5 designs and the loops they close with G, with the fitted ρ and q."""
+    """The three section-4.5 designs and the loops they close with G, with the LQG ρ and q."""
 
     rho: float
     q: float
@@ -91,24 +96,25 @@ def lss_designs() -> LSSDesigns:
     G = large_space_structure()
     Ga = lss_with_integrators()
     H = balancing_weight(G)
-    rho = fit_rho(Ga, H, printed(LSS_SOURCE, "lqg_Kc").values, log10_bounds=(-10.0, -4.0))
-    q = _fit_q(Ga, H, rho)
-    lqg = lqg_ltr(Ga, H, rho, q=q)
+    lqg = lqg_ltr(Ga, H, LSS_RHO, q=LSS_Q, process_noise=LSS_XI * np.eye(Ga.nstates))
     integrators = ct.ss(np.zeros((2, 2)), np.eye(2), np.eye(2), np.zeros((2, 2)))
     P = lss_plant()
     return LSSDesigns(lqg=lqg, lqg_controller=integrators * lqg.controller,
                       hinf=hinf_dgkf(P, tol=GAMMA_TOL, balance=False),
                       cltr=hinf_cltr(P, tol=GAMMA_TOL, balance=False),
-                      plant=G, rho=rho, q=q)
+                      plant=G, rho=LSS_RHO, q=LSS_Q)
 
 
 def optimal_weight_scale(method: str) -> float:
     """The W₁ scaling γ at which the optimal level reaches 1 (the thesis's "optimal γ").
 
     The thesis raises γ "until the computer program responds that no solution
-    exists", i.e. until the optimal ‖[W₁S; W₂T]‖∞ reaches one.
+    exists", i.e. until the optimal ‖[W₁S; W₂T]‖∞ reaches one. For H∞/CLTR
+    the level is the state-feedback optimum of (2.6.2-1), which K_f = B₁
+    recovers exactly on this stable plant; closing the loop at every trial
+    level near the optimum would put gains of 10¹⁶ into the eigenvalue test.
     """
-    design = {"hinf": hinf_dgkf, "cltr": hinf_cltr}[method]
+    design = {"hinf": hinf_dgkf, "cltr": hinf_state_feedback}[method]
     return float(brentq(lambda g: design(lss_plant(g), tol=GAMMA_TOL, balance=False).gamma - 1.0,
                         1.0, 4.0, xtol=1e-4))
 
@@ -206,28 +212,45 @@ def comparison_4_5_5() -> FigureData:
 
 
 def lss_puzzle() -> FigureData:
-    """The printed LQG/LTR gains against the reconstructed model: ρ, q, K_c and K_f.
+    """The printed LQG/LTR gains of section 4.5.2 recomputed: K_c, K_f and the evidence for ρ, Ξ.
 
-    K_c is realization-fixed (the printed ordering, integrators first), so it
-    is compared entry by entry; K_f's 10¹⁰ scale fixes q.
+    Both gains are realization-fixed (the printed ordering, integrators first)
+    and compared entry by entry, in half units of the printed digit
+    (``*_excess``; at most one everywhere means reproduced). ρ, q and Ξ are
+    not printed: the continuous best fit of ρ to the printed K_c
+    (``rho_fitted``) shows that the one-digit ρ = 3·10⁻⁷ is the optimum, and
+    ``Kf_excess_by_xi`` shows the decade Ξ = 10¹⁵ against its neighbours (with
+    Ξ = 0, the thesis's R_w = q²BBᵀ, the top block is a rotation by 3.2°,
+    where the printed one turns by 0.68°).
     """
     designs = lss_designs()
     Kc_printed = printed(LSS_SOURCE, "lqg_Kc")
     Kf_printed = printed(LSS_SOURCE, "lqg_Kf")
-    Kc = designs.lqg.Kc
-    Kf = designs.lqg.Kf
+    Ga = lss_with_integrators()
+    H = balancing_weight(designs.plant)
+    Kc, Kf = designs.lqg.Kc, designs.lqg.Kf
+
+    def excess(computed: np.ndarray, value: object) -> np.ndarray:
+        return np.abs(computed - value.values) / value.half_units
+
+    by_xi = [float(np.max(excess(lqg_ltr(Ga, H, LSS_RHO, q=LSS_Q, process_noise=xi * np.eye(
+        Ga.nstates)).Kf, Kf_printed))) for xi in (1e13, 1e14, 1e15, 1e16, 1e17)]
     return FigureData(
         name="ch4_lss_puzzle",
         title="Section 4.5.2: the model and weights behind the printed gains",
         arrays={"rho": floats(designs.rho), "q": floats(designs.q), "Kc": Kc, "Kf": Kf,
-                "Kc_max_relative_entry_difference": floats(
-                    np.max(np.abs(Kc - Kc_printed.values)) / np.abs(Kc_printed.values).max()),
-                "Kf_top_block_singular_values": np.linalg.svd(Kf[:2]).S,
-                "printed_Kf_top_block_singular_values": np.linalg.svd(Kf_printed.values[:2]).S,
+                "Kc_excess": excess(Kc, Kc_printed), "Kf_excess": excess(Kf, Kf_printed),
+                "rho_fitted": floats(fit_rho(Ga, H, Kc_printed.values,
+                                             log10_bounds=(-8.0, -6.0))),
+                "Kf_excess_by_xi": floats(by_xi),
+                "Kf_top_block_rotation_degrees": floats(np.degrees(np.arctan2(Kf[1, 0],
+                                                                              Kf[0, 0]))),
+                "printed_Kf_top_block_rotation_degrees": floats(np.degrees(np.arctan2(
+                    Kf_printed.values[1, 0], Kf_printed.values[0, 0]))),
+                "transcription_excess": floats(lss_transcription_excess()),
                 "plant_poles": np.sort(designs.plant.poles().real)},
-        tolerances={"rho": 1e-6, "q": 1e-6, "Kc": 1e-6, "Kf": 1e-6,
-                    "Kc_max_relative_entry_difference": 1e-5,
-                    "Kf_top_block_singular_values": 1e-6})
+        tolerances={"Kc": 1e-6, "Kf": 1e-6, "Kc_excess": 1e-3, "Kf_excess": 1e-3,
+                    "rho_fitted": 1e-5, "Kf_excess_by_xi": 1e-3})
 
 
 def appendix_b() -> FigureData:

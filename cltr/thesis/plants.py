@@ -18,16 +18,19 @@ import control as ct
 import numpy as np
 import scipy.signal as sig
 
-from cltr.thesis.printed import printed
+from cltr.thesis.printed import printed, reference_data
 from cltr.validation import as_positive, as_statespace
 
-__all__ = ["LSS_SOURCE", "MASS_SPRING_NOMINAL", "TWO_BY_TWO_H", "companion_realization",
-           "double_mass_spring", "hydraulic_actuator", "hydraulic_actuator_with_integrator",
-           "hydraulic_weights", "large_space_structure", "lss_weights",
+__all__ = ["LSS_REFERENCE", "LSS_SOURCE", "MASS_SPRING_NOMINAL", "TWO_BY_TWO_H",
+           "companion_realization", "double_mass_spring", "hydraulic_actuator",
+           "hydraulic_actuator_with_integrator", "hydraulic_weights", "large_space_structure",
+           "lss_transcription_excess", "lss_weights",
            "lss_with_integrators", "two_by_two_example", "zoh_companion"]
 
 #: The transcription the large-space-structure model is read from.
 LSS_SOURCE = "section_4_5_large_space_structure"
+#: The toolbox demo that gives the model to five digits (``data/thesis/external/``).
+LSS_REFERENCE = "josedemo_large_space_structure"
 
 #: The nominal (k₀, b₀) of section 4.2.2.
 MASS_SPRING_NOMINAL = (1.5, 0.25)
@@ -163,19 +166,40 @@ def hydraulic_weights(gamma: float = 1.0) -> tuple[ct.TransferFunction, ct.Trans
 def large_space_structure() -> ct.StateSpace:
     """The 4-state reduced model (A_g, B_g, C_g) of the large space structure (section 4.5).
 
-    Read from the transcription, where two OCR-damaged entries of A_g are
-    restored with the evidence recorded: (2,2) = −.9876 (the printed ".9876"
-    would make the plant, which the thesis calls stable, unstable) and
-    (3,3) = −511.7030 (printed ".511.7030"). Poles −0.990, −1.005, −398.6,
-    −511.4.
+    The thesis takes the model from the Robust-Control Toolbox manual ([25]);
+    its demo ``josedemo.m`` prints the same matrices to five significant digits
+    (``data/thesis/external/josedemo_large_space_structure.yaml``), and those
+    are used. Every entry the thesis prints rounds from them once its OCR damage
+    is corrected (:func:`cltr.thesis.plants.lss_transcription_excess`). Poles
+    −0.99987, −1.00014, −312.14, −397.85.
 
     Examples
     --------
     >>> np.round(np.sort(large_space_structure().poles().real), 2)
-    array([-511.35, -398.64,   -1.01,   -0.99])
+    array([-397.85, -312.14,   -1.  ,   -1.  ])
     """
-    return ct.ss(*(printed(LSS_SOURCE, key).values for key in ("Ag", "Bg", "Cg")),
+    values = reference_data(LSS_REFERENCE)["values"]
+    return ct.ss(*(np.array(values[key], dtype=float) for key in ("Ag", "Bg", "Cg")),
                  np.zeros((2, 2)))
+
+
+def lss_transcription_excess() -> float:
+    """Largest difference of the thesis's printed A_g, B_g, C_g from the toolbox's, in half units.
+
+    The unit is half of the last digit of the coarser of the two (the demo
+    prints five significant digits, the thesis four decimals). At most one
+    means every printed entry (after the recorded OCR corrections) and the
+    toolbox's value agree to the digits both print.
+    """
+    values = reference_data(LSS_REFERENCE)["values"]
+    excess = 0.0
+    for key in ("Ag", "Bg", "Cg"):
+        transcribed = printed(LSS_SOURCE, key)
+        reference = np.array(values[key], dtype=float).ravel()
+        five_digits = 0.5 * 10.0 ** (np.floor(np.log10(np.abs(reference))) - 4)
+        unit = np.maximum(transcribed.half_units.ravel(), five_digits)
+        excess = max(excess, float(np.max(np.abs(reference - transcribed.values.ravel()) / unit)))
+    return excess
 
 
 def lss_with_integrators() -> ct.StateSpace:

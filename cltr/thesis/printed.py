@@ -21,7 +21,7 @@ from cltr.errors import CLTRError, DimensionError
 from cltr.thesis.data_paths import data_dir
 
 __all__ = ["PrintedAgreement", "PrintedValue", "compare_printed", "half_unit", "printed",
-           "printed_file"]
+           "printed_file", "reference_data"]
 
 _NUMBER = re.compile(r"^[+-]?(\d*)\.?(\d*)(?:[eE]([+-]?\d+))?$")
 
@@ -92,6 +92,19 @@ def printed_file(name: str) -> dict:
     path = data_dir() / "thesis" / f"{name}.yaml"
     if not path.exists():
         raise CLTRError(f"no transcription {path}")
+    return yaml.safe_load(path.read_text())
+
+
+@cache
+def reference_data(name: str) -> dict:
+    """Numbers from outside the thesis, ``data/thesis/external/<name>.yaml``, with their source.
+
+    Reference data (e.g. the 1988 Robust-Control Toolbox demos the examples
+    follow) that fill what the OCR copy lost; each file names its source.
+    """
+    path = data_dir() / "thesis" / "external" / f"{name}.yaml"
+    if not path.exists():
+        raise CLTRError(f"no reference data {path}")
     return yaml.safe_load(path.read_text())
 
 

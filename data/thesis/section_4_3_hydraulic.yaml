@@ -71,12 +71,31 @@ values:
       Rows 2–5 are as printed.
   table_4_2_C1:
     printed:
-      - ["0", "0", "2.4000e2", "0", "0"]
+      - ["0", "0", "2.4000e1", "0", "0"]
       - ["0", "0", "0", "0", "0"]
       - ["0", "0", "0", "3.0166e1", "8.5487e4"]
     where: Table 4.2, C_1
     line: 2090
-    raw: "| $C_1 =$ | 0 | 0 | 0 | 0 | 0 |"
+    raw: "| | 0 | 0 | 2.4000e+002 | 0 | 0 | / | $C_1 =$ | 0 | 0 | 0 | 0 | 0 |"
+    correction: >-
+      C_1(1,3) "2.4000e+002" read as 2.4000e+001: the exponent digit misread, W₁ =
+      24/(s + .001), i.e. γ = 4.8 in γ·5/(s + .001)
+    evidence:
+      - kind: another printed number
+        detail: >-
+          Table 4.3's gain −C_K (its compensator is K_c's observer form, B_K = e₃), used as
+          state feedback on the Table 4.2 plant, gives ‖T_cs‖∞ = 0.99995 with 24 and 9.49
+          with 240; the toolbox the thesis used fixes the level at 1 (it puts γ into W₁),
+          so the table's own gain marks 24
+      - kind: external source
+        detail: >-
+          actdemo.m / josedemo.m (1988 Robust-Control Toolbox): "find a stabilizing
+          controller F(s) such that the Hinf-norm of Ty1u1 is minimized and less than one",
+          with Gam in W₁; a level-1 design with 240 does not exist (the state-feedback
+          optimum of that plant is 2.44)
+    note: >-
+      the text's γ = 2.0 (section 4.3.3) is not the γ of the table (4.8); the two printed
+      numbers disagree
   table_4_2_C2:
     printed: ["0", "0", "0", "2.8668e2", "-8.9954e3"]
     where: Table 4.2, C_2

@@ -6,31 +6,50 @@ section: "4.5 Large Space Structure; Appendix B"
 values:
   Ag:
     printed:
-      - ["-.99", ".005", ".4899", "1.9219"]
-      - [".009", "-.9876", "1.9010", "-.4918"]
-      - ["-.4961", "-1.9005", "-511.7030", "4.9716"]
+      - ["-.99", ".0005", ".4899", "1.9219"]
+      - [".0009", "-.9876", "1.9010", "-.4918"]
+      - ["-.4961", "-1.9005", "-311.7030", "4.9716"]
       - ["-1.9215", ".4907", "-7.7879", "-398.3118"]
     where: section 4.5, A_g of the reduced model
     line: 2249
-    raw: "$$A_g = \\begin{bmatrix} -.99 & .005 & .4899 & 1.9219"
+    raw: "$$A_g = \\begin{bmatrix} -.99 & .005 & .4899 & 1.9219 \\\\ .009 & .9876 & 1.9010 & -.4918 \\\\ -.4961 & -1.9005 & .511.7030 & 4.9716 \\\\ -1.9215 & .4907 & -7.7879 & -398.3118 \\end{bmatrix}$$"
     correction: >-
-      two entries restored. (2,2) is printed ".9876": the sign is restored because the thesis
-      calls the plant stable (section 4.5.4, K_f = B₁) and +.9876 gives a pole at +0.98.
-      (3,3) is printed ".511.7030": read as −511.7030 (a stray "." for the minus sign). Among
-      the readings −511.7030, −51.703, −11.703, −5.117, −1.703, −.703, −.5117 with (4,4) as
-      printed or with digits dropped, this one fits the printed LQG/LTR gain best (2.5 %
-      relative, against 3.3 % for the next); see the book's large-space-structure page
+      four entries corrected. (1,2) ".005" and (2,1) ".009" read as .0005 and .0009 (a zero
+      after the point lost); (2,2) ".9876" read as −.9876 (minus lost); (3,3) ".511.7030"
+      read as −311.7030 (the minus printed as ".", the leading 3 read as 5). The previous
+      reading −511.7030 was chosen because it fitted the LQG/LTR gain best, which made
+      that gain's comparison circular; it is withdrawn.
+    evidence:
+      - kind: external source
+        detail: >-
+          josedemo.m (data/thesis/external/josedemo_large_space_structure.yaml), the
+          toolbox demo the thesis cites as [25] for this model, prints A_g(1,2) = 4.7491e-04,
+          A_g(2,1) = 9.0643e-04, A_g(2,2) = -9.8765e-01 and A_g(3,3) = -3.1170e+02; every
+          other printed entry rounds from the demo's value
+      - kind: structural identity
+        detail: >-
+          the thesis calls the plant stable (section 4.5.4 takes K_f = B₁); +.9876 at (2,2)
+          gives a pole at +0.98
   Bg:
-    printed: [[".7827", "-.6140"], [".6130", ".7826"], [".7835", ".5960"], [".6069", ".7878"]]
+    printed: [[".7827", "-.6140"], [".6130", ".7826"], [".7835", ".5960"], [".6069", "-.7878"]]
     where: section 4.5, B_g
     line: 2251
-    raw: "$$B_{g} = \\begin{bmatrix} .7827 & -.6140"
+    raw: "$$B_{g} = \\begin{bmatrix} .7827 & -.6140 \\\\ .6130 & .7826 \\\\ .7835 & .5960 \\\\ .6069 & .7878 \\end{bmatrix}$$"
+    correction: (4,2) ".7878" read as −.7878 (minus lost)
+    evidence:
+      - kind: external source
+        detail: josedemo.m prints B_g(4,2) = -7.8784e-01
   Cg:
     printed: [[".7829", ".6128", "-.7816", "-.6061"], ["-.6144", ".7820", "-.5984", ".7884"]]
     where: section 4.5, C_g
     line: 2252
     raw: "$$C_{g} = \\begin{bmatrix} .7829 & .6128 & -.7816 & -6061"
     correction: (1,4) printed "-6061", read as −.6061 (the decimal point lost)
+    evidence:
+      - kind: external source
+        detail: josedemo.m prints C_g(1,4) = -6.0610e-01
+      - kind: dimensions
+        detail: every other entry of B_g and C_g has magnitude below one (unit-norm columns)
   W1_gamma_range:
     printed: ["1", "1.5"]
     where: section 4.5.1, "γ goes from one to 1.5"
@@ -47,14 +66,29 @@ values:
   lqg_Kf:
     printed:
       - ["1.001e10", "-0.0118e10"]
-      - ["0.119e10", "0.9999e10"]
+      - ["0.0119e10", "0.9999e10"]
       - ["0.0045e10", "-0.0035e10"]
       - ["0.0039e10", "0.0047e10"]
       - ["0.0014e10", "0.0010e10"]
       - ["0.0007e10", "-0.0010e10"]
     where: section 4.5.2, the KBF gain
     line: 2313
-    raw: "$$K_{f} = 1.0 \\times 10^{10} \\begin{bmatrix} 1.001 & -0.0118"
+    raw: "$$K_{f} = 1.0 \\times 10^{10} \\begin{bmatrix} 1.001 & -0.0118 \\\\ 0.119 & 0.9999 \\\\ ..."
+    correction: (2,1) "0.119" read as 0.0119 (a zero after the point lost)
+    evidence:
+      - kind: dimensions
+        detail: >-
+          every other entry below one is printed with four decimals (0.9999, 0.0045, …);
+          0.119 has three, the pattern of a dropped zero
+      - kind: another printed number
+        detail: >-
+          the printed top block is close to q times a rotation, whose (2,1) entry is minus
+          its (1,2) entry, printed −0.0118; 0.119 makes the block's singular values
+          1.056 and 0.949 × 10¹⁰, 0.0119 gives 1.001 and 1.000 × 10¹⁰
+    note: >-
+      (1,1) "1.001" also has three decimals and differs from (2,2) = 0.9999, which a
+      rotation-like block repeats; it is kept as printed, since the lost digit cannot be
+      told
   hinf_gamma:
     printed: "1.5"
     where: section 4.5.3, "The optimal γ was found to be 1.5"
