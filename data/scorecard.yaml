@@ -1,24 +1,36 @@
 # The reproduction scorecard: one entry per thesis figure, table and printed number.
 #
-# status is one of (DESIGN.md):
-#   reproduced           within the printed precision
-#   reproduced in shape  a figure whose curves match within a stated dB bound
-#   deviates             with the measured difference, the closest reproduction and the
-#                        best-supported explanation in `reason`
-#   not yet              not attempted; `issue` names the issue that will
-# `check` (for reproduced entries) names the cltr.thesis.reference figure whose reference check
-# must keep passing; tests/test_scorecard.py runs it.
-# Titles and pages are those of the thesis's List of Figures / List of Tables.
+# status says exactly what was checked (the definitions are cltr.thesis.scorecard.STATUSES,
+# shown on the book's scorecard page):
+#   reproduced       a printed result recomputed from the thesis's inputs, at the printed
+#                    precision (or within the measured spread the rounding of its printed
+#                    inputs causes); `recipe` names the data, weights, conventions and any
+#                    parameter the thesis does not print
+#   input            what a design starts from (a printed plant, weight or matrix used as given)
+#   by construction  a count or identity that follows from the method and cannot fail
+#   properties hold  a figure: the properties its text states hold on our design; `design`
+#                    says whether that is the thesis's design (its gains match the printed
+#                    gains) or a substitute, and `design_note` why
+#   deviates         the measured difference, and `cause`: damaged beyond recovery,
+#                    inconsistent with another printed number, different run, definition
+#                    differs, thesis's claim fails, or not established
+# `check` names the cltr.thesis.reference figure whose reference check must keep passing;
+# `printed` (file:key of data/thesis/) and `computed` (an array of that figure) make the
+# number comparison that tests/test_scorecard.py runs. Titles and pages are those of the
+# thesis's List of Figures / List of Tables.
 - id: Fig. 4.2
   kind: figure
   title: Uncertainty Bound
   page: 90
   example: double mass–spring, continuous LQG/LTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: thesis
+  design_note: the gains match the printed K_c and K_f (section 4.2.3), with the ρ = 800 and q = 10⁹ recorded
+    on the 4.2 K_c and K_f rows
   measured: Δ(ω) over an 11 × 9 grid of (k, b); the thesis states only the definition
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the bound is recomputed
-    from its definition (section 4.2.2) on the model that reproduces the printed gains
+  reason: the bound is recomputed from its definition (section 4.2.2) on the model that reproduces the
+    printed gains
   check: fig_4_2
 - id: Fig. 4.3
   kind: figure
@@ -26,10 +38,13 @@
   page: 92
   example: double mass–spring, continuous LQG/LTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: thesis
+  design_note: the gains match the printed K_c and K_f (section 4.2.3), with the ρ = 800 and q = 10⁹ recorded
+    on the 4.2 K_c and K_f rows
   measured: min over ω of |1 + L⁻¹(jω)| / Δ(ω) = 1.063 > 1
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the stated property
-    (the LQR loop is robustly stable for all admissible k, b) holds, with a 6 % margin
+  reason: the stated property (the LQR loop is robustly stable for all admissible k, b) holds, with a
+    6 % margin
   check: fig_4_3
 - id: Fig. 4.4
   kind: figure
@@ -37,10 +52,12 @@
   page: 94
   example: double mass–spring, continuous LQG/LTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: thesis
+  design_note: the gains match the printed K_c and K_f (section 4.2.3), with the ρ = 800 and q = 10⁹ recorded
+    on the 4.2 K_c and K_f rows
   measured: '|KG − L|/|L| ≤ 0.0031 for ω ≤ 1 rad/s (0.32 at most, above crossover)'
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the stated property
-    (recovery perfect at low frequencies) holds
+  reason: the stated property (recovery perfect at low frequencies) holds
   check: fig_4_4
 - id: Fig. 4.5
   kind: figure
@@ -48,10 +65,12 @@
   page: 95
   example: double mass–spring, continuous LQG/LTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: thesis
+  design_note: the gains match the printed K_c and K_f (section 4.2.3), with the ρ = 800 and q = 10⁹ recorded
+    on the 4.2 K_c and K_f rows
   measured: all five loops stable; peaks 1.21–1.28, y(40 s) within 0.7 % of 1
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the thesis states no
-    numbers for the responses
+  reason: the thesis states no numbers for the responses
   check: fig_4_5
 - id: Fig. 4.6
   kind: figure
@@ -59,9 +78,14 @@
   page: 97
   example: double mass–spring, discrete LQG/LTR
   issue: 6
-  status: reproduced in shape
-  measured: "l_m(θ) over the 11 × 9 (k, b) grid of the ZOH family; the thesis states only the definition"
-  reason: "The OCR copy has no plot images; the bound is recomputed from its definition (section 4.2.1) on the model that reproduces the printed gains"
+  status: properties hold
+  design: substitute
+  design_note: 'K_c matches the printed gain, but the estimator does not give the printed K(z) denominator
+    (the thesis''s noise model is not stated): our K(z) is drawn, and the printed K(z) beside it where
+    the text makes a claim about it'
+  measured: l_m(θ) over the 11 × 9 (k, b) grid of the ZOH family; the thesis states only the definition
+  reason: The OCR copy has no plot images; the bound is recomputed from its definition (section 4.2.1)
+    on the model that reproduces the printed gains
   check: fig_4_6
 - id: Fig. 4.7
   kind: figure
@@ -70,8 +94,15 @@
   example: double mass–spring, discrete LQG/LTR
   issue: 6
   status: deviates
-  measured: "min over θ of abs(1 + L⁻¹)/l_m = 0.913 < 1, below one for 0.99 ≤ θ ≤ 1.43"
-  reason: "The thesis says the robust-stability condition holds. It fails in a narrow band around θ = √2, the resonance of the lightly damped corner (k, b) = (2, 0.1), which a coarse frequency grid misses; the corner family alone gives the same 0.913"
+  design: substitute
+  design_note: 'K_c matches the printed gain, but the estimator does not give the printed K(z) denominator
+    (the thesis''s noise model is not stated): our K(z) is drawn, and the printed K(z) beside it where
+    the text makes a claim about it'
+  measured: min over θ of abs(1 + L⁻¹)/l_m = 0.913 < 1, below one for 0.99 ≤ θ ≤ 1.43
+  cause: thesis's claim fails
+  reason: The thesis says the robust-stability condition holds. It fails in a narrow band around θ = √2,
+    the resonance of the lightly damped corner (k, b) = (2, 0.1), which a coarse frequency grid misses;
+    the corner family alone gives the same 0.913
   check: fig_4_7
 - id: Fig. 4.8
   kind: figure
@@ -80,8 +111,13 @@
   example: double mass–spring, discrete LQG/LTR
   issue: 6
   status: deviates
-  measured: "the inverse return difference is below l_m for 0.99 ≤ θ ≤ 1.43 (min ratio 0.913)"
-  reason: "as Fig. 4.7: the condition fails at the (2, 0.1) resonance"
+  design: substitute
+  design_note: 'K_c matches the printed gain, but the estimator does not give the printed K(z) denominator
+    (the thesis''s noise model is not stated): our K(z) is drawn, and the printed K(z) beside it where
+    the text makes a claim about it'
+  measured: the inverse return difference is below l_m for 0.99 ≤ θ ≤ 1.43 (min ratio 0.913)
+  cause: thesis's claim fails
+  reason: 'as Fig. 4.7: the condition fails at the (2, 0.1) resonance'
   check: fig_4_8
 - id: Fig. 4.9
   kind: figure
@@ -89,9 +125,15 @@
   page: 101
   example: double mass–spring, discrete LQG/LTR
   issue: 6
-  status: reproduced in shape
-  measured: "recovery incomplete, as the thesis says: sup over θ of abs(L − KG) = 0.291 (exact), up to 33 % of abs(1 + L)"
-  reason: "G_o(z) has a zero at z = −6.10, so B(CB)⁻¹ is refused and a Kalman current estimator (q = 9.66) recovers only partly"
+  status: properties hold
+  design: substitute
+  design_note: 'K_c matches the printed gain, but the estimator does not give the printed K(z) denominator
+    (the thesis''s noise model is not stated): our K(z) is drawn, and the printed K(z) beside it where
+    the text makes a claim about it'
+  measured: 'recovery incomplete, as the thesis says: sup over θ of abs(L − KG) = 0.291 (exact), up to
+    33 % of abs(1 + L)'
+  reason: G_o(z) has a zero at z = −6.10, so B(CB)⁻¹ is refused and a Kalman current estimator (q = 9.66)
+    recovers only partly
   check: fig_4_9
 - id: Fig. 4.10
   kind: figure
@@ -100,8 +142,14 @@
   example: double mass–spring, discrete LQG/LTR
   issue: 6
   status: deviates
-  measured: "min over θ of abs(1 + (KG)⁻¹)/l_m = 0.707 with our K(z), 0.971 with the printed K(z)"
-  reason: "The thesis says K(z)G_o(z) satisfies the uncertainty requirement; neither compensator does at the (2, 0.1) resonance (a sufficient condition: the printed K(z) still stabilizes all 99 grid members)"
+  design: substitute
+  design_note: 'K_c matches the printed gain, but the estimator does not give the printed K(z) denominator
+    (the thesis''s noise model is not stated): our K(z) is drawn, and the printed K(z) beside it where
+    the text makes a claim about it'
+  measured: min over θ of abs(1 + (KG)⁻¹)/l_m = 0.707 with our K(z), 0.971 with the printed K(z)
+  cause: thesis's claim fails
+  reason: 'The thesis says K(z)G_o(z) satisfies the uncertainty requirement; neither compensator does
+    at the (2, 0.1) resonance (a sufficient condition: the printed K(z) still stabilizes all 99 grid members)'
   check: fig_4_10
 - id: Fig. 4.11
   kind: figure
@@ -110,8 +158,15 @@
   example: double mass–spring, discrete LQG/LTR
   issue: 6
   status: deviates
-  measured: "our K(z) destabilizes (k, b) = (2, 0.1) (closed-loop spectral radius 1.011); the printed K(z) stabilizes all five cases (largest 0.995)"
-  reason: "Our K(z) reproduces the printed numerator at q = 9.66 but not its denominator. The thesis's estimator differs, and its K(z) is the more robust of the two; both are plotted"
+  design: substitute
+  design_note: 'K_c matches the printed gain, but the estimator does not give the printed K(z) denominator
+    (the thesis''s noise model is not stated): our K(z) is drawn, and the printed K(z) beside it where
+    the text makes a claim about it'
+  measured: our K(z) destabilizes (k, b) = (2, 0.1) (closed-loop spectral radius 1.011); the printed K(z)
+    stabilizes all five cases (largest 0.995)
+  cause: different run
+  reason: Our K(z) reproduces the printed numerator at q = 9.66 but not its denominator. The thesis's
+    estimator differs, and its K(z) is the more robust of the two; both are plotted
   check: fig_4_11
 - id: Fig. 4.12
   kind: figure
@@ -119,10 +174,12 @@
   page: 107
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: substitute
+  design_note: H = [1 0 0 0], ρ = 1/800 gives the printed K_f and the printed K_c's loop (0.047 %), but
+    not K_c's three small entries
   measured: L(s) ≈ 28.28/s, 0 dB crossover 28.28 rad/s
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the design is the one
-    that reproduces the printed K_f and K_c's loop (H = [1 0 0 0], ρ = 1/800)
+  reason: the design is the one that reproduces the printed K_f and K_c's loop (H = [1 0 0 0], ρ = 1/800)
   check: fig_4_12
 - id: Fig. 4.13
   kind: figure
@@ -130,10 +187,12 @@
   page: 108
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: substitute
+  design_note: H = [1 0 0 0], ρ = 1/800 gives the printed K_f and the printed K_c's loop (0.047 %), but
+    not K_c's three small entries
   measured: '|KG_a − L|/|L| ≤ 0.119 for ω ≤ 10 rad/s (q = 10⁷ as printed); faster roll-off above crossover'
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the thesis states only
-    that K G_a approaches L for the frequencies of interest
+  reason: the thesis states only that K G_a approaches L for the frequencies of interest
   check: fig_4_13
 - id: Fig. 4.14
   kind: figure
@@ -141,10 +200,12 @@
   page: 109
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: substitute
+  design_note: H = [1 0 0 0], ρ = 1/800 gives the printed K_f and the printed K_c's loop (0.047 %), but
+    not K_c's three small entries
   measured: ‖S‖∞ = 1.108
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the thesis states that
-    S is minimized; no number
+  reason: the thesis states that S is minimized; no number
   check: fig_4_14
 - id: Fig. 4.15
   kind: figure
@@ -152,7 +213,10 @@
   page: 110
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: substitute
+  design_note: H = [1 0 0 0], ρ = 1/800 gives the printed K_f and the printed K_c's loop (0.047 %), but
+    not K_c's three small entries
   measured: T bandwidth 28.28 rad/s, ‖T‖∞ = 1.000
   reason: the text says the bandwidth is close to the desired 30 rad/s, which holds; section 4.3.5's 10
     rad/s does not (see the bandwidth row)
@@ -163,7 +227,9 @@
   page: 112
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: thesis
+  design_note: the weights as printed (γ = 2)
   measured: W₂⁻¹ crosses 0 dB at 30.12 rad/s; W₁(0) = 1e4 for γ = 2
   reason: weights as printed; The OCR copy has no plot images, so the curve itself cannot be compared
   check: fig_4_16
@@ -173,11 +239,13 @@
   page: 114
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: substitute
+  design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one); the thesis's toolbox controller
+    is not printed
   measured: '|T(jω)| between 0.890 and 1.000 for ω ≤ 10 rad/s (DGKF level 0.6158 with W_KS = 10⁻³)'
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the stated property
-    (closed loop almost one at the frequencies of interest) holds; DGKF needs the added control weight
-    because D₁₂ = 0
+  reason: the stated property (closed loop almost one at the frequencies of interest) holds; DGKF needs
+    the added control weight because D₁₂ = 0
   check: fig_4_17
 - id: Fig. 4.18
   kind: figure
@@ -185,10 +253,12 @@
   page: 115
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: substitute
+  design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one); the thesis's toolbox controller
+    is not printed
   measured: ‖W₁S‖∞ = 0.528 at level 0.616
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; S lies below W₁⁻¹ as
-    stated
+  reason: S lies below W₁⁻¹ as stated
   check: fig_4_18
 - id: Fig. 4.19
   kind: figure
@@ -196,10 +266,12 @@
   page: 116
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: substitute
+  design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one); the thesis's toolbox controller
+    is not printed
   measured: ‖W₂T‖∞ = 0.610 at level 0.616 (T close to W₂⁻¹ near 30 rad/s)
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; T lies below W₂⁻¹ as
-    stated
+  reason: T lies below W₂⁻¹ as stated
   check: fig_4_19
 - id: Fig. 4.20
   kind: figure
@@ -207,10 +279,12 @@
   page: 120
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: thesis
+  design_note: the reproduced H∞/CLTR gain of section 4.3.4 on Table 4.2's plant (W₁ at γ = 4.8, level
+    0.999894, ε = 10⁻⁴), K_f = B₁; the inverse weights drawn are that run's
   measured: ‖T_c − T_cs‖∞ / ‖T_cs‖∞ = 3.0e-6 at the optimal level 0.5949
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the stated property
-    (designed and recovered closed loops identical) holds
+  reason: the stated property (designed and recovered closed loops identical) holds
   check: fig_4_20
 - id: Fig. 4.21
   kind: figure
@@ -218,10 +292,12 @@
   page: 121
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: thesis
+  design_note: the reproduced H∞/CLTR gain of section 4.3.4 on Table 4.2's plant (W₁ at γ = 4.8, level
+    0.999894, ε = 10⁻⁴), K_f = B₁; the inverse weights drawn are that run's
   measured: ‖W₁S‖∞ = 0.504 at level 0.595
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; S lies below W₁⁻¹ as
-    stated
+  reason: S lies below W₁⁻¹ as stated
   check: fig_4_21
 - id: Fig. 4.22
   kind: figure
@@ -229,10 +305,12 @@
   page: 122
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
-  status: reproduced in shape
+  status: properties hold
+  design: thesis
+  design_note: the reproduced H∞/CLTR gain of section 4.3.4 on Table 4.2's plant (W₁ at γ = 4.8, level
+    0.999894, ε = 10⁻⁴), K_f = B₁; the inverse weights drawn are that run's
   measured: '‖W₂T‖∞ = 0.595 = the level: T pushed against W₂⁻¹'
-  reason: The OCR copy has no plot images, so the curve itself cannot be compared; the stated property
-    holds
+  reason: the stated property holds
   check: fig_4_22
 - id: Fig. 4.23
   kind: figure
@@ -240,9 +318,12 @@
   page: 125
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "perfect recovery: ‖T_c − T_cs‖∞ = 5.0e-9 at the optimal level 0.672"
-  reason: "The OCR copy has no plot images; the stated property (identical curves) holds"
+  status: properties hold
+  design: substitute
+  design_note: w-plane H∞/CLTR at our optimal level; Tables 4.4–4.5 are damaged and the printed K_c cannot
+    be checked (see their rows)
+  measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 5.0e-9 at the optimal level 0.672'
+  reason: The OCR copy has no plot images; the stated property (identical curves) holds
   check: fig_4_23
 - id: Fig. 4.24
   kind: figure
@@ -250,9 +331,12 @@
   page: 126
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "‖W₁S‖∞ = 0.592 ≤ level 0.672 (W₁ discretized by Tustin, as the w-plane design implies)"
-  reason: "The OCR copy has no plot images; S lies below W₁⁻¹"
+  status: properties hold
+  design: substitute
+  design_note: w-plane H∞/CLTR at our optimal level; Tables 4.4–4.5 are damaged and the printed K_c cannot
+    be checked (see their rows)
+  measured: ‖W₁S‖∞ = 0.592 ≤ level 0.672 (W₁ discretized by Tustin, as the w-plane design implies)
+  reason: The OCR copy has no plot images; S lies below W₁⁻¹
   check: fig_4_24
 - id: Fig. 4.25
   kind: figure
@@ -260,9 +344,12 @@
   page: 127
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "‖W₂T‖∞ = 0.672 = the level: T pushed against W₂⁻¹"
-  reason: "The OCR copy has no plot images; the stated property holds"
+  status: properties hold
+  design: substitute
+  design_note: w-plane H∞/CLTR at our optimal level; Tables 4.4–4.5 are damaged and the printed K_c cannot
+    be checked (see their rows)
+  measured: '‖W₂T‖∞ = 0.672 = the level: T pushed against W₂⁻¹'
+  reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_25
 - id: Fig. 4.26
   kind: figure
@@ -270,9 +357,11 @@
   page: 131
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "W₁ (γ = 1.5) and W₂ = s/2000 from their printed definitions"
-  reason: "The OCR copy has no plot images; the curves are the definitions"
+  status: properties hold
+  design: thesis
+  design_note: the weights as printed (γ = 1.5)
+  measured: W₁ (γ = 1.5) and W₂ = s/2000 from their printed definitions
+  reason: The OCR copy has no plot images; the curves are the definitions
   check: fig_4_26
 - id: Fig. 4.27
   kind: figure
@@ -280,9 +369,13 @@
   page: 133
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "σ̄/σ_ of L = 1.005 at 0.01 rad/s and 1.017 at 10⁶ rad/s: the two singular values coincide"
-  reason: "The OCR copy has no plot images; the stated property holds with the reconstructed A_g and ρ fitted to the printed K_c"
+  status: properties hold
+  design: thesis
+  design_note: 'the gains are the printed K_c (every entry) and K_f (10 of 12 entries) of section 4.5.2:
+    ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰ on the toolbox''s model'
+  measured: 'σ̄/σ_ of L = 1.005 at 0.01 rad/s and 1.017 at 10⁶ rad/s: the two singular values coincide'
+  reason: The OCR copy has no plot images; the stated property holds with the reconstructed A_g and ρ
+    fitted to the printed K_c
   check: fig_4_27
 - id: Fig. 4.28
   kind: figure
@@ -290,9 +383,12 @@
   page: 135
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "σ̄(L − KG)/σ̄(L) ≤ 0.17 below 10³ rad/s"
-  reason: "The OCR copy has no plot images; KG approximates L below crossover, as stated"
+  status: properties hold
+  design: thesis
+  design_note: 'the gains are the printed K_c (every entry) and K_f (10 of 12 entries) of section 4.5.2:
+    ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰ on the toolbox''s model'
+  measured: σ̄(L − KG)/σ̄(L) ≤ 0.17 below 10³ rad/s
+  reason: The OCR copy has no plot images; KG approximates L below crossover, as stated
   check: fig_4_28
 - id: Fig. 4.29
   kind: figure
@@ -300,9 +396,12 @@
   page: 136
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "‖S‖∞ = 1.154"
-  reason: "The OCR copy has no plot images; the thesis states no numbers for this curve"
+  status: properties hold
+  design: thesis
+  design_note: 'the gains are the printed K_c (every entry) and K_f (10 of 12 entries) of section 4.5.2:
+    ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰ on the toolbox''s model'
+  measured: ‖S‖∞ = 1.154
+  reason: The OCR copy has no plot images; the thesis states no numbers for this curve
   check: fig_4_29
 - id: Fig. 4.30
   kind: figure
@@ -310,9 +409,12 @@
   page: 137
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "‖T‖∞ = 1.0003, −3 dB bandwidth 2036 rad/s (the thesis's 300 rad/s is the comparison row)"
-  reason: "The OCR copy has no plot images"
+  status: properties hold
+  design: thesis
+  design_note: 'the gains are the printed K_c (every entry) and K_f (10 of 12 entries) of section 4.5.2:
+    ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰ on the toolbox''s model'
+  measured: ‖T‖∞ = 1.0003, −3 dB bandwidth 2036 rad/s (the thesis's 300 rad/s is the comparison row)
+  reason: The OCR copy has no plot images
   check: fig_4_30
 - id: Fig. 4.31
   kind: figure
@@ -320,9 +422,13 @@
   page: 138
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "optimal level ‖[W₁S; W₂T]‖∞ = 0.927 at γ = 1.5: the closed loop is below one"
-  reason: "The OCR copy has no plot images; the stated property (closed-loop singular values almost one) holds"
+  status: properties hold
+  design: substitute
+  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+    augmented realization, which Appendix B has mostly lost
+  measured: 'optimal level ‖[W₁S; W₂T]‖∞ = 0.927 at γ = 1.5: the closed loop is below one'
+  reason: The OCR copy has no plot images; the stated property (closed-loop singular values almost one)
+    holds
   check: fig_4_31
 - id: Fig. 4.32
   kind: figure
@@ -330,52 +436,63 @@
   page: 139
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "‖W₁S‖∞ = 0.927 = the level: S pushed against W₁⁻¹"
-  reason: "The OCR copy has no plot images; the stated property holds"
+  status: properties hold
+  design: substitute
+  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+    augmented realization, which Appendix B has mostly lost
+  measured: '‖W₁S‖∞ = 0.927 = the level: S pushed against W₁⁻¹'
+  reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_32
 - id: Fig. 4.33
   kind: figure
   title: Complementary Sensitivity Function
-  page: null
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "‖T‖∞ = 1.149, bandwidth 2525 rad/s"
-  reason: "The OCR copy has no plot images; T stays under W₂⁻¹ at high frequency"
+  status: properties hold
+  design: substitute
+  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+    augmented realization, which Appendix B has mostly lost
+  measured: ‖T‖∞ = 1.149, bandwidth 2525 rad/s
+  reason: The OCR copy has no plot images; T stays under W₂⁻¹ at high frequency
   check: fig_4_33
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
 - id: Fig. 4.34
   kind: figure
   title: Designed and Recovered Closed-Loop Transfer Function
-  page: null
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "perfect recovery: ‖T_c − T_cs‖∞/‖T_cs‖∞ = 2.0e-7 at level 0.927"
-  reason: "The OCR copy has no plot images; the stated property (identical curves) holds"
+  status: properties hold
+  design: substitute
+  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+    augmented realization, which Appendix B has mostly lost
+  measured: 'perfect recovery: ‖T_c − T_cs‖∞/‖T_cs‖∞ = 2.0e-7 at level 0.927'
+  reason: The OCR copy has no plot images; the stated property (identical curves) holds
   check: fig_4_34
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
 - id: Fig. 4.35
   kind: figure
   title: Sensitivity Function
-  page: null
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "‖W₁S‖∞ = 0.927 = the level"
-  reason: "The OCR copy has no plot images; the stated property holds"
+  status: properties hold
+  design: substitute
+  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+    augmented realization, which Appendix B has mostly lost
+  measured: ‖W₁S‖∞ = 0.927 = the level
+  reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_35
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
 - id: Fig. 4.36
   kind: figure
   title: Complementary Sensitivity Function
-  page: null
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: reproduced in shape
-  measured: "‖T‖∞ = 1.149, bandwidth 2525 rad/s"
-  reason: "The OCR copy has no plot images; the stated property holds"
+  status: properties hold
+  design: substitute
+  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+    augmented realization, which Appendix B has mostly lost
+  measured: ‖T‖∞ = 1.149, bandwidth 2525 rad/s
+  reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_36
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
 - id: Table 4.1
@@ -384,9 +501,10 @@
   page: 106
   example: hydraulic actuator, continuous LQG/LTR
   issue: 5
-  status: reproduced
-  measured: C = [0 0 0 9000] exactly; A, B lost in the OCR, reconstructed as the printed K_f requires
-  reason: integrator-first realization of G_a; reproduces the printed K_f to every digit
+  status: input
+  measured: C = [0 0 0 9000] used as printed
+  reason: C is printed (A and B are lost in the OCR); it is used as given, in the integrator-first realization
+    that the printed K_c's loop (L ≈ 28.3/s) and K_f both require
   check: table_4_1
   printed: section_4_3_hydraulic:table_4_1_C
   computed: C
@@ -396,11 +514,13 @@
   page: 113
   example: hydraulic actuator, H∞
   issue: 5
-  status: deviates
-  measured: W₁ block = 240/(s + 0.001), i.e. γ = 48 in γ·5/(s + .001), not the γ = 2.0 of the text; W₂
-    implied 9.4933(s+10)/(s+300), 0.069 % from 9.5(s+10)/(s+300); plant block equal to −G_o within 2.7e-5
-  reason: compared by invariants (B and D blocks lost in the OCR, taken from the table's structure); the
-    printed matrices were generated with a different γ than the text states
+  status: input
+  measured: 'with C₁(1,3) read as 2.4000e+001 (exponent digit): W₁ block = 24/(s + .001), i.e. γ = 4.8
+    in γ·5/(s + .001); W₂ implied 9.4933(s+10)/(s+300) (the toolbox demo''s 30/3.16 = 9.4937; the text
+    prints 9.5); plant block equal to −G_o within 2.7e-5'
+  reason: the plant the H∞/CLTR run of 4.3.4 starts from, compared by invariants (B and D blocks lost
+    in the OCR, taken from the table's structure); its γ = 4.8 disagrees with the text's 2.0 (see the
+    4.3 γ row)
   check: table_4_2
 - id: Table 4.3
   kind: table
@@ -408,44 +528,51 @@
   page: 118
   example: hydraulic actuator, H∞/CLTR (printed under H∞)
   issue: 5
-  status: deviates
-  measured: the printed K(s) closes the Table 4.2 plant at ‖T_zw‖∞ = 9.49 (rebuilt from C_K; 1.2e5 with
-    A_K as rounded); our H∞/CLTR on the same plant reaches 2.4416; compensator poles −1.2e4, −312, −124±j…,
-    −0.001 vs ours −1.7e5, −3.1e3, …
+  status: reproduced
+  measured: C_K's four other entries within 1.46 half units of their five printed digits, inside the spread
+    that Table 4.2's rounding causes (largest excess 1.07–2.06, 5th–95th percentile); row 1 of A_K equals
+    A's row 1 − K_c to 2.4e-6; as state feedback the gain reaches ‖T_cs‖∞ = 0.99995
+  recipe: 'Table 4.2''s plant (W₁ = 24/(s + .001) as corrected), Q = I, ε = 10⁻⁴ by step (4) (the first
+    decade with X > 0), the toolbox-run gain K_c = (1/ε)B_HᵀX (twice the printed (2.6.2-2)), γ read from
+    the gain''s largest entry: γ = 0.999994; A_K = A − B₂K_c − K_fC₂ and B_K = K_f = e₃ follow'
   reason: the table is the H∞/CLTR compensator of 4.3.4 (B_K = K_f = e₃), not the toolbox's H∞ controller
-    the text announces; its gain is not near the optimum
-  check: table_4_3
+    the text announces; it is a second run of the same procedure at a slightly higher γ than the printed
+    K_c
+  check: ch4_hydraulic_cltr_puzzle
+  compares:
+  - section_4_3_hydraulic:table_4_3_CK
 - id: 4.2 K_c
   kind: number
   title: LQR gain K_c = [.2659 .1018 .4077 .0530]
-  page: null
   example: double mass–spring, continuous LQG/LTR
   issue: 5
   status: reproduced
   measured: every digit, with ρ = 800 and G = (bs+k)/(s²(s²+bs+k)) in companion ordering
-  reason: the printed ρ and model do not give it (see the ρ and model rows)
+  recipe: model (bs + k)/(s²(s² + bs + k)) in companion ordering, printed H, ρ = 800
+  reason: 'ρ = 800 is not the printed ρ = 1.0: it was read from this gain (continuous fit 800.19), and
+    the same ρ reproduces the discrete example''s K_c (another printed number, where ρ = 10 is printed);
+    the model is the one the printed discrete G_o(z) denominator needs'
   check: ch4_mass_spring_puzzle
   printed: section_4_2_double_mass_spring:Kc
   computed: Kc
 - id: 4.2 K_f
   kind: number
   title: KBF gain K_f = [9.9920e8 3.1735e6 5.0386e3 4.000]ᵀ
-  page: null
   example: double mass–spring, continuous LQG/LTR
   issue: 5
   status: reproduced
   measured: every digit with q = 10⁹ (R_w = q²BBᵀ); the equations-of-motion model is 8.0e-4 off
-  reason: K_f fixes the model's output row and denominator
+  recipe: the same model, R_w = q²BBᵀ with q = 10⁹ (one decade, not printed), R_v = 1
+  reason: q is not printed; the decade 10⁹ gives all four entries (one parameter, four entries)
   check: ch4_mass_spring_puzzle
   printed: section_4_2_double_mass_spring:Kf
   computed: Kf
 - id: 4.2 H
   kind: number
   title: H = [0 1.0 .25 1.5]
-  page: null
   example: double mass–spring, continuous LQG/LTR
   issue: 5
-  status: reproduced
+  status: input
   measured: used as printed; with it K_c reproduces
   reason: H·adj(sI − A)B = s² + .25s + 1.5 cancels the computed model's flexible mode (the discrete H
     does the same)
@@ -453,34 +580,34 @@
 - id: 4.2 ρ
   kind: number
   title: ρ = 1.0
-  page: null
   example: double mass–spring, continuous LQG/LTR
   issue: 5
   status: deviates
   measured: ρ = 1 gives K_c = [1.414 1.354 2.371 1.5] (27× too large); ρ = 800 reproduces every digit
     (fitted 800.19)
+  cause: inconsistent with another printed number
   reason: 'the same ρ = 800 also reproduces the discrete example''s K_c, printed with ρ = 10: the printed
     ρ values are not the ones used'
 - id: 4.2 model
   kind: number
   title: G(s) = (bs + k)/(s²(s² + 2bs + 2k)) with k₀ = 1.5, b₀ = .25
-  page: null
   example: double mass–spring, continuous LQG/LTR
   issue: 5
   status: deviates
   measured: with it no ρ gives K_c (best fit 44 % off) and K_f is 8.0e-4 off; (bs+k)/(s²(s²+bs+k)) reproduces
     both and the discrete (z−1)²(z² − .6093z + .7788)
+  cause: inconsistent with another printed number
   reason: the printed gains were computed without the factor 2 the equations of motion give (two unit
     masses)
 - id: 4.3 LQG K_c
   kind: number
   title: LQR gain K_c = [28.2905 .1750 −3.8196 −6.1719]
-  page: null
   example: hydraulic actuator, LQG/LTR
   issue: 5
   status: deviates
   measured: 'H = [1 0 0 0], ρ = 1/800 gives [28.2843 0 0 0]: first entry 2.2e-4 off, loop |L| within 0.047
     % of the printed gain''s'
+  cause: not established
   reason: spectral factorization of the printed gain's return difference gives h(s) with roots within
     0.01 of the plant poles, i.e. H ≈ √800·[1 0 0 0]/√ρ; the small entries are below what the printed
     design can determine
@@ -488,110 +615,117 @@
 - id: 4.3 LQG K_f
   kind: number
   title: KBF gain K_f = [1.0e7 4.4325e4 109.0398 .1557]ᵀ
-  page: null
   example: hydraulic actuator, LQG/LTR
   issue: 5
   status: reproduced
   measured: every digit with q = 10⁷ in the Table 4.1 realization (OCR '.4325e4' corrected to 4.4325e4)
-  reason: 'the companion realization gives 8.59e6 first: K_f fixes the realization'
+  recipe: Table 4.1's C in the integrator-first realization, R_w = q²BBᵀ with q = 10⁷ (not printed), R_v
+    = 1
+  reason: the realization is the one the printed K_c's loop needs (another printed number); the OCR correction
+    of the second entry rests on the printed format (see the transcription)
   check: ch4_hydraulic_puzzle
   printed: section_4_3_hydraulic:lqg_Kf
   computed: Kf
 - id: 4.3 G_o
   kind: number
   title: G_o(s) = 9000/(s³ + 30s² + 700s + 1000)
-  page: null
   example: hydraulic actuator
   issue: 5
-  status: reproduced
+  status: input
   measured: used as printed; Table 4.2's plant block equals it within 2.7e-5
-  reason: as measured
+  reason: the plant the section starts from
   check: table_4_2
 - id: 4.3 W₁, W₂
   kind: number
   title: W₁ = γ·5/(s + .001), W₂ = 9.5(s + 10)/(s + 300)
-  page: null
   example: hydraulic actuator, H∞
   issue: 5
-  status: reproduced in shape
-  measured: used as printed (Fig. 4.16); Table 4.2 implies W₂ within 0.069 % but W₁ with γ = 48
-  reason: see Table 4.2
+  status: input
+  measured: used as printed (Fig. 4.16); Table 4.2 implies W₂ within 0.069 % and W₁ with γ = 4.8
+  reason: the weights the designs start from
   check: fig_4_16
 - id: 4.3 γ
   kind: number
   title: γ = 2.0, the largest γ with a solution
-  page: null
   example: hydraulic actuator, H∞
   issue: 5
   status: deviates
-  measured: at γ = 2 DGKF (W_KS = 10⁻³) reaches level 0.616 < 1 and H∞/CLTR 0.595, so larger γ are feasible;
-    Table 4.2 itself is built with γ = 48
-  reason: the toolbox's γ iteration cannot be rerun; its stopping point is not reproduced
+  measured: at γ = 2 DGKF (W_KS = 10⁻³) reaches level 0.616 < 1 and H∞/CLTR 0.595; Table 4.2, from which
+    both printed H∞/CLTR gains are reproduced, is built with γ = 4.8
+  cause: inconsistent with another printed number
+  reason: the text's γ = 2.0 and the γ of Table 4.2 disagree; the gains follow the table
 - id: 4.3 H∞/CLTR K_c
   kind: number
   title: K_c = 10⁸[.0001 .0350 −.0134 −.1520 4.5005]
-  page: null
-  example: hydraulic actuator, H∞/CLTR
-  issue: 5
-  status: deviates
-  measured: 'on Table 4.2''s plant it gives ‖T_cs‖∞ = 9.478 (Table 4.3''s gain 9.491; optimum 2.4416);
-    best (γ, ε) of (2.6.2-1) with Q = I: 67 % largest entry mismatch (γ = 12.2, ε = 10⁻⁸·⁵)'
-  reason: the printed gain is 1.10× Table 4.3's (two runs); its direction is not in the Q = I family of
-    (2.6.2-1), so the thesis used another Q or solver
-- id: 4.3 H∞/CLTR K_f
-  kind: number
-  title: K_f = B₁ = [0 0 1 0 0]ᵀ
-  page: null
   example: hydraulic actuator, H∞/CLTR
   issue: 5
   status: reproduced
+  measured: the four other entries within 0.72 half units of the printed digit; the printed (2.6.2-2),
+    ½ of this gain, at its own read level misses two entries by 1.96 and 1.92 half units, so the factor
+    is read from the gain's direction, not its scale
+  recipe: 'Table 4.2''s plant (W₁ = 24/(s + .001) as corrected), Q = I, ε = 10⁻⁴ by step (4) (the first
+    decade with X > 0), the toolbox-run gain K_c = (1/ε)B_HᵀX (twice the printed (2.6.2-2)), γ read from
+    the gain''s largest entry: γ = 0.999894 (not printed; step (5) asks for γ below the specified level,
+    the toolbox''s 1)'
+  reason: the largest entry fixes γ (the gain's scale doubles per 10⁻⁴ of γ there), so it is not counted
+    as reproduced; the earlier search with W₁ = 240/(s + .001) and Q = I missed by 67 %
+  check: ch4_hydraulic_cltr_puzzle
+  printed: section_4_3_hydraulic:cltr_Kc
+  computed: printed_gain
+- id: 4.3 H∞/CLTR K_f
+  kind: number
+  title: K_f = B₁ = [0 0 1 0 0]ᵀ
+  example: hydraulic actuator, H∞/CLTR
+  issue: 5
+  status: by construction
   measured: 'K_f = B₁ exactly on Table 4.2''s plant (perfect recovery: G_o stable)'
-  reason: as measured
+  reason: K_f = B₁ is the method's choice for a stable plant (section 2.6); B₁ = e₃ is read off Table
+    4.3's B_K
   check: table_4_3
   printed: section_4_3_hydraulic:cltr_Kf
   computed: ours_Kf
 - id: 4.3 bandwidth spec
   kind: number
   title: closed-loop bandwidth 30 rad/s
-  page: null
   example: hydraulic actuator
   issue: 5
-  status: reproduced
+  status: by construction
   measured: W₂⁻¹ crosses 0 dB at 30.12 rad/s
-  reason: the specification is where the T weight allows unit gain
+  reason: '30 rad/s is where W₂⁻¹ crosses 0 dB: a property of the printed weight, not of a design'
   check: fig_4_16
   printed: section_4_3_hydraulic:bandwidth_specification
   computed: W2_unity_crossing
 - id: 4.3.5 LQG/LTR bandwidth
   kind: number
   title: best LQG/LTR bandwidth 10 rad/s
-  page: null
   example: hydraulic actuator, comparison
   issue: 5
   status: deviates
   measured: the design that reproduces the printed gains has a −3 dB bandwidth of 28.28 rad/s (|T(j30)|
     = 0.686)
+  cause: inconsistent with another printed number
   reason: the printed gains imply L ≈ 28.3/s; 10 rad/s is not consistent with them
   check: ch4_hydraulic_comparison
 - id: 4.3.5 H∞ bandwidths
   kind: number
   title: 'both H∞ designs: bandwidth 30 rad/s'
-  page: null
   example: hydraulic actuator, comparison
   issue: 5
   status: deviates
-  measured: −3 dB bandwidths 19.5 (H∞) and 18.9 rad/s (H∞/CLTR); |T(j30)| = 0.547 and 0.533
-  reason: 30 rad/s is where W₂⁻¹ crosses 0 dB, the specification, not the −3 dB point of T
+  measured: 'the thesis''s H∞/CLTR run (the reproduced gain on Table 4.2): −3 dB bandwidth 31.9 rad/s,
+    |T(j30)| = 0.728; our substitutes at γ = 2: 19.5 (DGKF) and 18.9 rad/s (H∞/CLTR)'
+  cause: different run
+  reason: the thesis's own H∞/CLTR design has about the printed 30 rad/s (31.9); the toolbox's H∞ controller
+    is not printed, and our γ = 2 substitutes are slower; 30 rad/s is also where W₂⁻¹ crosses 0 dB
   check: ch4_hydraulic_comparison
 - id: 4.3.5 compensator order
   kind: number
   title: five states in every design
-  page: null
   example: hydraulic actuator, comparison
   issue: 5
-  status: reproduced
+  status: by construction
   measured: 5, 5 and 5 states (LQG/LTR with its integrator, DGKF, H∞/CLTR)
-  reason: as measured
+  reason: an observer-based compensator has the plant's order; these counts cannot fail
   check: ch4_hydraulic_comparison
   printed: section_4_3_hydraulic:compensator_order
   computed: common_order
@@ -602,8 +736,11 @@
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
   status: deviates
-  measured: "D₂₂ = −3.7423e-4 reproduced to every digit; D₁₂(2) 3.5552e-3 against 3.5528e-3; D₁₁ 0 against 1.6667e-1; 5 states against 6; the printed K_c makes the printed A − B₂K_c unstable"
-  reason: "The printed D₁₁ = 1/6 needs a biproper W₁ that section 4.4 does not state, and the transcribed A is not consistent with its own D (P₂₁ ≠ 1): the table is damaged or belongs to other weights"
+  measured: D₂₂ = −3.7423e-4 reproduced to every digit; D₁₂(2) 3.5552e-3 against 3.5528e-3; D₁₁ 0 against
+    1.6667e-1; 5 states against 6; the printed K_c makes the printed A − B₂K_c unstable
+  cause: damaged beyond recovery
+  reason: 'The printed D₁₁ = 1/6 needs a biproper W₁ that section 4.4 does not state, and the transcribed
+    A is not consistent with its own D (P₂₁ ≠ 1): the table is damaged or belongs to other weights'
   check: table_4_4
 - id: Table 4.5
   kind: table
@@ -612,8 +749,11 @@
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
   status: deviates
-  measured: "D_K 33.31 against the printed 18.747; the printed A_K has eigenvalues −0.73 ± 62j, 1.065, 1.008 (not a usable discrete controller)"
-  reason: "At least one entry of the transcribed A_K is damaged beyond recovery; our K(z) has 5 states (6 printed) and poles inside the unit circle except the W₁ pole at 0.99999"
+  measured: D_K 33.31 against the printed 18.747; the printed A_K has eigenvalues −0.73 ± 62j, 1.065,
+    1.008 (not a usable discrete controller)
+  cause: damaged beyond recovery
+  reason: At least one entry of the transcribed A_K is damaged beyond recovery; our K(z) has 5 states
+    (6 printed) and poles inside the unit circle except the W₁ pole at 0.99999
   check: table_4_5
 - id: Appendix B, augmented plant
   kind: table
@@ -621,10 +761,15 @@
   page: 154
   example: large space structure
   issue: 6
-  status: deviates
-  measured: "8 states (reproduced); the W₂ rows of D₁₂ = C_gB_g/2000 give 4.098e-6 and 4.054e-6 against the printed 4.1120e-6 and 5.2801e-6"
-  reason: "Columns 5–8 of A, a row of B₁ and B₂ and most of D are lost in the OCR; the realization is the toolbox's, so only invariants and the thesis's own K_f = B₁ (equal to 5e-4) can be checked"
+  status: reproduced
+  measured: 8 states; the two legible W₂ entries of D₁₂ = C_gB_g/2000 are 4.11204e-6 and 5.28008e-6 (printed
+    4.1120e-6, 5.2801e-6)
+  recipe: the toolbox demo's model (josedemo.m), W₂ = s/2000
+  reason: D₁₂ is realization-invariant; the rest of the table (columns 5–8 of A, a row of B₁ and B₂, most
+    of D) is lost in the OCR
   check: appendix_b
+  printed: section_4_5_large_space_structure:appendix_b_D12_W2_block
+  computed: D12_W2_row_1
 - id: Appendix B, H∞ compensator
   kind: table
   title: State space realization of the H∞ compensator (large space structure)
@@ -632,164 +777,188 @@
   example: large space structure
   issue: 6
   status: deviates
-  measured: "8 states (reproduced); B_K equals the printed B₁ except one digit (5.1621 against 5.2621); largest A_K entry 2.5e10 printed, 3.7e14 ours"
-  reason: "A_K and C_K are missing two half-rows each, so no invariant survives; the gain scale grows without bound as γ approaches the optimum, and ours is within 1e-4 of it"
+  measured: 8 states (reproduced); B_K equals the printed B₁ except one digit (5.1621 against 5.2621);
+    largest A_K entry 2.5e10 printed, 3.7e14 ours
+  cause: damaged beyond recovery
+  reason: A_K and C_K are missing two half-rows each, so no invariant survives; the gain scale grows without
+    bound as γ approaches the optimum, and ours is within 1e-4 of it
   check: appendix_b
 - id: 4.2 discrete G_o(z) denominator
   kind: number
-  title: "z⁴ − 2.6093z³ + 2.9973z² − 2.1669z + .7788"
-  page: null
+  title: z⁴ − 2.6093z³ + 2.9973z² − 2.1669z + .7788
   example: double mass–spring, discrete LQG/LTR
   issue: 6
   status: reproduced
-  measured: "every digit: the ZOH (T = 1 s) of (bs + k)/(s²(s² + bs + k)) is (z − 1)²(z² − .6093z + .7788)"
-  reason: "the printed '+2.6093' has lost its sign (recorded correction)"
+  measured: 'every digit: the ZOH (T = 1 s) of (bs + k)/(s²(s² + bs + k)) is (z − 1)²(z² − .6093z + .7788)'
+  recipe: ZOH at T = 1 s of the model of the 4.2 K_c row
+  reason: the printed '+2.6093' has lost its sign (recorded correction, from the structure (z − 1)² of
+    a double integrator)
   check: ch4_discrete_mass_spring_puzzle
   printed: section_4_2d_discrete_mass_spring:Go_denominator
   computed: zoh_denominator
 - id: 4.2 discrete G_o(z) numerator
   kind: number
-  title: "(.5z + 2)"
-  page: null
+  title: (.5z + 2)
   example: double mass–spring, discrete LQG/LTR
   issue: 6
   status: deviates
-  measured: "the ZOH numerator is 0.09307z³ + 0.6365z² + 0.4234z + 0.01664 (zeros −6.097, −0.699, −0.042)"
-  reason: "the printed numerator is garbled in the OCR; the ZOH's zero at −6.10 is the non-minimum-phase zero the thesis mentions"
+  measured: the ZOH numerator is 0.09307z³ + 0.6365z² + 0.4234z + 0.01664 (zeros −6.097, −0.699, −0.042)
+  cause: damaged beyond recovery
+  reason: the printed numerator is garbled in the OCR; the ZOH's zero at −6.10 is the non-minimum-phase
+    zero the thesis mentions
   check: ch4_discrete_mass_spring_puzzle
 - id: 4.2 discrete K_c
   kind: number
-  title: "LQR gain K_c = [.2647 −.3951 .3486 −.1821]"
-  page: null
+  title: LQR gain K_c = [.2647 −.3951 .3486 −.1821]
   example: double mass–spring, discrete LQG/LTR
   issue: 6
   status: reproduced
-  measured: "every digit with the printed H and ρ = 800 (controller-canonical G(z))"
-  reason: "the printed ρ = 10 gives K_c up to 1.9 times larger (see the page)"
+  measured: every digit with the printed H and ρ = 800 (controller-canonical G(z))
+  recipe: printed H, ρ = 800 (from the continuous K_c; the printed ρ = 10 gives K_c up to 1.9 times larger)
+  reason: ρ comes from another printed number, the continuous K_c
   check: ch4_discrete_mass_spring_puzzle
   printed: section_4_2d_discrete_mass_spring:Kc
   computed: Kc
 - id: 4.2 discrete K(z)
   kind: number
-  title: "K(z) = (.3349z³ − .5047z² + .444z − .2341)/(z³ + .6705z² + .328z − .0007)"
-  page: null
+  title: K(z) = (.3349z³ − .5047z² + .444z − .2341)/(z³ + .6705z² + .328z − .0007)
   example: double mass–spring, discrete LQG/LTR
   issue: 6
   status: deviates
-  measured: "with a current estimator at q = 9.66 (R_w = q²BBᵀ) the numerator is (.3354, −.5045, .4441, −.2338), within 0.2 %; the denominator z⁴ + .1557z³ + .2245z² − .0581z + .0108 is not the printed one"
-  reason: "the thesis's estimator (its noise model) is not stated; no q of R_w = q²BBᵀ, predictor or current, gives the printed cubic denominator"
+  measured: with a current estimator at q = 9.66 (R_w = q²BBᵀ) the numerator is (.3354, −.5045, .4441,
+    −.2338), within 0.2 %; the denominator z⁴ + .1557z³ + .2245z² − .0581z + .0108 is not the printed
+    one
+  cause: not established
+  reason: the thesis's estimator (its noise model) is not stated; no q of R_w = q²BBᵀ, predictor or current,
+    gives the printed cubic denominator
   check: ch4_discrete_mass_spring_puzzle
 - id: 4.4 G_o(z) denominator
   kind: number
-  title: "z³ − 2.68z² + 2.42z − .741"
-  page: null
+  title: z³ − 2.68z² + 2.42z − .741
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
   status: reproduced
-  measured: "every digit at T = 0.01 s, the period its constant term e^(−30T) = .741 implies (0.00999 s)"
-  reason: "the sampling period is not printed"
+  measured: every digit at T = 0.01 s
+  recipe: ZOH at T = 0.01 s, the period of the toolbox demo actdemo.m that section 4.4 follows
+  reason: the sampling period is not printed; it is taken from the demo, and the constant term e^(−30T)
+    = .741 agrees (0.00999 s)
   check: ch4_discrete_hydraulic_puzzle
   printed: section_4_4_discrete_hydraulic:Go_denominator
   computed: zoh_denominator
 - id: 4.4 G_o(z) numerator
   kind: number
-  title: "−.075z² + .553z + .295"
-  page: null
+  title: −.075z² + .553z + .295
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
   status: deviates
-  measured: "the ZOH numerator at T = 0.01 s is 1.389e-3z² + 5.146e-3z + 1.196e-3"
-  reason: "no period fits both printed polynomials; Table 4.4's D₂₂ = −3.7423e-4 is the w-plane feedthrough of the true numerator, so the design used it"
+  measured: the ZOH numerator at T = 0.01 s is 1.389e-3z² + 5.146e-3z + 1.196e-3
+  cause: inconsistent with another printed number
+  reason: no period fits both printed polynomials; Table 4.4's D₂₂ = −3.7423e-4 is the w-plane feedthrough
+    of the true numerator, so the design used it
   check: ch4_discrete_hydraulic_puzzle
 - id: 4.4 K_c
   kind: number
-  title: "K_c = 10⁴[2.96 −3.10 1.119 .099 −.095 .002]"
-  page: null
+  title: K_c = 10⁴[2.96 −3.10 1.119 .099 −.095 .002]
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
   status: deviates
-  measured: "the printed K_c on the printed Table 4.4 plant gives an unstable A − B₂K_c (eigenvalue real part +108); our K_c (‖K_c‖ = 1.2e8) is in our realization"
-  reason: "K_c depends on the realization, and Table 4.4 as transcribed is not self-consistent"
+  measured: the printed K_c on the printed Table 4.4 plant gives an unstable A − B₂K_c (eigenvalue real
+    part +108); our K_c (‖K_c‖ = 1.2e8) is in our realization
+  cause: damaged beyond recovery
+  reason: K_c depends on the realization, and Table 4.4 as transcribed is not self-consistent
   check: table_4_4
 - id: 4.4 K_f = B₁
   kind: number
-  title: "K_f = [−2.47 −.67 2.12 .127 −.095 −.002]ᵀ"
-  page: null
+  title: K_f = [−2.47 −.67 2.12 .127 −.095 −.002]ᵀ
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
-  status: deviates
-  measured: "K_f = B₁ holds in our design (B₁ = e₄, the W₁ state) and in the thesis (its K_f rounds its Table 4.4 B₁)"
-  reason: "B₁ depends on the realization; the entries cannot be compared"
+  status: by construction
+  measured: K_f = B₁ holds in our design (B₁ = e₄, the W₁ state) and in the thesis (its K_f rounds its
+    Table 4.4 B₁)
+  reason: K_f = B₁ is the method's choice; B₁ depends on the realization, so the entries cannot be compared
   check: table_4_4
 - id: 4.5.2 K_c
   kind: number
-  title: "LQR gain K_c = 10³[1.8311 .0006 …]"
-  page: null
+  title: LQR gain K_c = 10³[1.8311 .0006 …]
   example: large space structure, LQG/LTR
   issue: 6
-  status: deviates
-  measured: "largest entry difference 2.75 % of the largest entry, at ρ = 2.97e-7 fitted, with the reconstructed A_g and the integrators first"
-  reason: "two entries of A_g are reconstructed (recorded in the transcription); the residual 2.75 % points at further damage in A_g, B_g or C_g"
+  status: reproduced
+  measured: every entry within half a unit of the printed digit (largest 0.998)
+  recipe: the toolbox demo's model (josedemo.m, which the thesis cites as [25]), integrators first, H
+    of section 4.5.2, ρ = 3·10⁻⁷ (not printed; the continuous best fit is 3.0001·10⁻⁷)
+  reason: the earlier A_g(3,3) = −511.7 had been chosen by fitting this gain (circular) and missed it
+    by 2.75 %; the demo prints −311.70 and B_g(4,2) = −.7878
   check: ch4_lss_puzzle
+  printed: section_4_5_large_space_structure:lqg_Kc
+  computed: Kc
 - id: 4.5.2 K_f
   kind: number
-  title: "KBF gain K_f = 10¹⁰[1.001 −.0118; …]"
-  page: null
+  title: KBF gain K_f = 10¹⁰[1.001 −.0118; …]
   example: large space structure, LQG/LTR
   issue: 6
   status: deviates
-  measured: "q = 1.056e10 reproduces the scale (σ̄ of the integrator rows 1.056e10); ours is q times a rotation by 36°, the printed one is close to qI (σ_ = 0.949e10)"
-  reason: "the printed K_f's integrator block is not orthogonal, so the thesis's noise model differs from R_w = q²BBᵀ, R_v = I"
+  measured: 'with the toolbox''s filter R_w = Ξ + r·BBᵀ (ltru), Ξ = 10¹⁵I, r = 10²⁰, R_v = I: 10 of 12
+    entries within half a unit; (1,1) 0.99993 against 1.001 (2.1 half units) and (1,2) −0.011927 against
+    −0.0118 (2.5); top block turned by 0.683° against the printed 0.681°; the neighbouring decades of
+    Ξ miss by 67–460 half units'
+  cause: not established
+  reason: (1,1) is printed with a lost digit (three decimals) and differs from (2,2) = 0.9999, which the
+    block repeats; the (1,2) difference of 1 % is not explained
   check: ch4_lss_puzzle
 - id: 4.5.3 optimal γ
   kind: number
-  title: "The optimal γ was found to be 1.5"
-  page: null
+  title: The optimal γ was found to be 1.5
   example: large space structure, H∞
   issue: 6
   status: deviates
-  measured: "the optimal level reaches one at γ = 1.848 (DGKF) and 1.848 (H∞/CLTR); at γ = 1.5 it is 0.927"
-  reason: "with the reconstructed plant the problem stays solvable beyond 1.5; the toolbox's γ iteration (which stops at its first failure) is not modelled"
+  measured: the optimal level reaches one at γ = 1.836 (DGKF) and 1.848 (H∞/CLTR state feedback); at γ
+    = 1.5 DGKF reaches 0.928
+  cause: different run
+  reason: 'the toolbox demo josedemo.m stops at the same value with the words "a new Gam of 1.5 can push
+    the H-Inf cost function close to its limit": 1.5 is the demo''s choice, not the optimum'
   check: ch4_lss_comparison
 - id: 4.5.3 compensator order
   kind: number
-  title: "eight states"
-  page: null
+  title: eight states
   example: large space structure, H∞
   issue: 6
-  status: reproduced
-  measured: "8 states (4 plant, 4 of W₁)"
-  reason: "as measured"
+  status: by construction
+  measured: 8 states (4 plant, 4 of W₁)
+  reason: the DGKF central controller has the augmented plant's order; the count cannot fail
   check: ch4_lss_comparison
   printed: section_4_5_large_space_structure:hinf_compensator_order
   computed: hinf_order
 - id: 4.5.4 K_c
   kind: number
-  title: "K_c = 10⁹[1.8666 −1.3926; …]"
-  page: null
+  title: K_c = 10⁹[1.8666 −1.3926; …]
   example: large space structure, H∞/CLTR
   issue: 6
   status: deviates
-  measured: "‖K_c‖ = 1.9e15 at the optimal level (tolerance 1e-4) and 2.5e12 at level 1; the printed gain has norm 3.2e9"
-  reason: "K_c depends on the realization (the toolbox's, mostly lost) and grows without bound as the level approaches the optimum"
+  measured: ‖K_c‖ = 1.9e15 at the optimal level (tolerance 1e-4) and 2.5e12 at level 1; the printed gain
+    has norm 3.2e9
+  cause: damaged beyond recovery
+  reason: K_c depends on the realization (the toolbox's, mostly lost) and grows without bound as the level
+    approaches the optimum
   check: appendix_b
 - id: 4.5.4 K_f = B₁
   kind: number
-  title: "K_f = [−40.5808 54.4904; …]"
-  page: null
+  title: K_f = [−40.5808 54.4904; …]
   example: large space structure, H∞/CLTR
   issue: 6
-  status: deviates
-  measured: "K_f = B₁ holds in our design and in the thesis (its K_f equals its Appendix B B₁ to 5e-4)"
-  reason: "B₁ depends on the realization; the entries cannot be compared"
+  status: by construction
+  measured: K_f = B₁ holds in our design and in the thesis (its K_f equals its Appendix B B₁ to 5e-4)
+  reason: K_f = B₁ is the method's choice; B₁ depends on the realization, which Appendix B has mostly
+    lost
   check: appendix_b
 - id: 4.5.5 bandwidths
   kind: number
-  title: "2000 rad/s (H∞, H∞/CLTR), 300 rad/s (LQG/LTR)"
-  page: null
+  title: 2000 rad/s (H∞, H∞/CLTR), 300 rad/s (LQG/LTR)
   example: large space structure, comparison
   issue: 6
   status: deviates
-  measured: "−3 dB bandwidths of σ̄(T): 2525 (H∞), 2525 (H∞/CLTR), 2036 rad/s (LQG/LTR)"
-  reason: "2000 rad/s is the W₂⁻¹ crossover, the specification; our LQG/LTR design, with ρ fitted to the printed K_c, is as fast as the H∞ designs"
+  measured: '−3 dB bandwidths of σ̄(T): 2530 (H∞), 2526 (H∞/CLTR), 239 rad/s (LQG/LTR, the design whose
+    gains reproduce the printed ones; the thesis says 300)'
+  cause: definition differs
+  reason: 2000 rad/s is the W₂⁻¹ crossover, the specification; the LQG/LTR 239 rad/s is near the thesis's
+    300, read off a plot
   check: ch4_lss_comparison

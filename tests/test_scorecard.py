@@ -1,13 +1,28 @@
-"""The scorecard covers every thesis figure and table, and reproduced entries stay reproduced."""
+"""The scorecard covers every thesis figure and table, its statuses say what was checked,
+reproduced entries stay reproduced, and no transcription correction is circular."""
 
 from __future__ import annotations
+
+import re
+from pathlib import Path
 
 import pytest
 import yaml
 
 from cltr import CLTRError
+from cltr.thesis.printed import printed_file
 from cltr.thesis.reference import data_dir
-from cltr.thesis.scorecard import STATUSES, counts, load_scorecard, markdown_table, verify
+from cltr.thesis.scorecard import (
+    STATUSES,
+    circular_corrections,
+    counts,
+    load_scorecard,
+    markdown_table,
+    overview_html,
+    verify,
+)
+
+BOOK = Path(__file__).resolve().parents[1] / "book"
 
 
 def test_every_chapter_4_figure_table_and_appendix_b_is_listed():
@@ -19,34 +34,45 @@ def test_every_chapter_4_figure_table_and_appendix_b_is_listed():
 
 def test_reproduced_entries_still_reproduce():
     results = verify(load_scorecard())
-    assert all(results.values()), [k for k, ok in results.items() if not ok]
+    assert results and all(results.values()), [k for k, ok in results.items() if not ok]
 
 
-def test_counts_and_table_have_one_row_per_entry():
+def test_counts_table_and_overview_have_one_item_per_entry():
     entries = load_scorecard()
     assert sum(counts(entries).values()) == len(entries)
     assert set(counts(entries)) == set(STATUSES)
     assert markdown_table(entries).count("\n") == len(entries) + 1
+    assert overview_html(entries).count("<span title=") == len(entries)
 
 
 def test_malformed_entries_are_refused(tmp_path, monkeypatch):
     raw = yaml.safe_load((data_dir() / "scorecard.yaml").read_text())
     (tmp_path / "reference").symlink_to(data_dir() / "reference")
-    for change, message in ((dict(status="perfect"), "unknown status"),
-                            (dict(status="reproduced", check=None), "without a check"),
-                            (dict(status="deviates", measured=None),
-                             "without the measured difference"),
-                            (dict(printed="section_4_3_hydraulic:lqg_Kf"), "together"),
-                            (dict(check="no such figure"), "not a known figure")):
-        broken = [dict(raw[0], **change), *raw[1:]]
+    (tmp_path / "thesis").symlink_to(data_dir() / "thesis")
+    number = next(item for item in raw if item["status"] == "reproduced")
+    figure = next(item for item in raw if item["kind"] == "figure")
+    for base, change, message in (
+            (number, dict(status="perfect"), "unknown status"),
+            (number, dict(check=None), "without a check"),
+            (number, dict(recipe=None), "without its recipe"),
+            (number, dict(status="deviates", measured=None), "without the measured difference"),
+            (number, dict(status="deviates", cause="solver residue"), "without a cause"),
+            (figure, dict(status="reproduced"), "a figure is"),
+            (figure, dict(design=None), "thesis's design or a substitute"),
+            (number, dict(printed="section_4_3_hydraulic:lqg_Kf", computed=None), "together"),
+            (number, dict(check="no such figure"), "not a known figure")):
+        broken = [dict(base, **change), *[item for item in raw if item is not base]]
         (tmp_path / "scorecard.yaml").write_text(yaml.safe_dump(broken, allow_unicode=True))
         monkeypatch.setenv("CLTR_DATA", str(tmp_path))
         with pytest.raises(CLTRError, match=message):
             load_scorecard()
 
 
-def test_no_entry_is_left_not_yet():
-    assert [entry.id for entry in load_scorecard() if entry.status == "not yet"] == []
+def test_no_reproduced_entry_is_an_input_or_a_count():
+    for entry in load_scorecard():
+        if entry.status == "reproduced":
+            assert (entry.printed or entry.compares) and entry.recipe, entry.id
+            assert "order" not in entry.id and "= B₁" not in entry.id, entry.id
 
 
 def test_printed_numbers_marked_reproduced_round_to_the_printed_value():
@@ -54,3 +80,50 @@ def test_printed_numbers_marked_reproduced_round_to_the_printed_value():
         agreement = entry.printed_agreement()
         if agreement is not None and entry.status == "reproduced":
             assert agreement.reproduced, (entry.id, agreement)
+
+
+def test_no_correction_is_circular():
+    assert circular_corrections(load_scorecard()) == []
+
+
+def test_a_correction_fitted_to_the_number_it_reproduces_is_found(tmp_path, monkeypatch):
+    """The withdrawn A_g(3,3) = −511.7 reading, whose only evidence was a fit to K_c."""
+    for name in ("reference", "scorecard.yaml"):
+        (tmp_path / name).symlink_to(data_dir() / name)
+    (tmp_path / "thesis").mkdir()
+    for path in (data_dir() / "thesis").glob("*.yaml"):
+        (tmp_path / "thesis" / path.name).write_text(path.read_text())
+    name = "section_4_5_large_space_structure"
+    raw = yaml.safe_load((data_dir() / "thesis" / f"{name}.yaml").read_text())
+    raw["values"]["Ag"]["evidence"] = [{"kind": "fitted to", "uses": ["lqg_Kc"],
+                                        "detail": "fits the printed LQG/LTR gain best"}]
+    (tmp_path / "thesis" / f"{name}.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True))
+    monkeypatch.setenv("CLTR_DATA", str(tmp_path))
+    printed_file.cache_clear()
+    try:
+        problems = circular_corrections(load_scorecard())
+    finally:
+        printed_file.cache_clear()
+    assert problems == [f"{name}:Ag: its only evidence is a fit"]
+    raw["values"]["Ag"]["evidence"] = [{"kind": "another printed number", "uses": ["lqg_Kc"],
+                                        "detail": "the LQG/LTR gain comes out with it"}]
+    (tmp_path / "thesis" / f"{name}.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True))
+    printed_file.cache_clear()
+    try:
+        problems = circular_corrections(load_scorecard())
+    finally:
+        printed_file.cache_clear()
+    assert problems == [f"{name}:Ag: its only evidence is lqg_Kc, which the scorecard marks "
+                        "reproduced"]
+
+
+def test_the_intro_states_the_current_counts():
+    entries = load_scorecard()
+    text = " ".join((BOOK / "intro.md").read_text().split())
+    tally = counts(entries)
+    thesis_designs = sum(1 for e in entries if e.kind == "figure" and e.design == "thesis")
+    for words in (f"Of its {len(entries)} entries", f"{tally['reproduced']} printed results",
+                  f"{tally['input']} are **inputs**", f"{tally['by construction']} hold",
+                  f"{tally['properties hold']} figures", f"{thesis_designs} of them",
+                  f"{tally['deviates']} **deviate**"):
+        assert re.search(re.escape(words), text), words

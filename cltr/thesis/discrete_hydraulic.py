@@ -1,8 +1,8 @@
 """Data behind section 4.4 (hydraulic actuator, discrete H∞/CLTR): Figs 4.23–4.25, Tables 4.4–4.5.
 
-The plant is the ZOH of G_o(s) = 9000/(s³ + 30s² + 700s + 1000) at the
-period its printed denominator implies (T = 0.01 s, from the constant term
-e^(−30T) = .741), in controller-canonical form. The design is
+The plant is the ZOH of G_o(s) = 9000/(s³ + 30s² + 700s + 1000) at
+T = 0.01 s, the period of the toolbox demo ``actdemo.m`` that section 4.4
+follows (the thesis does not print it), in controller-canonical form. The design is
 :func:`cltr.discrete.hinf_cltr_discrete`: w-plane plant (α = T/2), the
 weights W₁ = 2·5/(s + .001) and W₂ = 9.5(s + 10)/(s + 300) of section 4.3 as
 w-plane weights, H∞/CLTR at its optimal level with K_f = B₁, the controller
@@ -32,7 +32,9 @@ __all__ = ["DISCRETE_HYDRAULIC_PERIOD", "FIGURES", "discrete_hydraulic_actuator"
            "thesis_table_4_4_plant", "thesis_table_4_5_controller", "w_plane_plant"]
 
 SOURCE = "section_4_4_discrete_hydraulic"
-#: The sampling period the printed denominator implies (s).
+#: The sampling period (s): 0.01 s in the toolbox's digital actuator demo ``actdemo.m``
+#: ("[az,bz] = c2d(a,b,0.01)"), which section 4.4 follows; the printed denominator's
+#: constant term e^(−30T) = .741 implies the same (0.00999 s).
 DISCRETE_HYDRAULIC_PERIOD = 0.01
 #: Frequencies up to the Nyquist frequency π/T (rad/s).
 OMEGA_4_4 = np.logspace(-3, np.log10(np.pi / DISCRETE_HYDRAULIC_PERIOD), 301)

@@ -22,15 +22,22 @@ from functools import cache
 
 import control as ct
 import numpy as np
+from scipy.optimize import brentq
 
 from cltr.comparison import compare_systems
 from cltr.errors import RiccatiError
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
-from cltr.lti import bandwidth, crossing_frequencies, frequency_response, singular_values
+from cltr.lti import (
+    bandwidth,
+    crossing_frequencies,
+    frequency_response,
+    loop_sensitivities,
+    singular_values,
+)
 from cltr.ltr import lqg_ltr
 from cltr.norms import hinf_norm
-from cltr.recovery import hinf_cltr, observer_compensator
+from cltr.recovery import hinf_cltr, observer_compensator, recovery_error_system
 from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
 from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats
 from cltr.thesis.plants import (
@@ -47,7 +54,9 @@ __all__ = [
     "HYDRAULIC_Q",
     "HYDRAULIC_RHO",
     "HYDRAULIC_WKS",
+    "TABLE_4_2_GAMMA",
     "HydraulicDesigns",
+    "ThesisCLTRRun",
     "cltr_closed_loops",
     "comparison_4_3_5",
     "hinf_closed_loop",
@@ -56,12 +65,14 @@ __all__ = [
     "hydraulic_lqg_puzzle",
     "lqg_loops",
     "lqg_target_loop",
+    "read_level",
     "table_4_1",
     "table_4_2",
     "table_4_3",
-    "thesis_procedure_gain",
+    "thesis_cltr_run",
     "thesis_table_4_2_plant",
     "thesis_table_4_3_controller",
+    "toolbox_run_gain",
     "weights_figure",
 ]
 
@@ -73,6 +84,8 @@ HYDRAULIC_RHO = 1.0 / 800.0
 HYDRAULIC_Q = 1e7
 #: The W₁ scaling γ the thesis settled on (section 4.3.3).
 HYDRAULIC_GAMMA = 2.0
+#: The W₁ scaling of Table 4.2, the thesis's H∞/CLTR run: C₁(1,3) = 5γ (24 as corrected).
+TABLE_4_2_GAMMA = float(printed(SOURCE, "table_4_2_C1").values[0, 2]) / 5.0
 #: Control weight added for DGKF, which needs D₁₂ of full column rank.
 HYDRAULIC_WKS = 1e-3
 OMEGA_4_3 = np.logspace(-3, 4, 351)
@@ -80,8 +93,39 @@ GAMMA_TOL = 1e-4
 
 
 @dataclass(frozen=True)
+class ThesisCLTRRun:
+    """The section-4.3.4 H∞/CLTR design as the thesis ran it, on Table 4.2's plant.
+
+    ``gamma`` is the level read from the printed gain's scale
+    (:func:`read_level`), ``eps`` the step-(4) ε, K_c the toolbox-run gain
+    (:func:`toolbox_run_gain`) and K_f = B₁ = e₃; T_cs is (2.6.2-3), T_c the
+    plant closed by K(s) = −K_c(sI − A + B₂K_c + K_fC₂)⁻¹K_f, ``recovery_error``
+    ‖T_c − T_cs‖∞ (exactly zero: the recovery is perfect).
+    """
+
+    plant: GeneralizedPlant
+    gamma: float
+    eps: float
+    Kc: np.ndarray
+    Kf: np.ndarray
+    controller: ct.StateSpace
+    closed_loop: ct.StateSpace
+    state_feedback_loop: ct.StateSpace
+    recovery_error: float
+    closed_loop_norm: float
+
+
+@dataclass(frozen=True)
 class HydraulicDesigns(ComparedDesigns):
-    """The three section-4.3 designs and the loops they close with G_o."""
+    """The three section-4.3 designs and the loops they close with G_o, and the thesis's run."""
+
+    thesis_cltr: ThesisCLTRRun
+
+    def sensitivities(self, name: str) -> tuple[ct.StateSpace, ct.StateSpace]:
+        """(S, T) of design ``name``: "lqg", "hinf", "cltr" (our optimum) or "thesis_cltr"."""
+        if name == "thesis_cltr":
+            return loop_sensitivities(self.plant, self.thesis_cltr.controller)
+        return super().sensitivities(name)
 
 
 @cache
@@ -94,7 +138,30 @@ def hydraulic_designs() -> HydraulicDesigns:
     hinf = hinf_dgkf(augment(Go, ws=W1, wks=HYDRAULIC_WKS, wt=W2), tol=GAMMA_TOL, balance=False)
     cltr = hinf_cltr(augment(Go, ws=W1, wt=W2), tol=GAMMA_TOL, balance=False)
     return HydraulicDesigns(lqg=lqg, lqg_controller=integrator * lqg.controller, hinf=hinf,
-                            cltr=cltr, plant=Go)
+                            cltr=cltr, plant=Go, thesis_cltr=thesis_cltr_run())
+
+
+@cache
+def thesis_cltr_run() -> ThesisCLTRRun:
+    """The thesis's H∞/CLTR design of section 4.3.4, rebuilt by its own procedure.
+
+    Table 4.2's plant, the level read from the printed K_c's scale, the ε of
+    step (4), the toolbox-run gain and K_f = B₁ (:class:`ThesisCLTRRun`).
+    """
+    plant = thesis_table_4_2_plant()
+    target = printed(SOURCE, "cltr_Kc").values
+    gamma = read_level(plant, target[-1])
+    Kc, decade = toolbox_run_gain(plant, gamma)
+    Kf = plant.B1
+    controller = observer_compensator(plant, Kc[None, :], Kf)
+    closed = plant.closed_loop(controller)
+    target_loop = plant.state_feedback_closed_loop(Kc[None, :])
+    return ThesisCLTRRun(plant=plant, gamma=gamma, eps=10.0**-decade, Kc=Kc, Kf=Kf,
+                         controller=controller, closed_loop=closed,
+                         state_feedback_loop=target_loop,
+                         recovery_error=hinf_norm(recovery_error_system(
+                             plant, Kc[None, :], Kf)).norm,
+                         closed_loop_norm=hinf_norm(closed).norm)
 
 
 def _magnitude(sys: ct.StateSpace) -> np.ndarray:
@@ -125,7 +192,7 @@ def lqg_loops() -> FigureData:
 
 def _sensitivity_figure(name: str, design: str, which: int, title: str) -> FigureData:
     loops = hydraulic_designs().sensitivities(design)
-    W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
+    W1, W2 = hydraulic_weights(TABLE_4_2_GAMMA if design == "thesis_cltr" else HYDRAULIC_GAMMA)
     weight = (W1, W2)[which]
     arrays = {"value": _magnitude(loops[which]), "peak": floats(hinf_norm(loops[which]).norm)}
     if design != "lqg":
@@ -137,7 +204,12 @@ def _sensitivity_figure(name: str, design: str, which: int, title: str) -> Figur
 
 
 def _search_tolerances(design: str, arrays: dict[str, np.ndarray]) -> dict[str, float]:
-    """Arrays of a γ-searched design are fixed only to the search's tolerance."""
+    """Arrays of a γ-searched design are fixed only to the search's tolerance.
+
+    The thesis's run is not searched, but its level is read from a printed
+    gain by a root search, and the gain's scale moves 2000 times faster than γ
+    there, so its arrays get the same tolerance.
+    """
     return {} if design == "lqg" else dict.fromkeys(arrays, GAMMA_TOL)
 
 
@@ -158,8 +230,8 @@ def hinf_closed_loop() -> FigureData:
 
 
 def cltr_closed_loops() -> FigureData:
-    """Fig. 4.20: σ̄ of the designed T_cs and the recovered T_c (w → z) with ‖T_c − T_cs‖∞."""
-    design = hydraulic_designs().cltr
+    """Fig. 4.20: σ̄ of the thesis's T_cs and its recovered T_c (w → z), with ‖T_c − T_cs‖∞."""
+    design = hydraulic_designs().thesis_cltr
     arrays = {"T_cs": singular_values(design.state_feedback_loop, OMEGA_4_3)[:, 0],
               "T_c": singular_values(design.closed_loop, OMEGA_4_3)[:, 0],
               "level": floats(design.gamma)}
@@ -283,7 +355,7 @@ def comparison_4_3_5() -> FigureData:
     """Section 4.3.5: closed-loop bandwidths and compensator orders of the three designs."""
     designs = hydraulic_designs()
     arrays = {}
-    for name in ("lqg", "hinf", "cltr"):
+    for name in ("lqg", "hinf", "cltr", "thesis_cltr"):
         _, T = designs.sensitivities(name)
         arrays[f"{name}_bandwidth"] = floats(bandwidth(T))
         arrays[f"{name}_T_at_30"] = floats(np.abs(frequency_response(T, [30.0])[0, 0, 0]))
@@ -293,8 +365,9 @@ def comparison_4_3_5() -> FigureData:
     arrays["common_order"] = floats(orders[0] if len(set(orders)) == 1 else np.nan)
     return FigureData(name="ch4_hydraulic_comparison", title="Section 4.3.5 Comparison between "
                       "the designs", arrays=arrays,
-                      tolerances={"hinf_bandwidth": GAMMA_TOL, "cltr_bandwidth": GAMMA_TOL,
-                                  "hinf_T_at_30": GAMMA_TOL, "cltr_T_at_30": GAMMA_TOL})
+                      tolerances={f"{name}_{key}": GAMMA_TOL for name in ("hinf", "cltr",
+                                                                          "thesis_cltr")
+                                  for key in ("bandwidth", "T_at_30")})
 
 
 def hydraulic_lqg_puzzle() -> FigureData:
@@ -331,44 +404,59 @@ def hydraulic_lqg_puzzle() -> FigureData:
 
 
 def hydraulic_cltr_puzzle() -> FigureData:
-    """The printed H∞/CLTR K_c of section 4.3.4 by the thesis's own procedure, on Table 4.2.
+    """The printed H∞/CLTR gains of section 4.3.4 and Table 4.3 by the thesis's own procedure.
 
-    The recipe: Table 4.2's plant (with its recorded correction, W₁ = 24/(s + .001)),
-    the toolbox's level γ = 1, Q = I, and ε by step (4) of section 2.6.2 — decades
-    from ε = 1 downward, stopping at the first with X > 0 (``eps_decade``). The
-    realization is fixed by the table, so the gain is compared entry by entry:
-    ``direction`` is K_c/K_c(5) against the printed K_c/K_c(5) (entries 2–5;
-    the first is printed with one digit), ``scale`` the printed K_c(5) over ours.
-    The scale of a gain taken at the first ε with X > 0 sits where X blows up, so
-    ``scale_spread`` repeats the recipe on 40 plants whose Table 4.2 entries are
-    moved uniformly within half a unit of their printed digit (5th, 50th, 95th
-    percentiles). Both printed gains (4.3.4 and Table 4.3's −C_K) are compared.
+    The recipe, on Table 4.2's plant (with its recorded correction, W₁ =
+    24/(s + .001)): Q = I, ε by step (4) of section 2.6.2 — decades from ε = 1
+    down, the first with X > 0 (``eps_decade``) — and the toolbox-run gain
+    K_c = (1/ε)B_HᵀX (:func:`toolbox_run_gain`). The level γ is not printed:
+    step (5) asks for γ below the specified level (the toolbox's 1), and γ is
+    read from the gain's largest entry (:func:`read_level`, ``*_gamma``). The
+    realization is fixed by the table, so the other four entries are then
+    compared entry by entry, in half units of their printed digit
+    (``*_excess``). ``*_excess_half_gain`` repeats the comparison with the
+    printed (2.6.2-2), ½(1/ε)B_HᵀX, at its own read level: the factor is decided
+    by the direction of the gain, not by its scale. ``*_excess_spread`` is the
+    largest excess over the four entries on 40 plants whose Table 4.2 entries
+    are moved uniformly within half a unit of their printed digit (5th, 50th,
+    95th percentiles), the spread the printed inputs' rounding causes.
     """
     plant = thesis_table_4_2_plant()
-    gain, decade = thesis_procedure_gain(plant)
-    targets = {"printed": printed(SOURCE, "cltr_Kc").values,
-               "table_4_3": -printed(SOURCE, "table_4_3_CK").values}
-    arrays: dict[str, np.ndarray] = {"Kc": gain, "eps_decade": floats(decade)}
-    for name, target in targets.items():
-        arrays[f"{name}_direction_difference"] = floats(np.max(np.abs(
-            (gain[1:] / gain[-1]) / (target[1:] / target[-1]) - 1.0)))
-        arrays[f"{name}_scale"] = floats(target[-1] / gain[-1])
-        T = plant.state_feedback_closed_loop(target[None, :])
+    targets = {"printed": (printed(SOURCE, "cltr_Kc"), 1.0),
+               "table_4_3": (printed(SOURCE, "table_4_3_CK"), -1.0)}
+    arrays: dict[str, np.ndarray] = {"eps_decade": floats(toolbox_run_gain(plant, 1.0)[1])}
+    for name, (value, sign) in targets.items():
+        largest = sign * value.values[-1]
+        for suffix, factor in (("", 1.0), ("_half_gain", 0.5)):
+            gamma = read_level(plant, largest, factor)
+            gain = factor * toolbox_run_gain(plant, gamma)[0]
+            excess = np.abs(sign * gain - value.values) / value.half_units
+            arrays[f"{name}_gamma{suffix}"] = floats(gamma)
+            arrays[f"{name}_excess{suffix}"] = excess
+            if factor == 1.0:
+                arrays[f"{name}_gain"] = sign * gain
+        T = plant.state_feedback_closed_loop(sign * value.values[None, :])
         arrays[f"{name}_state_feedback_level"] = floats(hinf_norm(T).norm)
-    arrays["scale_spread"] = np.percentile(_rounding_scales(plant), [5.0, 50.0, 95.0])
+        arrays[f"{name}_excess_spread"] = np.percentile(
+            _rounding_excess(plant, value, sign), [5.0, 50.0, 95.0])
     return FigureData(name="ch4_hydraulic_cltr_puzzle", title="Section 4.3.4: the printed H∞/CLTR "
-                      "gain by the thesis's procedure", arrays=arrays,
-                      tolerances={"Kc": 1e-6, "printed_scale": 1e-6, "table_4_3_scale": 1e-6,
-                                  "printed_direction_difference": 1e-5,
-                                  "table_4_3_direction_difference": 1e-5,
-                                  "scale_spread": 1e-6})
+                      "gains by the thesis's procedure", arrays=arrays,
+                      tolerances={key: 1e-4 for key in arrays
+                                  if "excess" in key or key.endswith("gain")})
 
 
-def thesis_procedure_gain(plant: GeneralizedPlant, level: float = 1.0) -> tuple[np.ndarray, int]:
-    """K_c of (2.6.2-2) at ``level`` with Q = I and ε from step (4): the first decade with X > 0.
+def toolbox_run_gain(plant: GeneralizedPlant, level: float) -> tuple[np.ndarray, int]:
+    """K_c = (1/ε)B_HᵀX at ``level`` with Q = I and ε from step (4): the first decade with X > 0.
 
-    Returns the gain and k of ε = 10⁻ᵏ. Raises RiccatiError if no decade down
-    to 10⁻¹⁴ gives X > 0.
+    Twice the gain (2.6.2-2) prints for D₁₂ = 0, K_c = (1/2ε)ΦᵀΦB_HᵀX: both
+    printed gains of this example have the direction of this one to their
+    printed digits and the printed formula's does not (``*_excess_half_gain``
+    of :func:`hydraulic_cltr_puzzle`). Returns the gain and k of ε = 10⁻ᵏ.
+
+    Raises
+    ------
+    RiccatiError
+        If no decade from ε = 1 to 10⁻¹⁴ gives X > 0.
     """
     data = zhou_khargonekar_data(plant, level)
     for k in range(15):
@@ -376,26 +464,42 @@ def thesis_procedure_gain(plant: GeneralizedPlant, level: float = 1.0) -> tuple[
             Kc, _ = solve_at(plant, data, 10.0**-k, np.eye(plant.n))
         except RiccatiError:
             continue
-        return Kc.ravel(), k
+        return 2.0 * Kc.ravel(), k
     raise RiccatiError(f"(2.6.2-1) has no X > 0 at γ = {level} for ε = 1 … 1e-14")
 
 
-def _rounding_scales(plant: GeneralizedPlant, trials: int = 40) -> np.ndarray:
-    """The printed K_c(5) over the recipe's K_c(5) on plants moved within Table 4.2's rounding."""
+def read_level(plant: GeneralizedPlant, largest_entry: float, factor: float = 1.0) -> float:
+    """The γ near 1 at which ``factor`` × the toolbox-run gain's last entry is ``largest_entry``.
+
+    The step-(4) ε is 10⁻⁴ from γ ≈ 0.9991 to beyond 1.01, and near γ = 1 the
+    gain's scale grows by about a factor of two per 10⁻⁴ of γ, so a printed
+    gain's largest entry fixes γ to about six digits. Brent's method on
+    [0.9992, 1.0005].
+    """
+    def mismatch(level: float) -> float:
+        return float(np.log(largest_entry / (factor * toolbox_run_gain(plant, level)[0][-1])))
+    return float(brentq(mismatch, 0.9992, 1.0005, xtol=1e-13))
+
+
+def _rounding_excess(plant: GeneralizedPlant, value: object, sign: float,
+                     trials: int = 40) -> np.ndarray:
+    """The recipe's largest excess (entries 1–4) on plants moved within Table 4.2's rounding."""
     rng = np.random.default_rng(0)
     A, C1, C2 = (printed(SOURCE, key) for key in ("table_4_2_A", "table_4_2_C1", "table_4_2_C2"))
-    target = printed(SOURCE, "cltr_Kc").values[-1]
 
-    def moved(value: object) -> np.ndarray:
-        shape = np.shape(value.text)
-        step = value.half_units.reshape(shape) * rng.uniform(-1.0, 1.0, shape)
-        return value.values.reshape(shape) + step * (value.values.reshape(shape) != 0)
-    scales = []
+    def moved(table: object) -> np.ndarray:
+        shape = np.shape(table.text)
+        step = table.half_units.reshape(shape) * rng.uniform(-1.0, 1.0, shape)
+        return table.values.reshape(shape) + step * (table.values.reshape(shape) != 0)
+    excess = []
     for _ in range(trials):
         moved_plant = GeneralizedPlant(A=moved(A), B1=plant.B1, B2=plant.B2, C1=moved(C1),
                                        C2=moved(C2).reshape(1, -1), D21=plant.D21)
-        scales.append(target / thesis_procedure_gain(moved_plant)[0][-1])
-    return np.array(scales)
+        gamma = read_level(moved_plant, sign * value.values[-1])
+        gain = toolbox_run_gain(moved_plant, gamma)[0]
+        excess.append(float(np.max(np.abs(sign * gain - value.values)[:-1]
+                                   / value.half_units[:-1])))
+    return np.array(excess)
 
 
 def _times_mirror(p: np.ndarray) -> np.ndarray:
@@ -423,12 +527,12 @@ def _hinf_t() -> FigureData:
 
 
 def _cltr_s() -> FigureData:
-    return _sensitivity_figure("fig_4_21", "cltr", 0,
+    return _sensitivity_figure("fig_4_21", "thesis_cltr", 0,
                                "Fig. 4.21 Sensitivity function and W₁⁻¹ (H∞/CLTR)")
 
 
 def _cltr_t() -> FigureData:
-    return _sensitivity_figure("fig_4_22", "cltr", 1,
+    return _sensitivity_figure("fig_4_22", "thesis_cltr", 1,
                                "Fig. 4.22 Complementary sensitivity function and W₂⁻¹ (H∞/CLTR)")
 
 

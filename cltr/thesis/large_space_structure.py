@@ -275,6 +275,7 @@ def appendix_b() -> FigureData:
         name="appendix_b", title="Appendix B: the augmented plant and the H∞ compensator",
         arrays={"order": floats([P.n, designs.hinf.controller.nstates]),
                 "D12_W2_block": P.D12[2:],
+                "D12_W2_row_1": P.D12[2],
                 "thesis_Kf_minus_B1": floats(np.abs(Kf[1:] - B1).max()),
                 "thesis_Bk_minus_B1": floats(np.abs(Bk[1:] - B1).max()),
                 "Ak_largest": floats(np.abs(designs.hinf.controller.A).max()),

@@ -4,8 +4,9 @@ For each scorecard item that is a figure or a table (or those named with
 ``--only``), the figure data is recomputed, its curves are written as CSV and
 drawn as PNG and PDF (tables: CSV and a rendering of the arrays), and the
 item's reference check runs. The command prints one line per item, ends with
-the scorecard counts, and exits with status 1 if any item the scorecard marks
-*reproduced* (or *reproduced in shape*) no longer passes its check.
+the scorecard counts, and exits with status 1 if any item the scorecard does
+not mark *deviates* (a reproduced number, or a figure whose stated properties
+hold) no longer passes its check.
 """
 
 from __future__ import annotations
@@ -142,7 +143,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     entries = load_scorecard()
     if args.list:
         for entry in select(entries, []):
-            print(f"{short_id(entry):<8} {entry.status:<20} {entry.title}")
+            print(f"{short_id(entry):<8} {entry.status:<16} {entry.design or '':<10} "
+                  f"{entry.title}")
         return 0
     plt.switch_backend("Agg")              # files only, no window
     items = select(entries, args.only)
@@ -158,9 +160,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         check = check_reference(data)
         agreement = entry.printed_agreement(data)
         ok = check.passed and (agreement is None or agreement.reproduced)
-        if entry.status.startswith("reproduced") and not ok:
+        if entry.status != "deviates" and not ok:
             failures.append(entry.id)
-        print(f"[{number:2d}/{len(items)}] {entry.id:<12} {entry.status:<20} "
+        print(f"[{number:2d}/{len(items)}] {entry.id:<12} {entry.status:<16} "
               f"reference {'ok' if ok else 'CHANGED'}  ({time.perf_counter() - start:.1f} s) "
               f"→ {args.out / data.name}.{{png,pdf,csv}}", flush=True)
     tally = ", ".join(f"{status}: {count}" for status, count in counts(entries).items())

@@ -1,17 +1,20 @@
 """The reproduction scorecard: one entry per thesis figure, table and printed number.
 
-``data/scorecard.yaml`` holds the entries; each has a ``status`` from DESIGN.md
-(*reproduced*, *reproduced in shape*, *deviates*, *not yet*), the measured
-difference and a one-line reason. An entry marked reproduced names, in
-``check``, the ``cltr.thesis.reference.FIGURES`` entry whose reference check must
-keep passing. An entry for a printed number also names, in ``printed``, the
-transcription (``file:key`` of ``data/thesis/``) and, in ``computed``, the array
-of that figure that must round to it; :func:`verify` runs both checks, so a
-number that stops reproducing fails the tests.
+``data/scorecard.yaml`` holds the entries. Each has a ``status`` from
+:data:`STATUSES`, which says exactly what was checked, the measured difference
+and a one-line reason. A *reproduced* entry names its ``recipe`` and, in
+``check``, the ``cltr.thesis.reference.FIGURES`` entry whose reference check
+must keep passing; an entry for a printed number also names, in ``printed``,
+the transcription (``file:key`` of ``data/thesis/``) and, in ``computed``, the
+array of that figure that must round to it. :func:`verify` runs both checks,
+so a number that stops reproducing fails the tests. :func:`circular_corrections`
+finds transcription corrections whose only evidence is the number a
+reproduced entry is then compared with.
 """
 
 from __future__ import annotations
 
+import html
 from collections import Counter
 from dataclasses import dataclass
 
@@ -20,12 +23,35 @@ import yaml
 from cltr.errors import CLTRError
 from cltr.thesis.data_paths import data_dir
 from cltr.thesis.figure_data import FigureData
-from cltr.thesis.printed import PrintedAgreement, compare_printed, printed
+from cltr.thesis.printed import PrintedAgreement, compare_printed, printed, printed_file
 from cltr.thesis.reference import FIGURES, check_reference
 
-__all__ = ["STATUSES", "ScorecardEntry", "counts", "load_scorecard", "markdown_table", "verify"]
+__all__ = ["CAUSES", "EVIDENCE_KINDS", "STATUSES", "ScorecardEntry", "circular_corrections",
+           "counts", "load_scorecard", "markdown_table", "overview_html", "verify"]
 
-STATUSES = ("reproduced", "reproduced in shape", "deviates", "not yet")
+#: The status words and what each says was checked.
+STATUSES: dict[str, str] = {
+    "reproduced": "a printed result recomputed from the thesis's inputs, at the printed "
+                  "precision (or within the measured spread that the rounding of its printed "
+                  "inputs causes); the recipe names every parameter the thesis does not print",
+    "input": "what a design starts from — a printed plant, weight or matrix, used as given; "
+             "using it reproduces nothing",
+    "by construction": "a count or identity that follows from the method (a compensator's "
+                       "order, K_f = B₁) and cannot fail",
+    "properties hold": "a figure: the properties its text states, measured on our design; the "
+                       "curves themselves cannot be compared (the OCR copy has no images), and "
+                       "the design is the thesis's (its gains match the printed ones) or a "
+                       "substitute, as the row says",
+    "deviates": "the measured difference from what the thesis prints or states, with its cause",
+}
+#: The causes a *deviates* entry may give.
+CAUSES = ("damaged beyond recovery", "inconsistent with another printed number", "different run",
+          "definition differs", "thesis's claim fails", "not established")
+#: The kinds of evidence a transcription correction may rest on; "fitted to" is recorded but
+#: is not evidence by itself.
+EVIDENCE_KINDS = ("external source", "another printed number", "structural identity",
+                  "dimensions", "fitted to")
+DESIGNS = ("thesis", "substitute")
 
 
 @dataclass(frozen=True)
@@ -35,16 +61,21 @@ class ScorecardEntry:
     id: str
     kind: str
     title: str
-    page: int | None
     example: str
-    issue: int | None
     status: str
-    measured: str | None
     reason: str
+    page: int | None = None
+    issue: int | None = None
+    measured: str | None = None
     check: str | None = None
     printed: str | None = None
     computed: str | None = None
     note: str | None = None
+    design: str | None = None
+    design_note: str | None = None
+    recipe: str | None = None
+    cause: str | None = None
+    compares: list[str] | None = None
 
     def printed_agreement(self, data: FigureData | None = None) -> PrintedAgreement | None:
         """How the computed array compares with the printed value (None if no printed value).
@@ -58,6 +89,29 @@ class ScorecardEntry:
         return compare_printed(data.arrays[self.computed], printed(name, key))
 
 
+def _validate(entry: ScorecardEntry) -> None:
+    """Refuse an entry whose fields do not support its status."""
+    if entry.status not in STATUSES:
+        raise CLTRError(f"{entry.id}: unknown status {entry.status!r} (one of {tuple(STATUSES)})")
+    if entry.kind == "figure" and entry.status in ("reproduced", "input", "by construction"):
+        raise CLTRError(f"{entry.id}: a figure is {'properties hold'!r} or deviates")
+    if entry.status == "reproduced" and entry.check is None:
+        raise CLTRError(f"{entry.id}: marked reproduced without a check that proves it")
+    if entry.status == "reproduced" and not entry.recipe:
+        raise CLTRError(f"{entry.id}: marked reproduced without its recipe")
+    if entry.check is not None and entry.check not in FIGURES:
+        raise CLTRError(f"{entry.id}: check {entry.check!r} is not a known figure")
+    if (entry.printed is None) != (entry.computed is None):
+        raise CLTRError(f"{entry.id}: printed and computed must be given together")
+    if entry.status == "deviates" and not entry.measured:
+        raise CLTRError(f"{entry.id}: marked deviates without the measured difference")
+    if entry.status == "deviates" and entry.cause not in CAUSES:
+        raise CLTRError(f"{entry.id}: marked deviates without a cause from {CAUSES}")
+    if entry.kind == "figure" and (entry.design not in DESIGNS or not entry.design_note):
+        raise CLTRError(f"{entry.id}: a figure says whether it draws the thesis's design or a "
+                        "substitute (design, design_note)")
+
+
 def load_scorecard() -> list[ScorecardEntry]:
     """Read and validate ``data/scorecard.yaml``.
 
@@ -65,7 +119,8 @@ def load_scorecard() -> list[ScorecardEntry]:
     ------
     CLTRError
         On an unknown status, a duplicate id, a reproduced entry without a
-        ``check``, or a ``check`` that names no figure.
+        ``check`` or a ``recipe``, a deviation without its measurement or cause,
+        a figure without its design, or a ``check`` that names no figure.
 
     Examples
     --------
@@ -77,20 +132,50 @@ def load_scorecard() -> list[ScorecardEntry]:
     entries = [ScorecardEntry(**item) for item in raw]
     seen: set[str] = set()
     for entry in entries:
-        if entry.status not in STATUSES:
-            raise CLTRError(f"{entry.id}: unknown status {entry.status!r} (one of {STATUSES})")
         if entry.id in seen:
             raise CLTRError(f"{entry.id}: listed twice in the scorecard")
         seen.add(entry.id)
-        if entry.status.startswith("reproduced") and entry.check is None:
-            raise CLTRError(f"{entry.id}: marked {entry.status} without a check that proves it")
-        if entry.check is not None and entry.check not in FIGURES:
-            raise CLTRError(f"{entry.id}: check {entry.check!r} is not a known figure")
-        if (entry.printed is None) != (entry.computed is None):
-            raise CLTRError(f"{entry.id}: printed and computed must be given together")
-        if entry.status == "deviates" and not entry.measured:
-            raise CLTRError(f"{entry.id}: marked deviates without the measured difference")
+        _validate(entry)
     return entries
+
+
+def circular_corrections(entries: list[ScorecardEntry]) -> list[str]:
+    """Corrections of the transcriptions that rest only on the number they help reproduce.
+
+    Every recorded correction must list its ``evidence``, each item of a kind in
+    :data:`EVIDENCE_KINDS`. For every printed value a reproduced entry compares
+    (its ``printed`` and ``compares`` keys), each correction in the same
+    transcription must keep at least one item once the "fitted to" items and
+    the items that use that very value are set aside: otherwise the correction
+    was chosen by the number it is then said to reproduce. Returns
+    ``file:key: why`` strings (empty when nothing is circular).
+    """
+    compared: set[tuple[str, str]] = set()
+    for entry in entries:
+        if entry.status == "reproduced":
+            keys = ([entry.printed] if entry.printed else []) + list(entry.compares or [])
+            compared |= {tuple(key.split(":")) for key in keys}
+    problems = []
+    for path in sorted((data_dir() / "thesis").glob("*.yaml")):
+        name = path.stem
+        for key, value in printed_file(name)["values"].items():
+            if "correction" not in value:
+                continue
+            evidence = value.get("evidence") or []
+            kinds = [item.get("kind") for item in evidence]
+            if not evidence or any(kind not in EVIDENCE_KINDS for kind in kinds):
+                problems.append(f"{name}:{key}: evidence missing or of an unknown kind {kinds}")
+                continue
+            if all(item["kind"] == "fitted to" for item in evidence):
+                problems.append(f"{name}:{key}: its only evidence is a fit")
+                continue
+            for file, reproduced in sorted(compared):
+                standing = [item for item in evidence if item["kind"] != "fitted to"
+                            and reproduced not in item.get("uses", [])]
+                if file == name and not standing:
+                    problems.append(f"{name}:{key}: its only evidence is {reproduced}, which "
+                                    "the scorecard marks reproduced")
+    return problems
 
 
 def counts(entries: list[ScorecardEntry]) -> dict[str, int]:
@@ -107,7 +192,7 @@ def verify(entries: list[ScorecardEntry]) -> dict[str, bool]:
     """
     results = {}
     for entry in entries:
-        if entry.status.startswith("reproduced"):
+        if entry.status == "reproduced":
             data = FIGURES[entry.check]()
             agreement = entry.printed_agreement(data)
             results[entry.id] = (check_reference(data).passed
@@ -115,12 +200,56 @@ def verify(entries: list[ScorecardEntry]) -> dict[str, bool]:
     return results
 
 
+def _short(entry: ScorecardEntry) -> str:
+    """The entry's measurement, cut to its first clause for a compact row."""
+    text = entry.measured or entry.reason
+    first = text.split("; ")[0]
+    return first if len(first) <= 110 else first[:107].rstrip() + "…"
+
+
 def markdown_table(entries: list[ScorecardEntry]) -> str:
-    """The scorecard as a Markdown table, one row per entry."""
-    lines = ["| item | title | page | example | status | measured | reason |",
-             "|---|---|---|---|---|---|---|"]
+    """The scorecard as a compact Markdown table, one row per entry (no long evidence)."""
+    lines = ["| item | status | design | measured |", "|---|---|---|---|"]
     for e in entries:
-        page = "" if e.page is None else str(e.page)
-        lines.append(f"| {e.id} | {e.title} | {page} | {e.example} | {e.status} | "
-                     f"{e.measured or ''} | {e.reason} |")
+        design = e.design or ""
+        lines.append(f"| {e.id} | {e.status} | {design} | {_short(e)} |")
     return "\n".join(lines)
+
+
+def _examples(entries: list[ScorecardEntry]) -> list[str]:
+    """The examples in order of first appearance, without the method after the comma."""
+    seen: list[str] = []
+    for entry in entries:
+        name = entry.example.split(",")[0]
+        if name not in seen:
+            seen.append(name)
+    return seen
+
+
+STATUS_COLOURS = {"reproduced": "#1a7f37", "input": "#6e7781", "by construction": "#8c959f",
+                  "properties hold": "#0969da", "deviates": "#cf222e"}
+
+
+def overview_html(entries: list[ScorecardEntry]) -> str:
+    """A coloured status matrix: one line per example, one square per item, with the counts.
+
+    Each square is titled with its item id and status (hover to read); the
+    legend repeats the counts per status.
+    """
+    def square(entry: ScorecardEntry) -> str:
+        colour = STATUS_COLOURS[entry.status]
+        label = html.escape(f"{entry.id}: {entry.status}")
+        return (f'<span title="{label}" style="display:inline-block;width:1.1em;height:1.1em;'
+                f'margin:1px;background:{colour};border-radius:2px"></span>')
+    rows = []
+    for example in _examples(entries):
+        items = [e for e in entries if e.example.split(",")[0] == example]
+        rows.append(f"<tr><td>{html.escape(example)}</td><td>"
+                    + "".join(square(e) for e in items) + "</td></tr>")
+    legend = " ".join(
+        f'<span style="white-space:nowrap"><span style="display:inline-block;width:0.9em;'
+        f'height:0.9em;background:{STATUS_COLOURS[status]};border-radius:2px"></span> '
+        f"{html.escape(status)}: {number}</span>"
+        for status, number in counts(entries).items())
+    return ('<table class="scorecard-overview"><thead><tr><th>example</th><th>items</th></tr>'
+            "</thead><tbody>" + "".join(rows) + f"</tbody></table><p>{legend}</p>")

@@ -55,3 +55,6 @@ values:
     line: 1907
     raw: "K_{f} = [9.9920 \\times 10^{8} \\quad 3.1735 \\times 10^{6} \\quad 5.0386 \\times 10^{3} \\quad 4.000]^{7}"
     correction: the trailing superscript 7 is the transpose T
+    evidence:
+      - kind: dimensions
+        detail: "the KBF gain of a 4-state SISO plant is a 4 × 1 column: the superscript is the transpose"

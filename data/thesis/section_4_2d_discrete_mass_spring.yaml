@@ -25,6 +25,12 @@ values:
     correction: >-
       printed "+2.6093z³": the sign is restored from (z − 1)²(z² − .6093z + .7788), whose
       quadratic factor the printed H repeats; the other coefficients are as printed
+    evidence:
+      - kind: structural identity
+        detail: "the ZOH of a plant with a double integrator has the factor (z − 1)²; with +2.6093 the printed quartic has no root at z = 1"
+      - kind: another printed number
+        detail: "the printed discrete H repeats the quadratic factor z² − .6093z + .7788"
+        uses: [H]
   H:
     printed: ["0", "1.0", "-.6093", ".7788"]
     where: section 4.2.2, LQR weight

@@ -33,6 +33,12 @@ values:
       ".4325 × 10^4" read as 4.4325 × 10^4 (a leading digit lost, as the '+' signs
       show the OCR misread the separators): the design that reproduces the other three
       entries to every digit gives 4.43246e4, and 0.4325e4 would be written 4.325e3.
+    evidence:
+      - kind: dimensions
+        detail: "0.4325 × 10⁴ would be written 4.325 × 10³; the '+' signs show that the OCR misread the separators, and a lost leading digit is the common damage of this copy"
+      - kind: fitted to
+        detail: "the design that reproduces the other three entries gives 4.43246e4"
+        uses: [lqg_Kf]
   table_4_1_C:
     printed: ["0", "0", "0", "9000"]
     where: Table 4.1, C of G_a(s) (A and B are lost in the OCR)
@@ -69,6 +75,12 @@ values:
       of s^3 + 30s^2 + 700s + 1000 needs it and Table 4.3's A_K(1,1) = -1.2394e4 =
       -30 - K_c(1) with K_c(1) = 1.2364e4 from C_K (both tables agree only with -30).
       Rows 2–5 are as printed.
+    evidence:
+      - kind: structural identity
+        detail: "row 1 of a companion-form s³ + 30s² + 700s + 1000 starts −30, −700"
+      - kind: another printed number
+        detail: "Table 4.3's A_K(1,1) = −1.2394e4 = A(1,1) − K_c(1) with K_c(1) = 1.2364e4 from its C_K; only −30 agrees"
+        uses: [table_4_3_AK, table_4_3_CK]
   table_4_2_C1:
     printed:
       - ["0", "0", "2.4000e1", "0", "0"]
@@ -87,6 +99,12 @@ values:
           state feedback on the Table 4.2 plant, gives ‖T_cs‖∞ = 0.99995 with 24 and 9.49
           with 240; the toolbox the thesis used fixes the level at 1 (it puts γ into W₁),
           so the table's own gain marks 24
+        uses: [table_4_3_CK]
+      - kind: another printed number
+        detail: >-
+          the printed H∞/CLTR gain of section 4.3.4 reaches ‖T_cs‖∞ = 1.00005 on the Table
+          4.2 plant with 24 and 9.478 with 240
+        uses: [cltr_Kc]
       - kind: external source
         detail: >-
           actdemo.m / josedemo.m (1988 Robust-Control Toolbox): "find a stabilizing
@@ -111,6 +129,15 @@ values:
       "0.350" read as .0350: every other entry is within 10 % of 1.1 × the gain that
       Table 4.3's C_K prints (-C_K = 10^8 [.000124 .0318 -.0121 -.138 4.08]), and
       .350 would be 11× off
+    evidence:
+      - kind: another printed number
+        detail: "every other entry is 1.10 × Table 4.3's −C_K = 10⁸[.000124 .0318 −.0121 −.138 4.08]; .350 would be 11× off"
+        uses: [table_4_3_CK]
+      - kind: dimensions
+        detail: >-
+          the other entries are printed as ".dddd" with four decimals (.0001, -.0134, -.1520,
+          4.5005); "0.350" has three and a leading zero, the trace of ".0350" with its point
+          misread
   cltr_Kf:
     printed: ["0", "0", "1", "0", "0"]
     where: section 4.3.4, K_f = B_1
@@ -127,6 +154,9 @@ values:
     line: 2131
     raw: "| | -1.2394e+004 1.0000e+000 | -3.1781e+006 -5.5737e-032 | ..."
     correction: the first printed line interleaves rows 1 and 2 (OCR of a two-line cell)
+    evidence:
+      - kind: dimensions
+        detail: "A_K is 5 × 5: the first printed line holds ten numbers, two per cell"
   table_4_3_BK:
     printed: ["-6.6646e-19", "-4.3256e-19", "1.0000e0", "-2.1495e-17", "2.1037e-20"]
     where: Table 4.3, B_K

@@ -39,6 +39,9 @@ values:
     line: 2184
     raw: "$$A = \\begin{bmatrix} -1.8338e - 001 & 5.6447e - 001 & -1.9953e - 001"
     correction: the second block (lines 2187–2193) is read as columns 4–6
+    evidence:
+      - kind: dimensions
+        detail: "A is 6 × 6 and the first block holds three columns: the second block is columns 4–6"
   table_4_4_B1:
     printed: ["-2.4730e0", "-6.6997e-1", "2.1180e0", "1.2738e-1", "-9.5108e-2", "-1.9654e-3"]
     where: Table 4.4, B₁

@@ -85,6 +85,7 @@ values:
           the printed top block is close to q times a rotation, whose (2,1) entry is minus
           its (1,2) entry, printed −0.0118; 0.119 makes the block's singular values
           1.056 and 0.949 × 10¹⁰, 0.0119 gives 1.001 and 1.000 × 10¹⁰
+        uses: [lqg_Kf]
     note: >-
       (1,1) "1.001" also has three decimals and differs from (2,2) = 0.9999, which a
       rotation-like block repeats; it is kept as printed, since the lost digit cannot be
