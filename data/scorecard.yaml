@@ -42,7 +42,9 @@
   design: thesis
   design_note: the gains match the printed K_c and K_f (section 4.2.3), with the ρ = 800 and q = 10⁹ recorded
     on the 4.2 K_c and K_f rows
-  measured: min over ω of |1 + L⁻¹(jω)| / Δ(ω) = 1.063 > 1
+  measured: 'min over ω of abs(1 + L⁻¹(jω))/Δ(ω) = 1.0625 > 1, at ω = 1.414 rad/s (refined off the grid:
+    Brent on log ω between grid points, Δ maximized over the continuous (k, b) box by quasi-Newton from
+    the 11 × 9 grid (cltr.extrema); the 401-point grid says 1.0632)'
   reason: the stated property (the LQR loop is robustly stable for all admissible k, b) holds, with a
     6 % margin
   check: fig_4_3
@@ -56,7 +58,8 @@
   design: thesis
   design_note: the gains match the printed K_c and K_f (section 4.2.3), with the ρ = 800 and q = 10⁹ recorded
     on the 4.2 K_c and K_f rows
-  measured: '|KG − L|/|L| ≤ 0.0031 for ω ≤ 1 rad/s (0.32 at most, above crossover)'
+  measured: max abs(KG − L)/abs(L) = 0.0031 for ω ≤ 1 rad/s (0.317 at most, above crossover), refined
+    off the grid
   reason: the stated property (recovery perfect at low frequencies) holds
   check: fig_4_4
 - id: Fig. 4.5
@@ -98,11 +101,12 @@
   design_note: 'K_c matches the printed gain, but the estimator does not give the printed K(z) denominator
     (the thesis''s noise model is not stated): our K(z) is drawn, and the printed K(z) beside it where
     the text makes a claim about it'
-  measured: min over θ of abs(1 + L⁻¹)/l_m = 0.913 < 1, below one for 0.99 ≤ θ ≤ 1.43
+  measured: 'min over θ of abs(1 + L⁻¹)/l_m = 0.9134 < 1 at θ = 1.4147, below one for 0.9891 ≤ θ ≤ 1.4373
+    (refined off the grid: Brent on θ between grid points, Δ maximized over the continuous (k, b) box
+    by quasi-Newton from the 11 × 9 grid (cltr.extrema); band edges by Brent''s root finder)'
   cause: thesis's claim fails
-  reason: The thesis says the robust-stability condition holds. It fails in a narrow band around θ = √2,
-    the resonance of the lightly damped corner (k, b) = (2, 0.1), which a coarse frequency grid misses;
-    the corner family alone gives the same 0.913
+  reason: the thesis says the robust-stability condition holds; it fails in a band around θ = √2, the
+    resonance of the lightly damped corner (k, b) = (2, 0.1)
   check: fig_4_7
 - id: Fig. 4.8
   kind: figure
@@ -115,7 +119,7 @@
   design_note: 'K_c matches the printed gain, but the estimator does not give the printed K(z) denominator
     (the thesis''s noise model is not stated): our K(z) is drawn, and the printed K(z) beside it where
     the text makes a claim about it'
-  measured: the inverse return difference is below l_m for 0.99 ≤ θ ≤ 1.43 (min ratio 0.913)
+  measured: the inverse return difference is below l_m for 0.9891 ≤ θ ≤ 1.4373 (min ratio 0.9134, refined)
   cause: thesis's claim fails
   reason: 'as Fig. 4.7: the condition fails at the (2, 0.1) resonance'
   check: fig_4_8
@@ -130,8 +134,8 @@
   design_note: 'K_c matches the printed gain, but the estimator does not give the printed K(z) denominator
     (the thesis''s noise model is not stated): our K(z) is drawn, and the printed K(z) beside it where
     the text makes a claim about it'
-  measured: 'recovery incomplete, as the thesis says: sup over θ of abs(L − KG) = 0.291 (exact), up to
-    33 % of abs(1 + L)'
+  measured: 'recovery incomplete, as the thesis says: sup over θ of abs(L − KG) = 0.291 (exact H∞ norm),
+    up to 33.2 % of abs(1 + L) (refined maximum)'
   reason: G_o(z) has a zero at z = −6.10, so B(CB)⁻¹ is refused and a Kalman current estimator (q = 9.66)
     recovers only partly
   check: fig_4_9
@@ -146,7 +150,8 @@
   design_note: 'K_c matches the printed gain, but the estimator does not give the printed K(z) denominator
     (the thesis''s noise model is not stated): our K(z) is drawn, and the printed K(z) beside it where
     the text makes a claim about it'
-  measured: min over θ of abs(1 + (KG)⁻¹)/l_m = 0.707 with our K(z), 0.971 with the printed K(z)
+  measured: min over θ of abs(1 + (KG)⁻¹)/l_m = 0.7066 with our K(z), 0.9713 with the printed K(z) (both
+    refined)
   cause: thesis's claim fails
   reason: 'The thesis says K(z)G_o(z) satisfies the uncertainty requirement; neither compensator does
     at the (2, 0.1) resonance (a sufficient condition: the printed K(z) still stabilizes all 99 grid members)'
@@ -175,11 +180,11 @@
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
   status: properties hold
-  design: substitute
-  design_note: H = [1 0 0 0], ρ = 1/800 gives the printed K_f and the printed K_c's loop (0.047 %), but
-    not K_c's three small entries
+  design: thesis
+  design_note: the gains are the printed K_c and K_f of section 4.3.2 (Q = I, ρ = 1/800, q = 10⁷, Table
+    4.1's realization)
   measured: L(s) ≈ 28.28/s, 0 dB crossover 28.28 rad/s
-  reason: the design is the one that reproduces the printed K_f and K_c's loop (H = [1 0 0 0], ρ = 1/800)
+  reason: the text states no property of L beyond the specification; its crossover is measured
   check: fig_4_12
 - id: Fig. 4.13
   kind: figure
@@ -188,10 +193,11 @@
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
   status: properties hold
-  design: substitute
-  design_note: H = [1 0 0 0], ρ = 1/800 gives the printed K_f and the printed K_c's loop (0.047 %), but
-    not K_c's three small entries
-  measured: '|KG_a − L|/|L| ≤ 0.119 for ω ≤ 10 rad/s (q = 10⁷ as printed); faster roll-off above crossover'
+  design: thesis
+  design_note: the gains are the printed K_c and K_f of section 4.3.2 (Q = I, ρ = 1/800, q = 10⁷, Table
+    4.1's realization)
+  measured: max abs(KG_a − L)/abs(L) = 0.126 for ω ≤ 10 rad/s (refined; the 351-point grid says 0.119),
+    q = 10⁷ as printed; faster roll-off above crossover
   reason: the thesis states only that K G_a approaches L for the frequencies of interest
   check: fig_4_13
 - id: Fig. 4.14
@@ -201,9 +207,9 @@
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
   status: properties hold
-  design: substitute
-  design_note: H = [1 0 0 0], ρ = 1/800 gives the printed K_f and the printed K_c's loop (0.047 %), but
-    not K_c's three small entries
+  design: thesis
+  design_note: the gains are the printed K_c and K_f of section 4.3.2 (Q = I, ρ = 1/800, q = 10⁷, Table
+    4.1's realization)
   measured: ‖S‖∞ = 1.108
   reason: the thesis states that S is minimized; no number
   check: fig_4_14
@@ -214,10 +220,10 @@
   example: hydraulic actuator, continuous LQG/LTR, H∞, H∞/CLTR
   issue: 5
   status: properties hold
-  design: substitute
-  design_note: H = [1 0 0 0], ρ = 1/800 gives the printed K_f and the printed K_c's loop (0.047 %), but
-    not K_c's three small entries
-  measured: T bandwidth 28.28 rad/s, ‖T‖∞ = 1.000
+  design: thesis
+  design_note: the gains are the printed K_c and K_f of section 4.3.2 (Q = I, ρ = 1/800, q = 10⁷, Table
+    4.1's realization)
+  measured: T bandwidth 28.29 rad/s, ‖T‖∞ = 1.000
   reason: the text says the bandwidth is close to the desired 30 rad/s, which holds; section 4.3.5's 10
     rad/s does not (see the bandwidth row)
   check: fig_4_15
@@ -372,8 +378,8 @@
   status: properties hold
   design: thesis
   design_note: 'the gains are the printed K_c (every entry) and K_f (10 of 12 entries) of section 4.5.2:
-    ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰ on the toolbox''s model'
-  measured: 'σ̄/σ_ of L = 1.005 at 0.01 rad/s and 1.017 at 10⁶ rad/s: the two singular values coincide'
+    the toolbox demo''s model, ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰'
+  measured: 'σ̄/σ_ of L = 1.004 at 0.01 rad/s and 1.001 at 10⁶ rad/s: the two singular values coincide'
   reason: The OCR copy has no plot images; the stated property holds with the reconstructed A_g and ρ
     fitted to the printed K_c
   check: fig_4_27
@@ -383,12 +389,16 @@
   page: 135
   example: large space structure, LQG/LTR, H∞, H∞/CLTR
   issue: 6
-  status: properties hold
+  status: deviates
   design: thesis
   design_note: 'the gains are the printed K_c (every entry) and K_f (10 of 12 entries) of section 4.5.2:
-    ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰ on the toolbox''s model'
-  measured: σ̄(L − KG)/σ̄(L) ≤ 0.17 below 10³ rad/s
-  reason: The OCR copy has no plot images; KG approximates L below crossover, as stated
+    the toolbox demo''s model, ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰'
+  measured: 'with the printed K_c and K_f themselves (and with ours, which reproduce them) σ(KG_α) is
+    21 dB below σ(L) at low frequency: σ̄(L − KG)/σ̄(L) = 0.918 up to 100 rad/s, 1.0007 at most below
+    10³ rad/s (refined)'
+  cause: thesis's claim fails
+  reason: the thesis says KG_α approximates L; its printed K_f's plant rows (≈ 4·10⁷, the Ξ = 10¹⁵I term)
+    keep the filter from recovering a relative-degree-2 loop — with Ξ = 0 the gap is 0.19
   check: fig_4_28
 - id: Fig. 4.29
   kind: figure
@@ -399,9 +409,9 @@
   status: properties hold
   design: thesis
   design_note: 'the gains are the printed K_c (every entry) and K_f (10 of 12 entries) of section 4.5.2:
-    ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰ on the toolbox''s model'
-  measured: ‖S‖∞ = 1.154
-  reason: The OCR copy has no plot images; the thesis states no numbers for this curve
+    the toolbox demo''s model, ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰'
+  measured: ‖S‖∞ = 1.265; ‖W₁S‖∞ = 48.7 (the LQG/LTR design is not built to W₁)
+  reason: the text states only that S is minimized
   check: fig_4_29
 - id: Fig. 4.30
   kind: figure
@@ -412,9 +422,9 @@
   status: properties hold
   design: thesis
   design_note: 'the gains are the printed K_c (every entry) and K_f (10 of 12 entries) of section 4.5.2:
-    ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰ on the toolbox''s model'
-  measured: ‖T‖∞ = 1.0003, −3 dB bandwidth 2036 rad/s (the thesis's 300 rad/s is the comparison row)
-  reason: The OCR copy has no plot images
+    the toolbox demo''s model, ρ = 3·10⁻⁷, Ξ = 10¹⁵I, r = 10²⁰'
+  measured: '‖T‖∞ = 1.003, −3 dB bandwidth 239 rad/s; ‖W₂T‖∞ = 0.087 (refined): T is below W₂⁻¹ everywhere'
+  reason: the stated property (the robustness bound W₂⁻¹ holds for T) holds
   check: fig_4_30
 - id: Fig. 4.31
   kind: figure
@@ -426,7 +436,7 @@
   design: substitute
   design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: 'optimal level ‖[W₁S; W₂T]‖∞ = 0.927 at γ = 1.5: the closed loop is below one'
+  measured: 'optimal level ‖[W₁S; W₂T]‖∞ = 0.928 at γ = 1.5: the closed loop is below one'
   reason: The OCR copy has no plot images; the stated property (closed-loop singular values almost one)
     holds
   check: fig_4_31
@@ -440,7 +450,7 @@
   design: substitute
   design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: '‖W₁S‖∞ = 0.927 = the level: S pushed against W₁⁻¹'
+  measured: '‖W₁S‖∞ = 0.928 = the level: S pushed against W₁⁻¹'
   reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_32
 - id: Fig. 4.33
@@ -452,7 +462,7 @@
   design: substitute
   design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: ‖T‖∞ = 1.149, bandwidth 2525 rad/s
+  measured: ‖T‖∞ = 1.150, bandwidth 2530 rad/s
   reason: The OCR copy has no plot images; T stays under W₂⁻¹ at high frequency
   check: fig_4_33
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
@@ -465,7 +475,7 @@
   design: substitute
   design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: 'perfect recovery: ‖T_c − T_cs‖∞/‖T_cs‖∞ = 2.0e-7 at level 0.927'
+  measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 0 (exact, the 2n-state error system) at level 0.927'
   reason: The OCR copy has no plot images; the stated property (identical curves) holds
   check: fig_4_34
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
@@ -491,7 +501,7 @@
   design: substitute
   design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: ‖T‖∞ = 1.149, bandwidth 2525 rad/s
+  measured: ‖T‖∞ = 1.149, bandwidth 2526 rad/s
   reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_36
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
@@ -538,7 +548,7 @@
   reason: the table is the H∞/CLTR compensator of 4.3.4 (B_K = K_f = e₃), not the toolbox's H∞ controller
     the text announces; it is a second run of the same procedure at a slightly higher γ than the printed
     K_c
-  check: ch4_hydraulic_cltr_puzzle
+  check: table_4_3
   compares:
   - section_4_3_hydraulic:table_4_3_CK
 - id: 4.2 K_c
@@ -604,14 +614,17 @@
   title: LQR gain K_c = [28.2905 .1750 −3.8196 −6.1719]
   example: hydraulic actuator, LQG/LTR
   issue: 5
-  status: deviates
-  measured: 'H = [1 0 0 0], ρ = 1/800 gives [28.2843 0 0 0]: first entry 2.2e-4 off, loop |L| within 0.047
-    % of the printed gain''s'
-  cause: not established
-  reason: spectral factorization of the printed gain's return difference gives h(s) with roots within
-    0.01 of the plant poles, i.e. H ≈ √800·[1 0 0 0]/√ρ; the small entries are below what the printed
-    design can determine
+  status: reproduced
+  measured: every entry within 0.86 half units of the printed digit; the earlier reading Q = HᵀH with
+    H = [1 0 0 0] misses the three small entries by 3500–123 000 half units
+  recipe: Table 4.1's realization (integrator state first), Q = I, R = ρ = 1/800 (neither printed; the
+    spectral factorization of the printed gain's return difference puts √800 = 28.2843 on the integrator
+    state)
+  reason: the small entries were called solver residue before; they are the other three states' unit weights
+    of Q = I
   check: ch4_hydraulic_puzzle
+  printed: section_4_3_hydraulic:lqg_Kc
+  computed: Kc
 - id: 4.3 LQG K_f
   kind: number
   title: KBF gain K_f = [1.0e7 4.4325e4 109.0398 .1557]ᵀ
@@ -956,9 +969,10 @@
   example: large space structure, comparison
   issue: 6
   status: deviates
-  measured: '−3 dB bandwidths of σ̄(T): 2530 (H∞), 2526 (H∞/CLTR), 239 rad/s (LQG/LTR, the design whose
-    gains reproduce the printed ones; the thesis says 300)'
+  measured: '−3 dB bandwidths of σ̄(T): 2530 (H∞), 2526 (H∞/CLTR), 239 rad/s (LQG/LTR with the printed
+    gains; the thesis says 300)'
   cause: definition differs
-  reason: 2000 rad/s is the W₂⁻¹ crossover, the specification; the LQG/LTR 239 rad/s is near the thesis's
-    300, read off a plot
+  reason: 2000 rad/s is the W₂⁻¹ crossover, the specification, not the −3 dB point; the LQG/LTR design
+    whose gains reproduce the printed ones is slow because its K_f does not recover L (Fig. 4.28), consistent
+    with the thesis's 300 rad/s read off its plot
   check: ch4_lss_comparison

@@ -23,8 +23,14 @@ from scipy.optimize import minimize_scalar
 
 from cltr.discrete import DiscreteLQGLTR, discrete_lqg_ltr, discrete_lqr
 from cltr.discrete import multiplicative_uncertainty_bound as bound_over
+from cltr.extrema import (
+    largest_loop_gap,
+    margin_function,
+    refined_extremum,
+    threshold_crossings,
+)
 from cltr.lti import frequency_response, is_stable
-from cltr.thesis.double_mass_spring import FAMILY, MASS_SPRING_RHO, STEP_CASES
+from cltr.thesis.double_mass_spring import BOX, FAMILY, MASS_SPRING_RHO, STEP_CASES
 from cltr.thesis.figure_data import FigureData, floats
 from cltr.thesis.plants import double_mass_spring, zoh_companion
 from cltr.thesis.printed import compare_printed, printed
@@ -41,6 +47,8 @@ DISCRETE_MASS_SPRING_Q = 9.66
 #: θ = ωT from 0.01 to π (Figs 4.6–4.10 are plotted against frequency in rad/s, T = 1 s).
 THETA = np.linspace(0.01, np.pi, 400)
 STEP_TIME = np.arange(0.0, 41.0)
+#: Arrays refined by an optimizer or root finder (deterministic to its tolerance, not to 1e-7).
+REFINED = ("min_margin", "min_margin_at", "violation_band", "max_relative_gap")
 
 
 def discrete_mass_spring(k: float = 1.5, b: float = 0.25) -> ct.StateSpace:
@@ -94,14 +102,19 @@ def _response(sys: ct.StateSpace) -> np.ndarray:
     return frequency_response(sys, THETA / SAMPLING_PERIOD)[:, 0, 0]
 
 
+@cache
 def discrete_return_differences(which: str) -> dict[str, np.ndarray]:
     """Figs 4.7–4.10: return differences of L(z) and K(z)G_o(z) with the bound l_m(θ).
 
     ``which`` is ``"lqr"`` (Figs 4.7, 4.8: abs(1 + L) and abs(1 + L⁻¹)) or
     ``"recovered"`` (Figs 4.9, 4.10: the same for KG beside L). Robust
     stability needs abs(1 + (KG)⁻¹) > l_m at every θ (section 4.2.2); the
-    minimum ratio is stored as ``min_margin`` and the θ range where it is
-    below one as ``violation_band`` (NaN if nowhere).
+    minimum ratio is stored as ``min_margin``, refined off the θ grid with l_m
+    maximized over the continuous (k, b) box
+    (:func:`cltr.extrema.refined_extremum`, :func:`cltr.extrema.worst_case_bound`;
+    the grid's value is ``min_margin_grid``), and the θ range where it is below
+    one as ``violation_band``, its edges found by Brent's root finder (NaN if
+    nowhere). ``max_relative_gap`` is the refined maximum of abs(KG − L)/abs(1 + L).
     """
     design = discrete_mass_spring_design()
     L = _response(design.target_loop)
@@ -113,20 +126,29 @@ def discrete_return_differences(which: str) -> dict[str, np.ndarray]:
         loop = _response(design.recovered_loop)
         arrays |= {"return_difference_KG": np.abs(1.0 + loop),
                    "inverse_return_difference_KG": np.abs(1.0 + 1.0 / loop),
-                   "recovery_error": floats(design.recovery_error),
-                   "max_relative_gap": floats(np.max(np.abs(loop - L) / np.abs(1.0 + L)))}
-    margin = np.abs(1.0 + 1.0 / loop) / _bound()
-    violated = THETA[margin < 1.0]
-    arrays["min_margin"] = floats(margin.min())
-    arrays["violation_band"] = (floats([violated.min(), violated.max()]) if violated.size
+                   "recovery_error": floats(design.recovery_error)}
+    system = design.recovered_loop if which == "recovered" else design.target_loop
+    margin = margin_function(system, discrete_mass_spring, discrete_mass_spring(), BOX, FAMILY)
+    sampled = np.abs(1.0 + 1.0 / loop) / _bound()
+    refined = refined_extremum(margin, THETA, samples=sampled, within=1.25)
+    arrays["min_margin"] = floats(refined.value)
+    arrays["min_margin_at"] = floats(refined.at)
+    arrays["min_margin_grid"] = floats(refined.grid_value)
+    edges = threshold_crossings(margin, THETA, 1.0, sampled)
+    arrays["violation_band"] = (floats([edges[0], edges[-1]]) if len(edges) >= 2
                                 else floats([np.nan, np.nan]))
+    if which == "recovered":
+        arrays["max_relative_gap"] = floats(largest_loop_gap(
+            design.target_loop, design.recovered_loop, THETA / SAMPLING_PERIOD,
+            relative_to="return difference", samples=np.abs(loop - L) / np.abs(1.0 + L)).value)
     return arrays
+
 
 
 def _figure(name: str, title: str, which: str, keys: tuple[str, ...]) -> Callable[[], FigureData]:
     def figure() -> FigureData:
         arrays = discrete_return_differences(which)
-        return FigureData(name=name, title=title,
+        return FigureData(name=name, title=title, tolerances=dict.fromkeys(REFINED, 1e-6),
                           arrays={key: value for key, value in arrays.items()
                                   if key in keys or not key.endswith(("_L", "_KG"))})
     figure.__doc__ = f"{title} (:func:`discrete_return_differences`)."
@@ -184,7 +206,9 @@ def discrete_mass_spring_puzzle() -> FigureData:
                 "printed_K_poles_abs": np.sort(np.abs(printed_K.poles())),
                 "printed_K_closed_loop_max_pole": floats(np.max(np.abs(
                     ct.feedback(printed_K * tf, 1).poles()))),
-                "printed_K_min_margin": floats(np.min(np.abs(1.0 + 1.0 / KG) / _bound()))},
+                "printed_K_min_margin": floats(refined_extremum(
+                    margin_function(printed_K * tf, discrete_mass_spring, Gz, BOX, FAMILY),
+                    THETA, samples=np.abs(1.0 + 1.0 / KG) / _bound(), within=1.25).value)},
         diagnostics={
             "ZOH denominator vs printed, excess (half-units)": compare_printed(
                 denominator, printed(SOURCE, "Go_denominator")).excess,
@@ -192,7 +216,7 @@ def discrete_mass_spring_puzzle() -> FigureData:
                 Kc, printed(SOURCE, "Kc")).excess,
             "Kc at ρ = 10 vs printed, max rel. difference": compare_printed(
                 Kc_rho_10, printed(SOURCE, "Kc")).max_relative_difference},
-        tolerances={"q_fit": 1e-6})
+        tolerances={"q_fit": 1e-6, "printed_K_min_margin": 1e-6})
 
 
 FIGURES: dict[str, Callable[[], FigureData]] = {

@@ -15,13 +15,14 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from cltr.discrete import multiplicative_uncertainty_bound
+from cltr.extrema import largest_loop_gap, robust_stability_margin
 from cltr.lti import frequency_response, is_stable
 from cltr.ltr import LQGLTRDesign, kalman_bucy_filter, lqg_ltr, lqr_loop_shaping
 from cltr.thesis.figure_data import FigureData, floats, root_arrays
 from cltr.thesis.plants import MASS_SPRING_NOMINAL, double_mass_spring
 from cltr.thesis.printed import compare_printed, printed
 
-__all__ = ["FIGURES", "MASS_SPRING_H", "MASS_SPRING_Q", "MASS_SPRING_RHO", "fit_rho",
+__all__ = ["BOX", "FIGURES", "MASS_SPRING_H", "MASS_SPRING_Q", "MASS_SPRING_RHO", "fit_rho",
            "mass_spring_bound", "mass_spring_design", "mass_spring_loops",
            "mass_spring_puzzle", "mass_spring_stability_margin", "mass_spring_steps"]
 
@@ -37,6 +38,8 @@ OMEGA_4_2 = np.logspace(-2, 2, 401)
 #: The (k, b) grid over which Δ(ω) is maximized: 11 × 9 points of [1, 2] × [0.1, 0.5].
 FAMILY = tuple((float(k), float(b)) for k in np.linspace(1.0, 2.0, 11)
                for b in np.linspace(0.1, 0.5, 9))
+#: The box of section 4.2: 1 ≤ k ≤ 2, 0.1 ≤ b ≤ 0.5.
+BOX = ((1.0, 2.0), (0.1, 0.5))
 #: The corner (k, b) values of Fig. 4.5, then the nominal.
 STEP_CASES = ((1.0, 0.1), (1.0, 0.5), (2.0, 0.1), (2.0, 0.5), MASS_SPRING_NOMINAL)
 STEP_TIME = np.linspace(0.0, 40.0, 801)
@@ -113,15 +116,24 @@ def mass_spring_stability_margin() -> FigureData:
     For multiplicative uncertainty at the plant input, the LQR loop
     L = K_c(sI − A)⁻¹B stays stable for every admissible plant when
     abs(1 + L⁻¹(jω)) > Δ(ω) at all ω (section 2.4).
+    The minimum ratio is refined off the grid
+    (:func:`cltr.extrema.robust_stability_margin`: Brent on log ω, Δ maximized
+    over the continuous box by quasi-Newton from the 11 × 9 grid), stored with
+    where it is (``min_margin_at``) and the grid's value (``min_margin_grid``).
     """
-    L = frequency_response(mass_spring_design().target_loop, OMEGA_4_2)[:, 0, 0]
+    loop = mass_spring_design().target_loop
+    L = frequency_response(loop, OMEGA_4_2)[:, 0, 0]
     inverse_return_difference = np.abs(1.0 + 1.0 / L)
-    margin = inverse_return_difference / _bound()
+    margin = robust_stability_margin(loop, double_mass_spring, double_mass_spring(), BOX, FAMILY,
+                                     OMEGA_4_2, _bound())
     return FigureData(name="fig_4_3", title="Fig. 4.3 LQR loop transfer function and the "
                       "uncertainty bound",
                       arrays={"omega": OMEGA_4_2, "L": np.abs(L), "Delta": _bound(),
                               "inverse_return_difference": inverse_return_difference,
-                              "min_margin": floats(margin.min())})
+                              "min_margin": floats(margin.value),
+                              "min_margin_at": floats(margin.at),
+                              "min_margin_grid": floats(margin.grid_value)},
+                      tolerances={"min_margin": 1e-6, "min_margin_at": 1e-4})
 
 
 def mass_spring_loops() -> FigureData:
@@ -130,13 +142,21 @@ def mass_spring_loops() -> FigureData:
     L = frequency_response(design.target_loop, OMEGA_4_2)[:, 0, 0]
     KG = frequency_response(design.recovered_loop, OMEGA_4_2)[:, 0, 0]
     relative = np.abs(KG - L) / np.abs(L)
+    below = OMEGA_4_2 <= 1.0
+    low = largest_loop_gap(design.target_loop, design.recovered_loop, OMEGA_4_2[below],
+                           samples=relative[below])
     return FigureData(name="fig_4_4", title="Fig. 4.4 Designed and recovered loop transfer "
                       "functions",
                       arrays={"omega": OMEGA_4_2, "L": np.abs(L), "KG": np.abs(KG),
                               "relative_error": relative,
+                              "max_relative_error_below_1": floats(low.value),
+                              "max_relative_error": floats(largest_loop_gap(
+                                  design.target_loop, design.recovered_loop, OMEGA_4_2,
+                                  samples=relative).value),
                               **root_arrays("compensator_poles", design.controller.poles()),
                               **root_arrays("compensator_zeros", design.controller.zeros())},
-                      tolerances={"relative_error": 1e-5})
+                      tolerances={"relative_error": 1e-5, "max_relative_error_below_1": 1e-5,
+                                  "max_relative_error": 1e-5})
 
 
 def mass_spring_steps() -> FigureData:

@@ -2,16 +2,19 @@
 
 Three designs for G_o(s) = 9000/(s³ + 30s² + 700s + 1000):
 
-- LQG/LTR on G_a = G_o/s in the realization of Table 4.1, with the H, ρ and q
-  that reproduce the printed gains (H = [1 0 0 0], ρ = 1/800, q = 10⁷; H and
-  ρ are not printed and were recovered by spectral factorization of the
-  printed K_c's return difference —
-  :func:`cltr.thesis.hydraulic_actuator.hydraulic_lqg_puzzle`);
+- LQG/LTR on G_a = G_o/s in the realization of Table 4.1, with the weights
+  that reproduce the printed gains: Q = I (H = I₄), ρ = 1/800, q = 10⁷. None
+  of the three is printed; the spectral factorization of the printed K_c's
+  return difference gives √800 on the integrator state
+  (:func:`cltr.thesis.hydraulic_actuator.hydraulic_lqg_puzzle`), and with
+  Q = I every entry of K_c comes out;
 - H∞ (DGKF, :func:`cltr.hinf.hinf_dgkf`) with W₁ at the thesis's γ = 2 and W₂;
   D₁₂ = 0 for that problem, which DGKF cannot solve, so the smallest control
   weight used elsewhere in this book, W_KS = 10⁻³, is added;
 - H∞/CLTR (:func:`cltr.recovery.hinf_cltr`) with the same W₁, W₂ and no
-  control weight, at its optimal level.
+  control weight, at its optimal level — and the thesis's own run
+  (:func:`cltr.thesis.hydraulic_actuator.thesis_cltr_run`) on Table 4.2, whose
+  gains reproduce the printed ones and which Figs 4.20–4.22 draw.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from scipy.optimize import brentq
 
 from cltr.comparison import compare_systems
 from cltr.errors import RiccatiError
+from cltr.extrema import largest_loop_gap
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
 from cltr.lti import (
@@ -35,7 +39,7 @@ from cltr.lti import (
     loop_sensitivities,
     singular_values,
 )
-from cltr.ltr import lqg_ltr
+from cltr.ltr import lqg_ltr, lqr_loop_shaping
 from cltr.norms import hinf_norm
 from cltr.recovery import hinf_cltr, observer_compensator, recovery_error_system
 from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
@@ -77,8 +81,8 @@ __all__ = [
 ]
 
 SOURCE = "section_4_3_hydraulic"
-#: The LQR weight on the integrator state that reproduces the printed K_c.
-HYDRAULIC_H = np.array([[1.0, 0.0, 0.0, 0.0]])
+#: The LQR weight Q = HᵀH = I that reproduces the printed K_c (with ρ = 1/800).
+HYDRAULIC_H = np.eye(4)
 HYDRAULIC_RHO = 1.0 / 800.0
 #: R_w = q²BBᵀ with q = 10⁷ reproduces the printed K_f.
 HYDRAULIC_Q = 1e7
@@ -182,12 +186,21 @@ def lqg_target_loop() -> FigureData:
 
 
 def lqg_loops() -> FigureData:
-    """Fig. 4.13: L(s) and the recovered loop K(s)G_a(s)."""
+    """Fig. 4.13: L(s), the recovered K(s)G_a(s) and max abs(KG − L)/abs(L) up to 10 rad/s.
+
+    The maximum is refined off the grid (:func:`cltr.extrema.refined_extremum`).
+    """
     design = hydraulic_designs().lqg
-    L, KG = _magnitude(design.target_loop), _magnitude(design.recovered_loop)
+    L = frequency_response(design.target_loop, OMEGA_4_3)[:, 0, 0]
+    KG = frequency_response(design.recovered_loop, OMEGA_4_3)[:, 0, 0]
+    relative = np.abs(KG - L) / np.abs(L)
+    below = OMEGA_4_3 <= 10.0
+    largest = largest_loop_gap(design.target_loop, design.recovered_loop, OMEGA_4_3[below],
+                               samples=relative[below])
     return _figure("fig_4_13", "Fig. 4.13 Designed and recovered loop transfer functions",
-                   {"L": L, "KG": KG, "relative_error": np.abs(KG - L) / L},
-                   tolerances={"relative_error": 1e-5})
+                   {"L": np.abs(L), "KG": np.abs(KG), "relative_error": relative,
+                    "max_relative_error_below_10": floats(largest.value)},
+                   tolerances={"relative_error": 1e-5, "max_relative_error_below_10": 1e-5})
 
 
 def _sensitivity_figure(name: str, design: str, which: int, title: str) -> FigureData:
@@ -312,7 +325,10 @@ def table_4_3() -> FigureData:
     """Table 4.3 by invariants: the thesis's compensator on the thesis's plant, and ours.
 
     The thesis's K(s) is closed with the Table 4.2 plant, giving its level
-    ‖T_zw‖∞; our H∞/CLTR design on the same (transcribed) plant gives the
+    ‖T_zw‖∞; ``thesis_run_CK`` is C_K recomputed by the thesis's procedure
+    (:func:`toolbox_run_gain` at the level :func:`read_level` reads from C_K's
+    largest entry) and ``thesis_run_CK_excess`` its difference in half units of
+    the printed digit; our H∞/CLTR design on the same (transcribed) plant gives the
     optimal level, and its compensator's poles, DC gain and norm are listed
     beside the thesis's. Poles are stored as real parts (``*_poles``) and
     imaginary parts (``*_poles_imag``), sorted by real then imaginary part.
@@ -337,8 +353,13 @@ def table_4_3() -> FigureData:
     rows = thesis_plant.A[0] - thesis_plant.B2[0, 0] * Kc_thesis
     diagnostics = {"max rel. difference of A_K row 1 and A row 1 − K_c (printed)":
                    float(np.max(np.abs(rows - K_thesis.A[0]) / np.abs(K_thesis.A[0])))}
+    C_K = printed(SOURCE, "table_4_3_CK")
+    run_gain = toolbox_run_gain(thesis_plant, read_level(thesis_plant, -C_K.values[-1]))[0]
+    arrays["thesis_run_CK"] = -run_gain
+    arrays["thesis_run_CK_excess"] = np.abs(-run_gain - C_K.values) / C_K.half_units
     tolerances = dict.fromkeys([key for key in arrays if key.startswith("ours")], GAMMA_TOL)
-    tolerances["Kc_at_thesis_level"] = 1e-4
+    tolerances |= {"Kc_at_thesis_level": 1e-4, "thesis_run_CK": 1e-4,
+                   "thesis_run_CK_excess": 1e-4}
     return FigureData(name="table_4_3", title="Table 4.3 State-space matrices for K(s), "
                       "compared by invariants", arrays=arrays, diagnostics=diagnostics,
                       tolerances=tolerances)
@@ -371,12 +392,18 @@ def comparison_4_3_5() -> FigureData:
 
 
 def hydraulic_lqg_puzzle() -> FigureData:
-    """The H and ρ behind the printed LQG/LTR K_c, by spectral factorization.
+    """The weights behind the printed LQG/LTR K_c: spectral factorization, then Q = I.
 
     For an LQR gain, the Kalman equality makes
     det(sI − A + BK_c)·det(−sI − A + BK_c) − d(s)d(−s) = h(s)h(−s)/ρ with
-    h(s) = H adj(sI − A)B; its stable factor gives H/√ρ in the realization's
-    coordinates.
+    h(s)h(−s) = Bᵀadj(−sI − Aᵀ)Q adj(sI − A)B; for a rank-one Q = HᵀH its
+    stable factor gives H/√ρ in the realization's coordinates
+    (``H_over_sqrt_rho``: √800 on the integrator state and 0.50, 0.73, 0.015 on
+    the others, which a rank-one Q does not explain). ``Kc`` is the design's
+    gain, with Q = I and ρ = 1/800, and ``Kc_excess`` its difference from the
+    printed K_c in half units of the printed digit; ``Kc_excess_rank_one`` is
+    the same for H = [1 0 0 0], the earlier reading, which misses the three
+    small entries.
     """
     Ga = hydraulic_actuator_with_integrator()
     Kc = printed(SOURCE, "lqg_Kc").values
@@ -395,12 +422,17 @@ def hydraulic_lqg_puzzle() -> FigureData:
                       arrays={"h_roots_real": stable.real, "h_roots_imag": stable.imag,
                               "H_over_sqrt_rho": H_over_sqrt_rho,
                               "Kc": hydraulic_designs().lqg.Kc.ravel(),
+                              "Kc_excess": np.abs(hydraulic_designs().lqg.Kc.ravel() - Kc)
+                              / printed(SOURCE, "lqg_Kc").half_units,
+                              "Kc_excess_rank_one": np.abs(lqr_loop_shaping(
+                                  Ga, np.eye(4)[:1], HYDRAULIC_RHO).Kc.ravel() - Kc)
+                              / printed(SOURCE, "lqg_Kc").half_units,
                               "printed_loop_relative_difference": floats(np.max(
                                   np.abs(_magnitude(ct.ss(Ga.A, Ga.B, Kc[None, :], 0.0))
                                          / _magnitude(hydraulic_designs().lqg.target_loop)
                                          - 1.0))),
                               "Kf": hydraulic_designs().lqg.Kf.ravel()},
-                      tolerances={"Kc": 1e-6})
+                      tolerances={"Kc": 1e-6, "Kc_excess": 1e-4, "Kc_excess_rank_one": 1e-4})
 
 
 def hydraulic_cltr_puzzle() -> FigureData:

@@ -25,6 +25,7 @@ import control as ct
 import numpy as np
 from scipy.optimize import brentq
 
+from cltr.extrema import largest_loop_gap
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
 from cltr.lti import bandwidth, singular_values
@@ -151,13 +152,19 @@ def lqg_target_loop() -> FigureData:
 
 
 def lqg_loops() -> FigureData:
-    """Fig. 4.28: σ(L) and σ(KG_α); the recovery gap max σ̄(L − KG)/σ̄(L) below 10³ rad/s."""
+    """Fig. 4.28: σ(L) and σ(KG_α); the recovery gap max σ̄(L − KG)/σ̄(L) below 10³ rad/s.
+
+    The maximum is refined off the grid (:func:`cltr.extrema.refined_extremum`).
+    """
     design = lss_designs().lqg
     L, KG = _sigma(design.target_loop), _sigma(design.recovered_loop)
     gap = _sigma(design.target_loop - design.recovered_loop)[:, 0] / L[:, 0]
+    below = OMEGA_LSS <= 1e3
+    largest = largest_loop_gap(design.target_loop, design.recovered_loop, OMEGA_LSS[below],
+                               samples=gap[below])
     return _figure("fig_4_28", "Fig. 4.28 Designed and recovered loop transfer function",
-                   {"L": L, "KG": KG, "relative_gap_below_1e3":
-                    floats(gap[OMEGA_LSS <= 1e3].max())}, searched=False,
+                   {"L": L, "KG": KG, "relative_gap_below_1e3": floats(largest.value)},
+                   searched=False,
                    diagnostics={"relative gap at 10⁴ rad/s": float(
                        np.interp(4.0, np.log10(OMEGA_LSS), gap))})
 

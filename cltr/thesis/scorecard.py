@@ -27,7 +27,8 @@ from cltr.thesis.printed import PrintedAgreement, compare_printed, printed, prin
 from cltr.thesis.reference import FIGURES, check_reference
 
 __all__ = ["CAUSES", "EVIDENCE_KINDS", "STATUSES", "ScorecardEntry", "circular_corrections",
-           "counts", "load_scorecard", "markdown_table", "overview_html", "verify"]
+           "counts", "details_html", "load_scorecard", "markdown_table", "overview_html",
+           "verify"]
 
 #: The status words and what each says was checked.
 STATUSES: dict[str, str] = {
@@ -253,3 +254,32 @@ def overview_html(entries: list[ScorecardEntry]) -> str:
         for status, number in counts(entries).items())
     return ('<table class="scorecard-overview"><thead><tr><th>example</th><th>items</th></tr>'
             "</thead><tbody>" + "".join(rows) + f"</tbody></table><p>{legend}</p>")
+
+
+def _cell(label: str, value: str) -> str:
+    """A details value, escaped unless it is the markup this module wrote itself."""
+    return value if label == "checked by" else html.escape(value)
+
+
+def details_html(entries: list[ScorecardEntry]) -> str:
+    """Every entry's full evidence as a collapsed ``<details>`` block, grouped by example.
+
+    The summary line is the item, its status (and cause or design); the body
+    lists what was measured, the recipe, the design note, the reason and the
+    reference check that keeps the entry honest.
+    """
+    parts = []
+    for example in _examples(entries):
+        parts.append(f"<h3>{html.escape(example)}</h3>")
+        for e in (x for x in entries if x.example.split(",")[0] == example):
+            tag = e.cause or e.design or ""
+            summary = f"<b>{html.escape(e.id)}</b> {html.escape(e.title)} — {html.escape(e.status)}"
+            if tag:
+                summary += f" ({html.escape(tag)})"
+            rows = [("measured", e.measured), ("recipe", e.recipe), ("design", e.design_note),
+                    ("why", e.reason), ("note", e.note),
+                    ("checked by", f"reference figure <code>{e.check}</code>" if e.check else None)]
+            body = "".join(f"<dt>{label}</dt><dd>{_cell(label, value)}</dd>"
+                           for label, value in rows if value)
+            parts.append(f"<details><summary>{summary}</summary><dl>{body}</dl></details>")
+    return "\n".join(parts)
