@@ -326,10 +326,11 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: w-plane H∞/CLTR at our optimal level; Tables 4.4–4.5 are damaged and the printed K_c cannot
-    be checked (see their rows)
-  measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 5.0e-9 at the optimal level 0.672'
-  reason: The OCR copy has no plot images; the stated property (identical curves) holds
+  design_note: our w-plane H∞/CLTR optimum on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+    T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
+    K_c row)
+  measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 0 (exact) at the optimal level 0.896'
+  reason: the stated property (identical curves) holds
   check: fig_4_23
 - id: Fig. 4.24
   kind: figure
@@ -339,10 +340,11 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: w-plane H∞/CLTR at our optimal level; Tables 4.4–4.5 are damaged and the printed K_c cannot
-    be checked (see their rows)
-  measured: ‖W₁S‖∞ = 0.592 ≤ level 0.672 (W₁ discretized by Tustin, as the w-plane design implies)
-  reason: The OCR copy has no plot images; S lies below W₁⁻¹
+  design_note: our w-plane H∞/CLTR optimum on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+    T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
+    K_c row)
+  measured: ‖W₁S‖∞ = 0.839 ≤ level 0.896 (W₁ discretized by Tustin, as the w-plane design implies)
+  reason: S lies below W₁⁻¹, pushed towards it
   check: fig_4_24
 - id: Fig. 4.25
   kind: figure
@@ -352,10 +354,11 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: w-plane H∞/CLTR at our optimal level; Tables 4.4–4.5 are damaged and the printed K_c cannot
-    be checked (see their rows)
-  measured: '‖W₂T‖∞ = 0.672 = the level: T pushed against W₂⁻¹'
-  reason: The OCR copy has no plot images; the stated property holds
+  design_note: our w-plane H∞/CLTR optimum on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+    T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
+    K_c row)
+  measured: '‖W₃T‖∞ = 0.883 ≤ level 0.896: T pushed against W₃⁻¹'
+  reason: the stated property holds
   check: fig_4_25
 - id: Fig. 4.26
   kind: figure
@@ -748,13 +751,19 @@
   page: 124
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
-  status: deviates
-  measured: D₂₂ = −3.7423e-4 reproduced to every digit; D₁₂(2) 3.5552e-3 against 3.5528e-3; D₁₁ 0 against
-    1.6667e-1; 5 states against 6; the printed K_c makes the printed A − B₂K_c unstable
-  cause: damaged beyond recovery
-  reason: 'The printed D₁₁ = 1/6 needs a biproper W₁ that section 4.4 does not state, and the transcribed
-    A is not consistent with its own D (P₂₁ ≠ 1): the table is damaged or belongs to other weights'
+  status: reproduced
+  measured: D to every printed digit (0.73 half units at most); six states; blocks z₁ ← w, z₂ ← u, y ←
+    u, y ← w within 1.5e-5 – 1.3e-4 of ours; z₁ ← u 14 %, ill-conditioned in the printed digits (moving
+    B₂(1) by 0.8 of its half unit brings it to 1.7 %); as printed, A's eigenvalues miss the plant's by
+    15 and C₂AB₁ ≠ 0
+  recipe: the ZOH of G_o(s) at T = 0.01 s mapped to the w-plane (Tustin, α = T/2), augmented with the
+    toolbox demo actdemo.m's W₁ = 1.5(1 + s/30)²/(0.01(1 + s)²) and W₃ = (1 + s/10)/(3.16(1 + s/300));
+    two signs of A corrected from structural identities (recorded in the transcription)
+  reason: the text says section 4.4 uses section 4.3's weights, but D₁₁ = 1/6 = W₁(∞) = Gam/9 and the
+    six states are those of the demo's biproper W₁ and W₃; with them every legible invariant comes out
   check: table_4_4
+  printed: section_4_4_discrete_hydraulic:table_4_4_D
+  computed: D
 - id: Table 4.5
   kind: table
   title: State Space Matrices for K(z)
@@ -762,11 +771,11 @@
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
   status: deviates
-  measured: D_K 33.31 against the printed 18.747; the printed A_K has eigenvalues −0.73 ± 62j, 1.065,
+  measured: D_K 43.80 against the printed 18.747; the printed A_K has eigenvalues −0.73 ± 62j, 1.065,
     1.008 (not a usable discrete controller)
   cause: damaged beyond recovery
-  reason: At least one entry of the transcribed A_K is damaged beyond recovery; our K(z) has 5 states
-    (6 printed) and poles inside the unit circle except the W₁ pole at 0.99999
+  reason: at least one entry of the transcribed A_K is damaged beyond recovery; our K(z) has 6 states,
+    as printed, and poles inside the unit circle except the W₁ poles at 0.990
   check: table_4_5
 - id: Appendix B, augmented plant
   kind: table
@@ -875,10 +884,12 @@
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
   status: deviates
-  measured: the printed K_c on the printed Table 4.4 plant gives an unstable A − B₂K_c (eigenvalue real
-    part +108); our K_c (‖K_c‖ = 1.2e8) is in our realization
-  cause: damaged beyond recovery
-  reason: K_c depends on the realization, and Table 4.4 as transcribed is not self-consistent
+  measured: on Table 4.4's plant (corrected) the printed K_c gives an unstable A − B₂K_c (largest real
+    part +124); with the sign of its fourth entry (.099) flipped it is stabilizing but reaches ‖T_cs‖∞
+    = 4.45, not a level-1 design
+  cause: inconsistent with another printed number
+  reason: the printed gain and the printed Table 4.4 do not belong together; the lost digits cannot be
+    told
   check: table_4_4
 - id: 4.4 K_f = B₁
   kind: number

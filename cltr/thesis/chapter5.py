@@ -24,7 +24,7 @@ from cltr.bilinear import w_to_z, z_to_w
 from cltr.discrete_state_feedback import hinf_state_feedback_discrete
 from cltr.generalized import GeneralizedPlant
 from cltr.state_feedback import hinf_state_feedback
-from cltr.thesis.discrete_hydraulic import DISCRETE_HYDRAULIC_PERIOD, w_plane_plant
+from cltr.thesis.discrete_hydraulic import DISCRETE_HYDRAULIC_PERIOD, text_weights_w_plane_plant
 from cltr.thesis.figure_data import FigureData, floats
 
 __all__ = ["FIGURES", "bilinear_image", "direct_versus_bilinear", "discrete_hydraulic_plant",
@@ -34,8 +34,12 @@ GAMMA_TOL = 1e-4
 
 
 def discrete_hydraulic_plant() -> GeneralizedPlant:
-    """Section 4.4's design problem posed in z: the w-plane plant mapped back (α = T/2)."""
-    Pw = w_plane_plant()
+    """Section 4.4's design problem posed in z: the w-plane plant mapped back (α = T/2).
+
+    With the weights section 4.4's text names (section 4.3's,
+    :func:`cltr.thesis.discrete_hydraulic.text_weights_w_plane_plant`).
+    """
+    Pw = text_weights_w_plane_plant()
     Pz = w_to_z(Pw.ss, DISCRETE_HYDRAULIC_PERIOD / 2.0, DISCRETE_HYDRAULIC_PERIOD)
     return GeneralizedPlant.from_statespace(Pz, nw=Pw.nw, nu=Pw.nu, ny=Pw.ny)
 

@@ -3,10 +3,11 @@
 The plant is the ZOH of G_o(s) = 9000/(s³ + 30s² + 700s + 1000) at
 T = 0.01 s, the period of the toolbox demo ``actdemo.m`` that section 4.4
 follows (the thesis does not print it), in controller-canonical form. The design is
-:func:`cltr.discrete.hinf_cltr_discrete`: w-plane plant (α = T/2), the
-weights W₁ = 2·5/(s + .001) and W₂ = 9.5(s + 10)/(s + 300) of section 4.3 as
-w-plane weights, H∞/CLTR at its optimal level with K_f = B₁, the controller
-mapped back to z.
+:func:`cltr.discrete.hinf_cltr_discrete`: w-plane plant (α = T/2) and, as
+Table 4.4 shows (:func:`w_plane_plant`), the demo's weights
+W₁ = 1.5(1 + s/30)²/(0.01(1 + s)²) and W₃ = (1 + s/10)/(3.16(1 + s/300)) as
+w-plane weights — not those of section 4.3 that the text names — H∞/CLTR at its
+optimal level with K_f = B₁, the controller mapped back to z.
 """
 
 from __future__ import annotations
@@ -18,18 +19,25 @@ import control as ct
 import numpy as np
 
 from cltr.bilinear import w_to_z, z_to_w
+from cltr.comparison import compare_systems
 from cltr.discrete import DiscreteHinfCLTR, hinf_cltr_discrete
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.lti import frequency_response, loop_sensitivities, singular_values
 from cltr.norms import hinf_norm
 from cltr.thesis.figure_data import FigureData, floats, root_arrays
 from cltr.thesis.hydraulic_actuator import GAMMA_TOL, HYDRAULIC_GAMMA
-from cltr.thesis.plants import hydraulic_actuator, hydraulic_weights, zoh_companion
+from cltr.thesis.plants import (
+    hydraulic_actuator,
+    hydraulic_weights,
+    toolbox_actuator_weights,
+    zoh_companion,
+)
 from cltr.thesis.printed import compare_printed, printed
 
 __all__ = ["DISCRETE_HYDRAULIC_PERIOD", "FIGURES", "discrete_hydraulic_actuator",
            "discrete_hydraulic_design", "implied_sampling_period", "table_4_4", "table_4_5",
-           "thesis_table_4_4_plant", "thesis_table_4_5_controller", "w_plane_plant"]
+           "text_weights_w_plane_plant", "thesis_table_4_4_plant", "thesis_table_4_5_controller",
+           "w_plane_plant"]
 
 SOURCE = "section_4_4_discrete_hydraulic"
 #: The sampling period (s): 0.01 s in the toolbox's digital actuator demo ``actdemo.m``
@@ -53,7 +61,25 @@ def discrete_hydraulic_actuator() -> ct.StateSpace:
 
 
 def w_plane_plant() -> GeneralizedPlant:
-    """The w-plane augmented plant our design uses (compare Table 4.4)."""
+    """The w-plane augmented plant of Table 4.4: the ZOH plant in w, the toolbox demo's weights.
+
+    Section 4.4 says it uses the weights of section 4.3, but Table 4.4 is built
+    with those of ``actdemo.m`` (:func:`cltr.thesis.plants.toolbox_actuator_weights`,
+    Gam = 1.5): its D₁₁ = 1/6 is W₁(∞) = Gam/9, its six states are three of the
+    plant, two of the biproper W₁ and one of W₃ (:func:`table_4_4`).
+    """
+    W1, W3 = toolbox_actuator_weights()
+    return augment(z_to_w(discrete_hydraulic_actuator(), DISCRETE_HYDRAULIC_PERIOD / 2.0),
+                   ws=W1, wt=W3)
+
+
+def text_weights_w_plane_plant() -> GeneralizedPlant:
+    """The w-plane plant with the weights section 4.4's text names: section 4.3's, γ = 2.
+
+    W₁ = 2·5/(s + .001), W₂ = 9.5(s + 10)/(s + 300); chapter 5 compares its
+    routes on this problem (Table 4.4 itself uses the toolbox demo's weights,
+    :func:`w_plane_plant`).
+    """
     W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
     return augment(z_to_w(discrete_hydraulic_actuator(), DISCRETE_HYDRAULIC_PERIOD / 2.0),
                    ws=W1, wt=W2)
@@ -61,9 +87,9 @@ def w_plane_plant() -> GeneralizedPlant:
 
 @cache
 def discrete_hydraulic_design() -> DiscreteHinfCLTR:
-    """The section-4.4 design at the optimal level (relative tolerance 10⁻⁴)."""
-    W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
-    return hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W2, tol=GAMMA_TOL,
+    """The section-4.4 design on Table 4.4's weights at the optimal level (tolerance 10⁻⁴)."""
+    W1, W3 = toolbox_actuator_weights()
+    return hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W3, tol=GAMMA_TOL,
                               balance=False)
 
 
@@ -93,7 +119,7 @@ def discrete_closed_loops() -> FigureData:
 def _sensitivity(name: str, which: int, title: str) -> FigureData:
     design = discrete_hydraulic_design()
     loops = loop_sensitivities(discrete_hydraulic_actuator(), design.controller)
-    weight = _discrete_weight(hydraulic_weights(HYDRAULIC_GAMMA)[which])
+    weight = _discrete_weight(toolbox_actuator_weights()[which])
     arrays = {"omega": OMEGA_4_4, "value": _magnitude(loops[which]),
               "inverse_weight": 1.0 / _magnitude(weight),
               "weighted_peak": floats(hinf_norm(weight * loops[which]).norm)}
@@ -101,10 +127,17 @@ def _sensitivity(name: str, which: int, title: str) -> FigureData:
                       tolerances=dict.fromkeys(arrays, GAMMA_TOL))
 
 
-def thesis_table_4_4_plant() -> GeneralizedPlant:
-    """Table 4.4's w-plane augmented plant as transcribed (columns 4–6 of A as recorded)."""
+def thesis_table_4_4_plant(as_printed: bool = False) -> GeneralizedPlant:
+    """Table 4.4's w-plane augmented plant as transcribed, with its recorded corrections.
+
+    ``as_printed`` undoes the two sign corrections of A (A(4,1), A(5,5)) to show
+    what the identities of :func:`table_4_4` say about the table as the OCR reads it.
+    """
     D = printed(SOURCE, "table_4_4_D").values
-    return GeneralizedPlant(A=printed(SOURCE, "table_4_4_A").values,
+    A = printed(SOURCE, "table_4_4_A").values.copy()
+    if as_printed:
+        A[3, 0], A[4, 4] = -A[3, 0], -A[4, 4]
+    return GeneralizedPlant(A=A,
                             B1=printed(SOURCE, "table_4_4_B1").values[:, None],
                             B2=printed(SOURCE, "table_4_4_B2").values[:, None],
                             C1=printed(SOURCE, "table_4_4_C1").values,
@@ -121,32 +154,86 @@ def thesis_table_4_5_controller() -> ct.StateSpace:
 
 
 def table_4_4() -> FigureData:
-    """Table 4.4 by invariants: order, D blocks, poles; the printed K_c on the printed plant.
+    """Table 4.4 by invariants, the identities that test its transcription, and the printed K_c.
 
-    The D blocks are realization-invariant (D₂₂ is the w-plane plant's
-    feedthrough, D₁₂ = [−d_W₁ D_G; d_W₂ D_G]); the poles of A are the plant's
-    w-plane poles and the weights' poles. The printed K_c is applied to the
-    printed plant: the stability of A − B₂K_c and the level ‖T_cs‖∞ it reaches.
+    - ``D`` (ours) and ``printed_D``: realization-invariant (D₁₁ = W₁(∞),
+      D₁₂ = [−W₁(∞)D_G; W₃(∞)D_G], D₂₂ = −D_G);
+    - ``block_errors``: the relative response difference of each block of the
+      printed plant from ours, in the order z₁ ← w, z₁ ← u, z₂ ← u, y ← u, y ← w;
+    - ``markov_y_w``: max over k of abs(C₂AᵏB₁)/(‖C₂‖‖Aᵏ‖‖B₁‖), k = 0 … 5 — zero
+      exactly, since w reaches y only through D₂₁ = 1 — for the table as printed
+      (``_as_printed``, the recorded sign corrections undone) and as corrected;
+    - ``pole_distance``: the largest distance of an eigenvalue of A from the
+      plant's w-plane poles and the weights' poles, as printed and as corrected;
+    - ``z1_u_rounding``: z₁ ← u again after moving B₂(1) = 17.890 to 17.8904,
+      inside its half unit — that block is ill-conditioned in the printed digits;
+    - the printed K_c on the corrected plant: the largest real part of
+      A − B₂K_c's eigenvalues, and the same with the sign of its fourth entry
+      (.099) flipped, with the level it then reaches.
     """
     ours = w_plane_plant()
     thesis = thesis_table_4_4_plant()
+    printed_plant = thesis_table_4_4_plant(as_printed=True)
     Kc = printed(SOURCE, "Kc").values[None, :]
-    closed = thesis.A - thesis.B2 @ Kc
+    flipped = Kc * np.array([[1.0, 1.0, 1.0, -1.0, 1.0, 1.0]])
+    moved = GeneralizedPlant(A=thesis.A, B1=thesis.B1, B2=thesis.B2 + np.eye(6)[:, :1] * 4e-4,
+                             C1=thesis.C1, C2=thesis.C2, D11=thesis.D11, D12=thesis.D12,
+                             D21=thesis.D21, D22=thesis.D22)
+    targets = np.concatenate([z_to_w(discrete_hydraulic_actuator(),
+                                     DISCRETE_HYDRAULIC_PERIOD / 2.0).poles(),
+                              [-1.0, -1.0, -300.0]])
     arrays = {"order": floats([ours.n, thesis.n]),
               "D": ours.ss.D, "printed_D": thesis.ss.D,
+              "block_errors": floats([_block_error(thesis, ours, block) for block in BLOCKS]),
+              "block_errors_as_printed": floats([_block_error(printed_plant, ours, block)
+                                                 for block in BLOCKS]),
+              "z1_u_rounding": floats(_block_error(moved, ours, BLOCKS[1])),
+              "markov_y_w": floats(_markov_y_w(thesis)),
+              "markov_y_w_as_printed": floats(_markov_y_w(printed_plant)),
+              "pole_distance": floats(_pole_distance(thesis.A, targets)),
+              "pole_distance_as_printed": floats(_pole_distance(printed_plant.A, targets)),
               **root_arrays("poles", np.linalg.eigvals(ours.A)),
               **root_arrays("printed_poles", np.linalg.eigvals(thesis.A)),
-              "printed_Kc_closed_loop_max_real": floats(np.max(np.linalg.eigvals(closed).real)),
+              "printed_Kc_closed_loop_max_real": floats(np.max(np.linalg.eigvals(
+                  thesis.A - thesis.B2 @ Kc).real)),
+              "flipped_Kc_closed_loop_max_real": floats(np.max(np.linalg.eigvals(
+                  thesis.A - thesis.B2 @ flipped).real)),
+              "flipped_Kc_level": floats(hinf_norm(thesis.state_feedback_closed_loop(
+                  flipped)).norm),
               "Kf": discrete_hydraulic_design().w_plane.Kf.ravel(),
               "Kc_norm": floats(np.linalg.norm(discrete_hydraulic_design().w_plane.Kc))}
-    if arrays["printed_Kc_closed_loop_max_real"][0] < 0:
-        arrays["printed_Kc_level"] = floats(hinf_norm(thesis.state_feedback_closed_loop(Kc)).norm)
     return FigureData(name="table_4_4", title="Table 4.4 State-space matrices of the augmented "
                       "system (w-plane)", arrays=arrays,
-                      diagnostics={"D22 vs printed, excess (half-units)": compare_printed(
-                          ours.ss.D[2:, 1:].ravel(),
-                          printed(SOURCE, "table_4_4_D").part(np.s_[2:, 1:])).excess},
-                      tolerances={"Kc_norm": GAMMA_TOL})
+                      diagnostics={"D vs printed, excess (half-units)": compare_printed(
+                          ours.ss.D.ravel(), printed(SOURCE, "table_4_4_D").part(
+                              np.s_[:, :])).excess},
+                      tolerances={"Kf": GAMMA_TOL, "Kc_norm": GAMMA_TOL})
+
+
+#: The blocks of Table 4.4 compared: (output, input) of [z₁; z₂; y] ← [w; u].
+BLOCKS = ((0, 0), (0, 1), (1, 1), (2, 1), (2, 0))
+
+
+def _block_error(plant: GeneralizedPlant, reference: GeneralizedPlant,
+                 block: tuple[int, int]) -> float:
+    output, entry = block
+    return compare_systems(plant.ss[output, entry], reference.ss[output, entry],
+                           omega=OMEGA_4_4).response_error
+
+
+def _markov_y_w(plant: GeneralizedPlant) -> float:
+    """Max over k = 0 … n − 1 of abs(C₂AᵏB₁)/(‖C₂‖‖Aᵏ‖‖B₁‖): zero for a mixed-sensitivity plant."""
+    values = []
+    for k in range(plant.n):
+        power = np.linalg.matrix_power(plant.A, k)
+        scale = np.linalg.norm(plant.C2) * np.linalg.norm(power) * np.linalg.norm(plant.B1)
+        values.append(abs((plant.C2 @ power @ plant.B1).item()) / scale)
+    return float(max(values))
+
+
+def _pole_distance(A: np.ndarray, targets: np.ndarray) -> float:
+    """The largest distance of an eigenvalue of A from the nearest target pole."""
+    return float(max(np.min(np.abs(targets - eigenvalue)) for eigenvalue in np.linalg.eigvals(A)))
 
 
 def table_4_5() -> FigureData:

@@ -21,16 +21,32 @@ import scipy.signal as sig
 from cltr.thesis.printed import printed, reference_data
 from cltr.validation import as_positive, as_statespace
 
-__all__ = ["LSS_REFERENCE", "LSS_SOURCE", "MASS_SPRING_NOMINAL", "TWO_BY_TWO_H",
-           "companion_realization", "double_mass_spring", "hydraulic_actuator",
-           "hydraulic_actuator_with_integrator", "hydraulic_weights", "large_space_structure",
-           "lss_transcription_excess", "lss_weights",
-           "lss_with_integrators", "two_by_two_example", "zoh_companion"]
+__all__ = [
+    "ACTUATOR_REFERENCE",
+    "LSS_REFERENCE",
+    "LSS_SOURCE",
+    "MASS_SPRING_NOMINAL",
+    "TWO_BY_TWO_H",
+    "companion_realization",
+    "double_mass_spring",
+    "hydraulic_actuator",
+    "hydraulic_actuator_with_integrator",
+    "hydraulic_weights",
+    "large_space_structure",
+    "lss_transcription_excess",
+    "lss_weights",
+    "lss_with_integrators",
+    "toolbox_actuator_weights",
+    "two_by_two_example",
+    "zoh_companion",
+]
 
 #: The transcription the large-space-structure model is read from.
 LSS_SOURCE = "section_4_5_large_space_structure"
 #: The toolbox demo that gives the model to five digits (``data/thesis/external/``).
 LSS_REFERENCE = "josedemo_large_space_structure"
+#: The toolbox demo of the digital actuator design (period, weights; ``data/thesis/external/``).
+ACTUATOR_REFERENCE = "actdemo_hydraulic_actuator"
 
 #: The nominal (k₀, b₀) of section 4.2.2.
 MASS_SPRING_NOMINAL = (1.5, 0.25)
@@ -161,6 +177,36 @@ def hydraulic_weights(gamma: float = 1.0) -> tuple[ct.TransferFunction, ct.Trans
     """
     gamma = as_positive("gamma", gamma)
     return ct.tf([5.0 * gamma], [1.0, 0.001]), ct.tf([9.5, 95.0], [1.0, 300.0])
+
+
+def toolbox_actuator_weights(gamma: float | None = None
+                             ) -> tuple[ct.TransferFunction, ct.TransferFunction]:
+    """The hydraulic-actuator weights of the toolbox demo ``actdemo.m``: W₁ on S, W₃ on T.
+
+    W₁(s) = Gam·(1 + s/30)²/(0.01(1 + s)²) and W₃(s) = (1 + s/10)/(3.16(1 + s/300)),
+    inverted from the demo's printed W₁⁻¹ and W₃⁻¹
+    (``data/thesis/external/actdemo_hydraulic_actuator.yaml``); ``gamma`` is the
+    demo's Gam (its final 1.5 when omitted). W₃ is the thesis's W₂ with the gain
+    30/3.16 = 9.4937 that the thesis rounds to 9.5.
+
+    Examples
+    --------
+    >>> W1, W3 = toolbox_actuator_weights()
+    >>> round(float(W1(1e9).real), 4), round(float(W3(1e9).real), 4)
+    (0.1667, 9.4937)
+    """
+    values = reference_data(ACTUATOR_REFERENCE)["values"]
+    gamma = as_positive("gamma", values["Gam"] if gamma is None else gamma)
+
+    def weight(inverse: dict) -> ct.TransferFunction:
+        def factors(corners: list[float]) -> np.ndarray:
+            polynomial = np.array([1.0])
+            for corner in corners:
+                polynomial = np.polymul(polynomial, [1.0 / corner, 1.0])
+            return polynomial
+        return ct.tf(factors(inverse["denominator_corners"]),
+                     inverse["gain"] * factors(inverse["numerator_corners"]))
+    return gamma * weight(values["W1_inverse"]), weight(values["W3_inverse"])
 
 
 def large_space_structure() -> ct.StateSpace:

@@ -32,16 +32,32 @@ values:
       - ["-1.8338e-1", "5.6447e-1", "-1.9953e-1", "1.1236e-2", "1.9220e-3", "-1.0285e-4"]
       - ["-5.6277e-1", "-9.1745e-1", "9.7945e-1", "-5.8763e-2", "-7.8623e-3", "-6.1710e-5"]
       - ["-1.8690e-1", "-9.5530e-1", "-2.4363e0", "2.3515e-1", "1.8500e-2", "-6.1665e-3"]
-      - ["-7.4214e-2", "3.2741e-1", "1.7236e0", "-1.4479e1", "1.7100e1", "-9.2634e-1"]
-      - ["4.8057e-2", "2.1360e-1", "1.1491e0", "-2.6411e1", "1.4104e1", "-6.0311e0"]
+      - ["7.4214e-2", "3.2741e-1", "1.7236e0", "-1.4479e1", "1.7100e1", "-9.2634e-1"]
+      - ["4.8057e-2", "2.1360e-1", "1.1491e0", "-2.6411e1", "-1.4104e1", "-6.0311e0"]
       - ["-1.1705e-2", "-5.1787e-2", "-2.7570e-1", "4.5827e0", "6.8348e0", "-3.0015e2"]
     where: Table 4.4, A (columns 1–3 and 4–6 printed as two blocks)
     line: 2184
     raw: "$$A = \\begin{bmatrix} -1.8338e - 001 & 5.6447e - 001 & -1.9953e - 001"
-    correction: the second block (lines 2187–2193) is read as columns 4–6
+    correction: >-
+      the second block (lines 2187–2193) is read as columns 4–6; two signs corrected:
+      A(5,5) "1.4104e+001" read as −1.4104e+001 (minus lost) and A(4,1) "-7.4214e-002"
+      read as +7.4214e-002 (a spurious minus)
     evidence:
       - kind: dimensions
         detail: "A is 6 × 6 and the first block holds three columns: the second block is columns 4–6"
+      - kind: structural identity
+        detail: >-
+          the eigenvalues of an augmented plant are the plant's w-plane poles (−1.5229,
+          −14.376 ± 21.277j) and the weights' poles (−1, −1, −300); as printed A has
+          −0.254 ± 15.81j in place of the complex pair (largest distance 15.1), and of
+          all single-entry changes only A(5,5) = −14.104 puts every eigenvalue back
+      - kind: structural identity
+        detail: >-
+          w reaches y only through D₂₁ = 1, so C₂AᵏB₁ = 0 for every k and y ← u is −G(w);
+          with A(5,5) corrected, a search over the sign and decade readings of every entry
+          of A, B₁, B₂ and C₂ finds only A(4,1) = +7.4214e-2, with which
+          max abs(C₂AᵏB₁)/(‖C₂‖‖Aᵏ‖‖B₁‖) falls from 1.1e-3 (as printed) to below 5e-7 and
+          y ← u agrees with −G(w) within 1.3e-4 (2.0 as printed)
   table_4_4_B1:
     printed: ["-2.4730e0", "-6.6997e-1", "2.1180e0", "1.2738e-1", "-9.5108e-2", "-1.9654e-3"]
     where: Table 4.4, B₁
