@@ -18,6 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from cltr.errors import DimensionError
+from cltr.realization import balance_states
 from cltr.validation import (
     SystemLike,
     as_statespace,
@@ -35,6 +36,7 @@ __all__ = [
     "internal_stability",
     "is_stable",
     "loop_sensitivities",
+    "loop_sensitivity_responses",
     "named_controller",
     "singular_values",
 ]
@@ -246,6 +248,35 @@ def loop_sensitivities(G: SystemLike, K: SystemLike) -> LoopSensitivities:
     T = internal_stability(G, K).block("y", "r")
     S = ct.ss(T.A, T.B, -T.C, np.eye(T.noutputs) - T.D, T.dt)
     return LoopSensitivities(S=S, T=T)
+
+
+def loop_sensitivity_responses(G: SystemLike, K: SystemLike, omega: ArrayLike
+                               ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """S(jω) = (I + G(jω)K(jω))⁻¹ and T(jω) = I − S(jω), closed on the frequency responses.
+
+    The closed loop's realization carries the compensator's gains in its A
+    matrix; with gains of 10¹⁵ (the large-space-structure designs near their
+    optimum) evaluating it directly loses digits — 9 % of σ̄(S) where it is
+    −44 dB. Here G and K are evaluated separately, K on its power-of-two balanced
+    realization (:func:`cltr.realization.balance_states`, exact scaling), and
+    the loop is closed on the p × p matrices at each frequency. Arrays of shape
+    ``(len(omega), p, p)``.
+
+    Examples
+    --------
+    >>> S, T = loop_sensitivity_responses(([[-1.0]], [[1.0]], [[1.0]], [[0.0]]), 4.0, [0.0])
+    >>> round(float(S[0, 0, 0].real), 6), round(float(T[0, 0, 0].real), 6)
+    (0.2, 0.8)
+    """
+    plant = as_statespace(G, name="G")
+    controller = as_statespace(K, name="K", domain=domain_of(plant))
+    if controller.nstates:
+        A, B, C = balance_states(controller.A, controller.B, controller.C)
+        controller = ct.ss(A, B, C, controller.D, controller.dt)
+    loop = frequency_response(plant, omega) @ frequency_response(controller, omega)
+    identity = np.eye(loop.shape[1])
+    S = np.linalg.inv(identity + loop)
+    return S, identity - S
 
 
 # ----------------------------------------------------------------------------- stability, bandwidth

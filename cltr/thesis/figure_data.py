@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from cltr.hinf import HinfDesign
-from cltr.lti import loop_sensitivities
+from cltr.lti import loop_sensitivities, loop_sensitivity_responses
 from cltr.ltr import LQGLTRDesign
 from cltr.recovery import HinfCLTRDesign
 
@@ -48,11 +48,24 @@ class ComparedDesigns:
     cltr: HinfCLTRDesign
     plant: ct.StateSpace
 
+    def controller_of(self, name: str) -> ct.StateSpace:
+        """The compensator of design ``name`` ("lqg", "hinf" or "cltr")."""
+        return {"lqg": self.lqg_controller, "hinf": self.hinf.controller,
+                "cltr": self.cltr.controller}[name]
+
     def sensitivities(self, name: str) -> tuple[ct.StateSpace, ct.StateSpace]:
-        """(S, T) of the loop closed by design ``name`` ("lqg", "hinf" or "cltr") with the plant."""
-        controller = {"lqg": self.lqg_controller, "hinf": self.hinf.controller,
-                      "cltr": self.cltr.controller}[name]
-        return loop_sensitivities(self.plant, controller)
+        """(S, T) of the loop closed by design ``name`` with the plant, as systems."""
+        return loop_sensitivities(self.plant, self.controller_of(name))
+
+    def sensitivity_responses(self, name: str, omega: NDArray[np.float64]
+                              ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        """S(jω) and T(jω) of design ``name``, closed on the responses of G and K.
+
+        What the figures plot (:func:`cltr.lti.loop_sensitivity_responses`):
+        accurate where the closed loop's own realization, which carries gains of
+        up to 10¹⁶, loses digits.
+        """
+        return loop_sensitivity_responses(self.plant, self.controller_of(name), omega)
 
 
 def floats(value: object) -> NDArray[np.float64]:

@@ -36,7 +36,6 @@ from cltr.lti import (
     bandwidth,
     crossing_frequencies,
     frequency_response,
-    loop_sensitivities,
     singular_values,
 )
 from cltr.ltr import lqg_ltr, lqr_loop_shaping
@@ -125,11 +124,11 @@ class HydraulicDesigns(ComparedDesigns):
 
     thesis_cltr: ThesisCLTRRun
 
-    def sensitivities(self, name: str) -> tuple[ct.StateSpace, ct.StateSpace]:
-        """(S, T) of design ``name``: "lqg", "hinf", "cltr" (our optimum) or "thesis_cltr"."""
+    def controller_of(self, name: str) -> ct.StateSpace:
+        """The compensator of "lqg", "hinf", "cltr" (our optimum) or "thesis_cltr"."""
         if name == "thesis_cltr":
-            return loop_sensitivities(self.plant, self.thesis_cltr.controller)
-        return super().sensitivities(name)
+            return self.thesis_cltr.controller
+        return super().controller_of(name)
 
 
 @cache
@@ -204,10 +203,12 @@ def lqg_loops() -> FigureData:
 
 
 def _sensitivity_figure(name: str, design: str, which: int, title: str) -> FigureData:
-    loops = hydraulic_designs().sensitivities(design)
+    designs = hydraulic_designs()
+    loops = designs.sensitivities(design)
     W1, W2 = hydraulic_weights(TABLE_4_2_GAMMA if design == "thesis_cltr" else HYDRAULIC_GAMMA)
     weight = (W1, W2)[which]
-    arrays = {"value": _magnitude(loops[which]), "peak": floats(hinf_norm(loops[which]).norm)}
+    value = np.abs(designs.sensitivity_responses(design, OMEGA_4_3)[which][:, 0, 0])
+    arrays = {"value": value, "peak": floats(hinf_norm(loops[which]).norm)}
     if design != "lqg":
         arrays["inverse_weight"] = 1.0 / _magnitude(ct.ss(weight))
         arrays["weighted_peak"] = floats(hinf_norm(ct.ss(weight) * loops[which]).norm)

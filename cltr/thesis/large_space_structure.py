@@ -174,7 +174,9 @@ def _sensitivity(name: str, design: str, which: int, title: str) -> FigureData:
     loop = lss_designs().sensitivities(design)[which]
     weight = ct.ss(lss_weights(LSS_GAMMA)[0])
     _, W2 = lss_weights(LSS_GAMMA)
-    arrays = {"value": _sigma(loop), "peak": floats(hinf_norm(loop).norm)}
+    response = lss_designs().sensitivity_responses(design, OMEGA_LSS)[which]
+    arrays = {"value": np.linalg.svd(response, compute_uv=False),
+              "peak": floats(hinf_norm(loop).norm)}
     if which == 0:
         arrays["inverse_weight"] = 1.0 / _sigma(weight)[:, 0]
         arrays["weighted_peak"] = floats(hinf_norm(weight * loop).norm)
@@ -301,20 +303,25 @@ def _riccati_rows(name: str, solution: RiccatiSolution) -> dict[str, float]:
             f"{name}: forward error / ‖X‖": solution.forward_error / size}
 
 
-def evaluation_agreement(sys: ct.StateSpace, omega: np.ndarray = OMEGA_LSS) -> float:
-    """Max relative difference of σ̄(G(jω)) from python-control and from a balanced direct solve.
+def balanced_direct_sigma(sys: ct.StateSpace, omega: np.ndarray = OMEGA_LSS) -> np.ndarray:
+    """σ̄(G(jω)) by a direct solve (jωI − Ã)X = B̃ on the power-of-two balanced realization.
 
-    The second method solves (jωI − Ã)X = B̃ on the power-of-two balanced
-    realization (:func:`cltr.realization.balance_states`), independently of
-    python-control's evaluation; their agreement bounds the round-off in the
-    plotted curves.
+    Independent of python-control's evaluation; used to judge it
+    (:func:`cltr.realization.balance_states`).
     """
-    first = singular_values(sys, omega)[:, 0]
     A, B, C = balance_states(sys.A, sys.B, sys.C)
     identity = np.eye(A.shape[0])
-    second = np.array([np.linalg.norm(C @ np.linalg.solve(1j * w * identity - A, B) + sys.D, 2)
-                       for w in omega])
+    return np.array([np.linalg.norm(C @ np.linalg.solve(1j * w * identity - A, B) + sys.D, 2)
+                     for w in omega])
+
+
+def _relative_gap(first: np.ndarray, second: np.ndarray) -> float:
     return float(np.max(np.abs(first - second) / np.maximum(second, np.finfo(float).tiny)))
+
+
+def evaluation_agreement(sys: ct.StateSpace, omega: np.ndarray = OMEGA_LSS) -> float:
+    """Max relative difference of σ̄(G(jω)) from python-control and from a balanced direct solve."""
+    return _relative_gap(singular_values(sys, omega)[:, 0], balanced_direct_sigma(sys, omega))
 
 
 def conditioning_report() -> FigureData:
@@ -323,7 +330,11 @@ def conditioning_report() -> FigureData:
     For each design: every Riccati solution's relative residual, whether it
     stabilizes and its definiteness margin; the condition number of the
     closed loop's eigenvector matrix (how far eigenvalue-based statements can
-    be trusted); and :func:`evaluation_agreement` of the curves the figures plot.
+    be trusted); how far python-control's evaluation of the closed loop's own
+    realization is from the curves the figures plot, which close the loop on
+    the responses of G and K (``*_closed_loop_evaluation_error``); and how far
+    those plotted curves are from a balanced direct solve of the closed loop,
+    an independent third evaluation (``*_evaluation_agreement``).
     """
     designs = lss_designs()
     diagnostics: dict[str, float] = {}
@@ -337,8 +348,15 @@ def conditioning_report() -> FigureData:
         S, T = designs.sensitivities(name)
         arrays[f"{name}_eigenvector_condition"] = floats(np.linalg.cond(
             np.linalg.eig(T.A)[1]))
-        arrays[f"{name}_evaluation_agreement"] = floats(max(evaluation_agreement(S),
-                                                            evaluation_agreement(T)))
+        plotted = [np.linalg.svd(response, compute_uv=False)[:, 0]
+                   for response in designs.sensitivity_responses(name, OMEGA_LSS)]
+        independent = [balanced_direct_sigma(S), balanced_direct_sigma(T)]
+        arrays[f"{name}_closed_loop_evaluation_error"] = floats(max(
+            _relative_gap(singular_values(loop, OMEGA_LSS)[:, 0], reference)
+            for loop, reference in zip((S, T), plotted, strict=True)))
+        arrays[f"{name}_evaluation_agreement"] = floats(max(
+            _relative_gap(curve, reference)
+            for curve, reference in zip(plotted, independent, strict=True)))
     arrays["cltr_recovery_evaluation_agreement"] = floats(
         evaluation_agreement(designs.cltr.closed_loop))
     return FigureData(name="ch4_lss_conditioning", title="Section 4.5: conditioning of the designs",
