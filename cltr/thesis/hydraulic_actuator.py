@@ -374,7 +374,11 @@ def _sorted_roots(roots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def comparison_4_3_5() -> FigureData:
-    """Section 4.3.5: closed-loop bandwidths and compensator orders of the three designs."""
+    """Section 4.3.5: closed-loop bandwidths and compensator orders of the designs.
+
+    ``orders`` lists LQG/LTR (with its integrator), DGKF, our H∞/CLTR optimum and
+    the thesis's H∞/CLTR run, in that order.
+    """
     designs = hydraulic_designs()
     arrays = {}
     for name in ("lqg", "hinf", "cltr", "thesis_cltr"):
@@ -382,7 +386,7 @@ def comparison_4_3_5() -> FigureData:
         arrays[f"{name}_bandwidth"] = floats(bandwidth(T))
         arrays[f"{name}_T_at_30"] = floats(np.abs(frequency_response(T, [30.0])[0, 0, 0]))
     orders = [designs.lqg_controller.nstates, designs.hinf.controller.nstates,
-              designs.cltr.controller.nstates]
+              designs.cltr.controller.nstates, designs.thesis_cltr.controller.nstates]
     arrays["orders"] = floats(orders)
     arrays["common_order"] = floats(orders[0] if len(set(orders)) == 1 else np.nan)
     return FigureData(name="ch4_hydraulic_comparison", title="Section 4.3.5 Comparison between "

@@ -4,7 +4,7 @@ Each file of ``data/thesis/`` transcribes one example section: every value is
 kept as the printed string (after any recorded OCR correction), so its printed
 precision is known. A computed number *reproduces* a printed one when it
 rounds to it — when the two differ by at most half a unit in the last printed
-digit (DESIGN.md: "within the printed precision").
+digit ("within the printed precision": the scorecard's *reproduced*).
 """
 
 from __future__ import annotations
