@@ -58,9 +58,14 @@ from cltr.discrete_state_feedback import DiscreteHinfStateFeedback, hinf_state_f
 from cltr.errors import ParameterError, PlantAssumptionError
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import named_controller
-from cltr.norms import hinf_norm
 from cltr.observer_design import MinimumNormGain
-from cltr.recovery import Recovery, observer_compensator, observer_plan, recovery_loops
+from cltr.recovery import (
+    Recovery,
+    observer_compensator,
+    observer_plan,
+    reached_level,
+    recovery_loops,
+)
 from cltr.report import RecoveredDesign
 
 __all__ = ["DirectDiscreteHinfCLTR", "current_estimator_compensator",
@@ -250,7 +255,7 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
     controller = named_controller(compensator, "y")
     closed, target, error = recovery_loops(P, plan, controller, Kc, predictor=L is None,
                                            label=f"direct discrete H∞/CLTR ({estimator} estimator)")
-    reached = hinf_norm(closed).norm
+    reached = reached_level(closed, target, error)
     notes = recovery_cautions(recovery if L is None else "current-estimator",
                               state_feedback.gamma, reached, error)
     return DirectDiscreteHinfCLTR(

@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 from cltr.diagnostics import recovery_cautions
 from cltr.errors import ParameterError, PlantAssumptionError, UnstableSystemError
 from cltr.generalized import GeneralizedPlant, require_generalized
-from cltr.lti import is_stable, named_controller
+from cltr.lti import named_controller
 from cltr.norms import hinf_norm
 from cltr.observer_design import MinimumNormGain, minimum_norm_observer_gain
 from cltr.report import RecoveredDesign
@@ -44,7 +44,8 @@ from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
 from cltr.validation import as_positive, unstable_region
 
 __all__ = ["HinfCLTRDesign", "ObserverPlan", "hinf_cltr", "observer_compensator",
-           "observer_plan", "recovered_design", "recovery_error_system", "recovery_loops"]
+           "observer_plan", "reached_level", "recovered_design", "recovery_error_system",
+           "recovery_loops"]
 
 Recovery = Literal["perfect", "origin-shift", "approximate"]
 
@@ -215,7 +216,10 @@ def recovery_loops(P: GeneralizedPlant, plan: ObserverPlan, controller: ct.State
     The error is computed from the 2n-state :func:`recovery_error_system` where
     the predictor observer's model is the plant's (its error dynamics do not depend
     on D₂₂, which the observer subtracts), and from the full difference otherwise
-    (origin shift, a current estimator).
+    (origin shift, a current estimator). In the first case stability is decided by
+    the separation principle — the loop's poles are those of A − B₂K_c and of
+    A − K_fC₂ — and not from the 2n × 2n loop matrix, whose computed eigenvalues
+    are round-off when K_c reaches 10¹⁶ (a stable loop was once refused that way).
 
     Raises
     ------
@@ -223,8 +227,16 @@ def recovery_loops(P: GeneralizedPlant, plan: ObserverPlan, controller: ct.State
         If the loop closed on the true plant is not internally stable.
     """
     closed = P.closed_loop(controller)       # its state matrix is the loop's: plant + observer
-    if not is_stable(closed):
+    separated = predictor and plan.design_plant is P
+    if separated:
+        # Separation: in (x, x − x̂) the loop is block triangular, so its poles are those of
+        # A − B₂K_c and A − K_fC₂ — two n × n problems, where the 2n × 2n matrix with gains
+        # of 10¹⁶ has eigenvalues that are round-off.
+        poles = np.concatenate([np.linalg.eigvals(P.A - P.B2 @ Kc),
+                                np.linalg.eigvals(P.A - plan.Kf @ P.C2)])
+    else:
         poles = closed.poles()
+    if unstable_region(poles, P.domain).any():
         worst = (f"max |z| = {np.abs(poles).max():.6g}" if P.dt
                  else f"max Re s = {poles.real.max():.3g}")
         raise UnstableSystemError(f"the {label} loop closed on the true plant is not internally "
@@ -235,6 +247,17 @@ def recovery_loops(P: GeneralizedPlant, plan: ObserverPlan, controller: ct.State
     else:
         error = hinf_norm(closed - target).norm
     return closed, target, error
+
+
+def reached_level(closed: ct.StateSpace, target: ct.StateSpace, error: float) -> float:
+    """‖T_c‖∞, the level the controller reaches: ‖T_cs‖∞ when the recovery error is exactly zero.
+
+    An exactly zero error means T_c = T_cs as transfer functions (the observer
+    error is uncontrollable from w, K_fD₂₁ = B₁), so the norm is taken on the
+    n-state T_cs rather than on the 2n-state loop, whose realization carries
+    the compensator's gains; otherwise on the loop.
+    """
+    return hinf_norm(target if error == 0.0 else closed).norm
 
 
 def _eigen_projector(M: NDArray, point: float, tol: float) -> NDArray:
@@ -331,7 +354,7 @@ def recovered_design(P: GeneralizedPlant, gamma: float | None, *, tol: float,
     return HinfCLTRDesign(
         gamma=state_feedback.gamma, Kc=Kc, Kf=Kf, controller=controller, closed_loop=closed,
         state_feedback_loop=target, recovery_error=error,
-        closed_loop_norm=hinf_norm(closed).norm, recovery=recovery,
+        closed_loop_norm=reached_level(closed, target, error), recovery=recovery,
         state_feedback=state_feedback, observer_gain_design=gain_design,
         warnings=state_feedback.warnings)
 

@@ -454,3 +454,23 @@ def test_a_retry_never_discards_a_verified_design():
             return second()
 
     assert retried(run, lambda: None, 1e-4) is first
+
+
+def test_a_stable_loop_with_gains_of_1e16_is_not_refused():
+    """The large space structure at W₁ scale 1.84817 reaches ‖K_c‖ ≈ 10¹⁶ near the optimum.
+
+    The 2n × 2n loop matrix's computed eigenvalues then put a pole at +1.16 and the loop
+    was refused as unstable; by the separation principle its poles are those of
+    A − B₂K_c and A − K_fC₂, and the loop is stable. Its level is ‖T_cs‖∞, exactly.
+    """
+    from cltr.thesis.large_space_structure import lss_plant
+
+    plant = lss_plant(1.8481651186172507)
+    design = hinf_cltr(plant, tol=1e-4, balance=False)
+    assert np.linalg.norm(design.Kc, 2) > 1e15
+    assert design.recovery_error == 0.0
+    for matrix in (plant.A - plant.B2 @ design.Kc, plant.A - design.Kf @ plant.C2):
+        assert np.linalg.eigvals(matrix).real.max() < 0
+    assert design.closed_loop_norm == pytest.approx(
+        hinf_norm(plant.state_feedback_closed_loop(design.Kc)).norm, rel=1e-12)
+    assert design.closed_loop_norm < design.gamma

@@ -40,9 +40,9 @@ __all__ = ["DISCRETE_HYDRAULIC_PERIOD", "FIGURES", "discrete_hydraulic_actuator"
            "w_plane_plant"]
 
 SOURCE = "section_4_4_discrete_hydraulic"
-#: The sampling period (s): 0.01 s in the toolbox's digital actuator demo ``actdemo.m``
-#: ("[az,bz] = c2d(a,b,0.01)"), which section 4.4 follows; the printed denominator's
-#: constant term e^(−30T) = .741 implies the same (0.00999 s).
+#: The sampling period in s, 0.01 s as in the toolbox's digital actuator demo ``actdemo.m``
+#: ("c2d(a,b,0.01)"), which section 4.4 follows (the printed denominator's constant
+#: term e^(−30T) = .741 implies the same, 0.00999 s).
 DISCRETE_HYDRAULIC_PERIOD = 0.01
 #: Frequencies up to the Nyquist frequency π/T (rad/s).
 OMEGA_4_4 = np.logspace(-3, np.log10(np.pi / DISCRETE_HYDRAULIC_PERIOD), 301)

@@ -38,7 +38,7 @@ OMEGA_4_2 = np.logspace(-2, 2, 401)
 #: The (k, b) grid over which Δ(ω) is maximized: 11 × 9 points of [1, 2] × [0.1, 0.5].
 FAMILY = tuple((float(k), float(b)) for k in np.linspace(1.0, 2.0, 11)
                for b in np.linspace(0.1, 0.5, 9))
-#: The box of section 4.2: 1 ≤ k ≤ 2, 0.1 ≤ b ≤ 0.5.
+#: The box of section 4.2, 1 ≤ k ≤ 2 and 0.1 ≤ b ≤ 0.5.
 BOX = ((1.0, 2.0), (0.1, 0.5))
 #: The corner (k, b) values of Fig. 4.5, then the nominal.
 STEP_CASES = ((1.0, 0.1), (1.0, 0.5), (2.0, 0.1), (2.0, 0.5), MASS_SPRING_NOMINAL)

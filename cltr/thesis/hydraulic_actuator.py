@@ -40,7 +40,12 @@ from cltr.lti import (
 )
 from cltr.ltr import lqg_ltr, lqr_loop_shaping
 from cltr.norms import hinf_norm
-from cltr.recovery import hinf_cltr, observer_compensator, recovery_error_system
+from cltr.recovery import (
+    hinf_cltr,
+    observer_compensator,
+    reached_level,
+    recovery_error_system,
+)
 from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
 from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats
 from cltr.thesis.plants import (
@@ -87,7 +92,7 @@ HYDRAULIC_RHO = 1.0 / 800.0
 HYDRAULIC_Q = 1e7
 #: The W₁ scaling γ the thesis settled on (section 4.3.3).
 HYDRAULIC_GAMMA = 2.0
-#: The W₁ scaling of Table 4.2, the thesis's H∞/CLTR run: C₁(1,3) = 5γ (24 as corrected).
+#: The W₁ scaling of Table 4.2 (the thesis's H∞/CLTR run), with C₁(1,3) = 5γ = 24 as corrected.
 TABLE_4_2_GAMMA = float(printed(SOURCE, "table_4_2_C1").values[0, 2]) / 5.0
 #: Control weight added for DGKF, which needs D₁₂ of full column rank.
 HYDRAULIC_WKS = 1e-3
@@ -159,12 +164,11 @@ def thesis_cltr_run() -> ThesisCLTRRun:
     controller = observer_compensator(plant, Kc[None, :], Kf)
     closed = plant.closed_loop(controller)
     target_loop = plant.state_feedback_closed_loop(Kc[None, :])
+    error = hinf_norm(recovery_error_system(plant, Kc[None, :], Kf)).norm
     return ThesisCLTRRun(plant=plant, gamma=gamma, eps=10.0**-decade, Kc=Kc, Kf=Kf,
                          controller=controller, closed_loop=closed,
-                         state_feedback_loop=target_loop,
-                         recovery_error=hinf_norm(recovery_error_system(
-                             plant, Kc[None, :], Kf)).norm,
-                         closed_loop_norm=hinf_norm(closed).norm)
+                         state_feedback_loop=target_loop, recovery_error=error,
+                         closed_loop_norm=reached_level(closed, target_loop, error))
 
 
 def _magnitude(sys: ct.StateSpace) -> np.ndarray:

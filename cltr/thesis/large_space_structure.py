@@ -54,7 +54,7 @@ __all__ = ["FIGURES", "LSS_GAMMA", "LSS_Q", "LSS_RHO", "LSS_XI", "LSSDesigns",
 LSS_GAMMA = 1.5
 #: The LQR weight R = ρI behind the printed K_c (not printed; one significant digit).
 LSS_RHO = 3e-7
-#: The recovery filter behind the printed K_f: R_w = Ξ + q²BBᵀ (toolbox ``ltru``: Xi + r·BBᵀ).
+#: The recovery filter behind the printed K_f, R_w = Ξ + q²BBᵀ (the toolbox's ``ltru`` Xi + r·BBᵀ).
 LSS_Q = 1e10
 LSS_XI = 1e15
 OMEGA_LSS = np.logspace(-2, 6, 321)
@@ -112,8 +112,7 @@ def optimal_weight_scale(method: str) -> float:
     The thesis raises γ "until the computer program responds that no solution
     exists", i.e. until the optimal ‖[W₁S; W₂T]‖∞ reaches one. For H∞/CLTR
     the level is the state-feedback optimum of (2.6.2-1), which K_f = B₁
-    recovers exactly on this stable plant; closing the loop at every trial
-    level near the optimum would put gains of 10¹⁶ into the eigenvalue test.
+    recovers exactly on this stable plant, so only step 1 is searched.
     """
     design = {"hinf": hinf_dgkf, "cltr": hinf_state_feedback}[method]
     return float(brentq(lambda g: design(lss_plant(g), tol=GAMMA_TOL, balance=False).gamma - 1.0,
