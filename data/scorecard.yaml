@@ -924,7 +924,7 @@
   measured: 'with the toolbox''s filter R_w = Ξ + r·BBᵀ (ltru), Ξ = 10¹⁵I, r = 10²⁰, R_v = I: 10 of 12
     entries within half a unit; (1,1) 0.99993 against 1.001 (2.1 half units) and (1,2) −0.011927 against
     −0.0118 (2.5); top block turned by 0.683° against the printed 0.681°; the neighbouring decades of
-    Ξ miss by 67–460 half units'
+    Ξ miss by 67–463 half units'
   cause: not established
   reason: (1,1) is printed with a lost digit (three decimals) and differs from (2,2) = 0.9999, which the
     block repeats; the (1,2) difference of 1 % is not explained

@@ -121,7 +121,8 @@ def test_the_intro_states_the_current_counts():
     entries = load_scorecard()
     text = " ".join((BOOK / "intro.md").read_text().split())
     tally = counts(entries)
-    thesis_designs = sum(1 for e in entries if e.kind == "figure" and e.design == "thesis")
+    thesis_designs = sum(1 for e in entries
+                         if e.status == "properties hold" and e.design == "thesis")
     for words in (f"Of its {len(entries)} entries", f"{tally['reproduced']} printed results",
                   f"{tally['input']} are **inputs**", f"{tally['by construction']} hold",
                   f"{tally['properties hold']} figures", f"{thesis_designs} of them",

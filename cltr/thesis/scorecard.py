@@ -217,13 +217,18 @@ def markdown_table(entries: list[ScorecardEntry]) -> str:
     return "\n".join(lines)
 
 
+def _example(entry: ScorecardEntry) -> str:
+    """The worked example an entry belongs to: its plant, and "discrete" for the sampled ones."""
+    plant = entry.example.split(",")[0]
+    return f"{plant}, discrete" if "discrete" in entry.example else plant
+
+
 def _examples(entries: list[ScorecardEntry]) -> list[str]:
-    """The examples in order of first appearance, without the method after the comma."""
+    """The five worked examples in order of first appearance."""
     seen: list[str] = []
     for entry in entries:
-        name = entry.example.split(",")[0]
-        if name not in seen:
-            seen.append(name)
+        if _example(entry) not in seen:
+            seen.append(_example(entry))
     return seen
 
 
@@ -232,7 +237,7 @@ STATUS_COLOURS = {"reproduced": "#1a7f37", "input": "#6e7781", "by construction"
 
 
 def overview_html(entries: list[ScorecardEntry]) -> str:
-    """A coloured status matrix: one line per example, one square per item, with the counts.
+    """A coloured status matrix: one line per worked example, one square per item, with counts.
 
     Each square is titled with its item id and status (hover to read); the
     legend repeats the counts per status.
@@ -244,7 +249,7 @@ def overview_html(entries: list[ScorecardEntry]) -> str:
                 f'margin:1px;background:{colour};border-radius:2px"></span>')
     rows = []
     for example in _examples(entries):
-        items = [e for e in entries if e.example.split(",")[0] == example]
+        items = [e for e in entries if _example(e) == example]
         rows.append(f"<tr><td>{html.escape(example)}</td><td>"
                     + "".join(square(e) for e in items) + "</td></tr>")
     legend = " ".join(
@@ -271,7 +276,7 @@ def details_html(entries: list[ScorecardEntry]) -> str:
     parts = []
     for example in _examples(entries):
         parts.append(f"<h3>{html.escape(example)}</h3>")
-        for e in (x for x in entries if x.example.split(",")[0] == example):
+        for e in (x for x in entries if _example(x) == example):
             tag = e.cause or e.design or ""
             summary = f"<b>{html.escape(e.id)}</b> {html.escape(e.title)} — {html.escape(e.status)}"
             if tag:
