@@ -368,7 +368,7 @@ def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, *, q: float,
     """Design an LQG/LTR compensator: loop shaping, then recovery, at the plant input or output.
 
     Input side (the thesis's, section 2.4): an LQR gain shapes L(s) = K_c(sI − A)⁻¹B
-    and a Kalman–Bucy filter with R_w = q²BBᵀ recovers it at the plant input,
+    and a Kalman–Bucy filter with R_w = q²BBᵀ (+ Ξ if given) recovers it at the plant input,
     K(s)G(s) → L(s). Output side (the dual): a Kalman–Bucy filter with process
     noise through Hᵀ and R_v = ρI shapes L(s) = C(sI − A)⁻¹K_f, and an LQR with
     Q = q²CᵀC, R = I recovers it at the plant output, G(s)K(s) → L(s). The output
