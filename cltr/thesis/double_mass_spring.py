@@ -18,7 +18,7 @@ from cltr.discrete import multiplicative_uncertainty_bound
 from cltr.extrema import largest_loop_gap, robust_stability_margin
 from cltr.lti import frequency_response, is_stable
 from cltr.ltr import LQGLTRDesign, kalman_bucy_filter, lqg_ltr, lqr_loop_shaping
-from cltr.thesis.figure_data import FigureData, floats, root_arrays
+from cltr.thesis.figure_data import FigureData, floats, root_arrays, siso_recovery
 from cltr.thesis.plants import MASS_SPRING_NOMINAL, double_mass_spring
 from cltr.thesis.printed import compare_printed, printed
 
@@ -139,20 +139,14 @@ def mass_spring_stability_margin() -> FigureData:
 def mass_spring_loops() -> FigureData:
     """Fig. 4.4: the designed loop L(s) and the recovered loop K(s)G(s)."""
     design = mass_spring_design()
-    L = frequency_response(design.target_loop, OMEGA_4_2)[:, 0, 0]
-    KG = frequency_response(design.recovered_loop, OMEGA_4_2)[:, 0, 0]
-    relative = np.abs(KG - L) / np.abs(L)
-    below = OMEGA_4_2 <= 1.0
-    low = largest_loop_gap(design.target_loop, design.recovered_loop, OMEGA_4_2[below],
-                           samples=relative[below])
+    loops, low = siso_recovery(design.target_loop, design.recovered_loop, OMEGA_4_2, 1.0)
     return FigureData(name="fig_4_4", title="Fig. 4.4 Designed and recovered loop transfer "
                       "functions",
-                      arrays={"omega": OMEGA_4_2, "L": np.abs(L), "KG": np.abs(KG),
-                              "relative_error": relative,
-                              "max_relative_error_below_1": floats(low.value),
+                      arrays={"omega": OMEGA_4_2, **loops,
+                              "max_relative_error_below_1": floats(low),
                               "max_relative_error": floats(largest_loop_gap(
                                   design.target_loop, design.recovered_loop, OMEGA_4_2,
-                                  samples=relative).value),
+                                  samples=loops["relative_error"]).value),
                               **root_arrays("compensator_poles", design.controller.poles()),
                               **root_arrays("compensator_zeros", design.controller.zeros())},
                       tolerances={"relative_error": 1e-5, "max_relative_error_below_1": 1e-5,

@@ -15,12 +15,13 @@ import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
+from cltr.extrema import largest_loop_gap
 from cltr.hinf import HinfDesign
-from cltr.lti import loop_sensitivities, loop_sensitivity_responses
+from cltr.lti import frequency_response, loop_sensitivities, loop_sensitivity_responses
 from cltr.ltr import LQGLTRDesign
 from cltr.recovery import HinfCLTRDesign
 
-__all__ = ["ComparedDesigns", "FigureData", "floats", "root_arrays"]
+__all__ = ["ComparedDesigns", "FigureData", "floats", "root_arrays", "siso_recovery"]
 
 
 @dataclass(frozen=True)
@@ -66,6 +67,22 @@ class ComparedDesigns:
         up to 10¹⁶, loses digits.
         """
         return loop_sensitivity_responses(self.plant, self.controller_of(name), omega)
+
+
+def siso_recovery(target: ct.StateSpace, recovered: ct.StateSpace, omega: NDArray[np.float64],
+                  up_to: float) -> tuple[dict[str, NDArray[np.float64]], float]:
+    """Abs L, abs KG and abs(KG − L)/abs(L) on ω, and that ratio's largest value for ω ≤ ``up_to``.
+
+    The arrays are keyed ``L``, ``KG``, ``relative_error``; the largest value is
+    refined off the grid (:func:`cltr.extrema.largest_loop_gap`). What the SISO
+    recovery figures (Figs 4.4, 4.13) state: KG approaches L at low frequency.
+    """
+    L = frequency_response(target, omega)[:, 0, 0]
+    KG = frequency_response(recovered, omega)[:, 0, 0]
+    relative = np.abs(KG - L) / np.abs(L)
+    below = omega <= up_to
+    largest = largest_loop_gap(target, recovered, omega[below], samples=relative[below])
+    return {"L": np.abs(L), "KG": np.abs(KG), "relative_error": relative}, largest.value
 
 
 def floats(value: object) -> NDArray[np.float64]:

@@ -22,6 +22,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
+from typing import NamedTuple
 
 import control as ct
 import numpy as np
@@ -29,7 +30,6 @@ from scipy.optimize import brentq
 
 from cltr.comparison import compare_systems
 from cltr.errors import RiccatiError
-from cltr.extrema import largest_loop_gap
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
 from cltr.lti import (
@@ -47,7 +47,7 @@ from cltr.recovery import (
     recovery_error_system,
 )
 from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
-from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats
+from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats, siso_recovery
 from cltr.thesis.plants import (
     hydraulic_actuator,
     hydraulic_actuator_with_integrator,
@@ -62,8 +62,10 @@ __all__ = [
     "HYDRAULIC_Q",
     "HYDRAULIC_RHO",
     "HYDRAULIC_WKS",
+    "PRINTED_GAIN_SIGNS",
     "TABLE_4_2_GAMMA",
     "HydraulicDesigns",
+    "PrintedGainRun",
     "ThesisCLTRRun",
     "cltr_closed_loops",
     "comparison_4_3_5",
@@ -73,6 +75,7 @@ __all__ = [
     "hydraulic_lqg_puzzle",
     "lqg_loops",
     "lqg_target_loop",
+    "printed_gain_run",
     "read_level",
     "table_4_1",
     "table_4_2",
@@ -157,9 +160,7 @@ def thesis_cltr_run() -> ThesisCLTRRun:
     step (4), the toolbox-run gain and K_f = B₁ (:class:`ThesisCLTRRun`).
     """
     plant = thesis_table_4_2_plant()
-    target = printed(SOURCE, "cltr_Kc").values
-    gamma = read_level(plant, target[-1])
-    Kc, decade = toolbox_run_gain(plant, gamma)
+    gamma, Kc, decade = printed_gain_run("cltr_Kc")
     Kf = plant.B1
     controller = observer_compensator(plant, Kc[None, :], Kf)
     closed = plant.closed_loop(controller)
@@ -191,18 +192,12 @@ def lqg_target_loop() -> FigureData:
 def lqg_loops() -> FigureData:
     """Fig. 4.13: L(s), the recovered K(s)G_a(s) and max abs(KG − L)/abs(L) up to 10 rad/s.
 
-    The maximum is refined off the grid (:func:`cltr.extrema.refined_extremum`).
+    The maximum is refined off the grid (:func:`cltr.thesis.figure_data.siso_recovery`).
     """
     design = hydraulic_designs().lqg
-    L = frequency_response(design.target_loop, OMEGA_4_3)[:, 0, 0]
-    KG = frequency_response(design.recovered_loop, OMEGA_4_3)[:, 0, 0]
-    relative = np.abs(KG - L) / np.abs(L)
-    below = OMEGA_4_3 <= 10.0
-    largest = largest_loop_gap(design.target_loop, design.recovered_loop, OMEGA_4_3[below],
-                               samples=relative[below])
+    arrays, largest = siso_recovery(design.target_loop, design.recovered_loop, OMEGA_4_3, 10.0)
     return _figure("fig_4_13", "Fig. 4.13 Designed and recovered loop transfer functions",
-                   {"L": np.abs(L), "KG": np.abs(KG), "relative_error": relative,
-                    "max_relative_error_below_10": floats(largest.value)},
+                   arrays | {"max_relative_error_below_10": floats(largest)},
                    tolerances={"relative_error": 1e-5, "max_relative_error_below_10": 1e-5})
 
 
@@ -359,9 +354,8 @@ def table_4_3() -> FigureData:
     diagnostics = {"max rel. difference of A_K row 1 and A row 1 − K_c (printed)":
                    float(np.max(np.abs(rows - K_thesis.A[0]) / np.abs(K_thesis.A[0])))}
     C_K = printed(SOURCE, "table_4_3_CK")
-    run_gain = toolbox_run_gain(thesis_plant, read_level(thesis_plant, -C_K.values[-1]))[0]
-    arrays["thesis_run_CK"] = -run_gain
-    arrays["thesis_run_CK_excess"] = np.abs(-run_gain - C_K.values) / C_K.half_units
+    arrays["thesis_run_CK"] = printed_gain_run("table_4_3_CK").gain
+    arrays["thesis_run_CK_excess"] = np.abs(arrays["thesis_run_CK"] - C_K.values) / C_K.half_units
     tolerances = dict.fromkeys([key for key in arrays if key.startswith("ours")], GAMMA_TOL)
     tolerances |= {"Kc_at_thesis_level": 1e-4, "thesis_run_CK": 1e-4,
                    "thesis_run_CK_excess": 1e-4}
@@ -463,19 +457,15 @@ def hydraulic_cltr_puzzle() -> FigureData:
     95th percentiles), the spread the printed inputs' rounding causes.
     """
     plant = thesis_table_4_2_plant()
-    targets = {"printed": (printed(SOURCE, "cltr_Kc"), 1.0),
-               "table_4_3": (printed(SOURCE, "table_4_3_CK"), -1.0)}
     arrays: dict[str, np.ndarray] = {"eps_decade": floats(toolbox_run_gain(plant, 1.0)[1])}
-    for name, (value, sign) in targets.items():
-        largest = sign * value.values[-1]
+    for name, key in (("printed", "cltr_Kc"), ("table_4_3", "table_4_3_CK")):
+        value, sign = printed(SOURCE, key), PRINTED_GAIN_SIGNS[key]
         for suffix, factor in (("", 1.0), ("_half_gain", 0.5)):
-            gamma = read_level(plant, largest, factor)
-            gain = factor * toolbox_run_gain(plant, gamma)[0]
-            excess = np.abs(sign * gain - value.values) / value.half_units
-            arrays[f"{name}_gamma{suffix}"] = floats(gamma)
-            arrays[f"{name}_excess{suffix}"] = excess
+            run = printed_gain_run(key, factor)
+            arrays[f"{name}_gamma{suffix}"] = floats(run.gamma)
+            arrays[f"{name}_excess{suffix}"] = np.abs(run.gain - value.values) / value.half_units
             if factor == 1.0:
-                arrays[f"{name}_gain"] = sign * gain
+                arrays[f"{name}_gain"] = run.gain
         T = plant.state_feedback_closed_loop(sign * value.values[None, :])
         arrays[f"{name}_state_feedback_level"] = floats(hinf_norm(T).norm)
         arrays[f"{name}_excess_spread"] = np.percentile(
@@ -497,7 +487,7 @@ def toolbox_run_gain(plant: GeneralizedPlant, level: float) -> tuple[np.ndarray,
     Raises
     ------
     RiccatiError
-        If no decade from ε = 1 to 10⁻¹⁴ gives X > 0.
+        If no decade from ε = 1 to 10⁻¹⁴ gives a verified X > 0.
     """
     data = zhou_khargonekar_data(plant, level)
     for k in range(15):
@@ -506,7 +496,35 @@ def toolbox_run_gain(plant: GeneralizedPlant, level: float) -> tuple[np.ndarray,
         except RiccatiError:
             continue
         return 2.0 * Kc.ravel(), k
-    raise RiccatiError(f"(2.6.2-1) has no X > 0 at γ = {level} for ε = 1 … 1e-14")
+    raise RiccatiError(f"step (4) found no verified X > 0 of (2.6.2-1) at γ = {level} for "
+                       "ε = 1 … 1e-14 (a solver failure is not a proof that none exists)")
+
+
+#: How each printed H∞/CLTR gain of section 4.3 relates to K_c (Table 4.3 prints C_K = −K_c).
+PRINTED_GAIN_SIGNS = {"cltr_Kc": 1.0, "table_4_3_CK": -1.0}
+
+
+class PrintedGainRun(NamedTuple):
+    """A printed gain recomputed on Table 4.2: the level read, the gain as printed, ε = 10⁻ᵏ."""
+
+    gamma: float
+    gain: np.ndarray
+    decade: int
+
+
+@cache
+def printed_gain_run(key: str, factor: float = 1.0) -> PrintedGainRun:
+    """The thesis's run behind the printed gain ``key`` of section 4.3, on Table 4.2's plant.
+
+    γ is :func:`read_level` from the gain's largest entry, the gain ``factor`` ×
+    :func:`toolbox_run_gain` there, in the printed sign (C_K = −K_c for Table 4.3).
+    Computed once per process: the run, Table 4.3 and the puzzle all use it.
+    """
+    plant = thesis_table_4_2_plant()
+    sign = PRINTED_GAIN_SIGNS[key]
+    gamma = read_level(plant, sign * printed(SOURCE, key).values[-1], factor)
+    gain, decade = toolbox_run_gain(plant, gamma)
+    return PrintedGainRun(gamma=gamma, gain=sign * factor * gain, decade=decade)
 
 
 def read_level(plant: GeneralizedPlant, largest_entry: float, factor: float = 1.0) -> float:
