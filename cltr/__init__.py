@@ -115,6 +115,7 @@ from cltr.observers import (
     minimal_order_observer,
     minimal_order_recovery_gain,
     recovery_error,
+    recovery_error_response,
     state_feedback_loop,
 )
 from cltr.realization import minimal_realization
@@ -209,6 +210,7 @@ __all__ = [
     "named_controller",
     "prewarped_weight",
     "recovery_error",
+    "recovery_error_response",
     "sampled_data_gain",
     "save_design",
     "simplified_siso_ltr",

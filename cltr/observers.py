@@ -26,6 +26,7 @@ import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
 from cltr.errors import DimensionError, PlantAssumptionError
+from cltr.lti import frequency_response
 from cltr.validation import (
     Domain,
     SystemLike,
@@ -43,6 +44,7 @@ __all__ = [
     "minimal_order_recovery_gain",
     "output_coordinates",
     "recovery_error",
+    "recovery_error_response",
     "state_feedback_loop",
     "strictly_proper_plant",
 ]
@@ -277,3 +279,32 @@ def recovery_error(observer: LuenbergerObserver, G: SystemLike, Kc: ArrayLike) -
     M = observer.recovery_matrix()
     identity = np.eye(M.noutputs)
     return M * ct.feedback(as_statespace(identity), M) * (identity + state_feedback_loop(G, Kc))
+
+
+def recovery_error_response(observer: LuenbergerObserver, G: SystemLike, Kc: ArrayLike,
+                            omega: ArrayLike) -> NDArray[np.complex128]:
+    """E(jω) = M(jω)(I + M(jω))⁻¹(I + L(jω)) evaluated point by point (section 2.4.2.1).
+
+    The same E as :func:`recovery_error`, but formed from the responses of M and
+    L at each frequency instead of from one state-space series connection. With
+    recovery gains of 10¹⁰ that connection carries states on scales 10²⁰ apart and
+    its response loses every digit of an E of 10⁻⁸ (it moved by a factor 4 between
+    two BLAS kernels); the point-wise product keeps E's relative accuracy.
+
+    Returns
+    -------
+    numpy.ndarray
+        E(jω), shape ``(len(omega), m, m)``.
+
+    Examples
+    --------
+    >>> plant = ([[0.0, 1.0], [-2.0, -3.0]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]])
+    >>> obs = full_order_observer(plant, [[1.0, 1.0]], [[5.0], [4.0]])
+    >>> E = recovery_error_response(obs, plant, [[1.0, 1.0]], [2.0])
+    >>> bool(abs(E[0, 0, 0] - complex(recovery_error(obs, plant, [[1.0, 1.0]])(2j))) < 1e-12)
+    True
+    """
+    M = frequency_response(observer.recovery_matrix(), omega)
+    L = frequency_response(state_feedback_loop(G, Kc), omega)
+    identity = np.eye(M.shape[1])
+    return M @ np.linalg.solve(identity + M, identity + L)

@@ -35,7 +35,7 @@ from cltr.observers import (
     full_order_observer,
     minimal_order_observer,
     minimal_order_recovery_gain,
-    recovery_error,
+    recovery_error_response,
 )
 from cltr.recovery import hinf_cltr
 from cltr.state_feedback import hinf_state_feedback
@@ -133,7 +133,7 @@ def doyle_stein_recovery() -> FigureData:
         L = frequency_response(design.target_loop, w)
         KG = frequency_response(design.recovered_loop, w)
         observer = full_order_observer(G, design.Kc, design.Kf)
-        E = frequency_response(recovery_error(observer, G, design.Kc), w)
+        E = recovery_error_response(observer, G, design.Kc, w)
         scale = np.linalg.norm(L, 2, axis=(1, 2))
         direct_errors.append(np.max(np.linalg.norm(L - KG, 2, axis=(1, 2)) / scale))
         formula_errors.append(np.max(np.linalg.norm(E, 2, axis=(1, 2)) / scale))
@@ -171,7 +171,7 @@ def observer_recovery() -> FigureData:
     for kind, observer in observers.items():
         K = observer.compensator()
         KG = frequency_response(K * G, w)
-        E = frequency_response(recovery_error(observer, G, design.Kc), w)
+        E = recovery_error_response(observer, G, design.Kc, w)
         arrays[f"sigma_KG_{kind}"] = np.linalg.svd(KG, compute_uv=False)
         arrays[f"compensator_order_{kind}"] = floats(K.nstates)
         conditions = observer.conditions(G, design.Kc)

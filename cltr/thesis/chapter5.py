@@ -52,7 +52,8 @@ def bilinear_image(Pz: GeneralizedPlant, alpha: float) -> GeneralizedPlant:
 def route_summary(design: object) -> dict[str, float]:
     """What both routes are compared by: level, exact norm, Riccati accuracy, gain size."""
     X = design.X
-    return {"gamma": design.gamma, "closed_loop_norm": design.closed_loop_norm,
+    return {"gamma_lower": design.gamma_lower, "gamma": design.gamma,
+            "closed_loop_norm": design.closed_loop_norm,
             "relative_residual": X.relative_residual,
             "forward_error_over_norm": X.forward_error / np.linalg.norm(X.X, 2),
             "X_condition": float(np.linalg.cond(X.X)),
@@ -60,23 +61,32 @@ def route_summary(design: object) -> dict[str, float]:
             "trials": float(len(design.trials))}
 
 
-def _route_rows(Pz: GeneralizedPlant, alpha: float) -> dict[str, np.ndarray]:
-    direct = route_summary(hinf_state_feedback_discrete(Pz, tol=GAMMA_TOL, balance=False))
-    bilinear = route_summary(hinf_state_feedback(bilinear_image(Pz, alpha), tol=GAMMA_TOL,
-                                                 balance=False))
-    return {key: floats([direct[key], bilinear[key]]) for key in direct}
+def _route_rows(Pz: GeneralizedPlant, alpha: float) -> dict[str, dict[str, float]]:
+    return {"direct": route_summary(hinf_state_feedback_discrete(Pz, tol=GAMMA_TOL,
+                                                                 balance=False)),
+            "bilinear": route_summary(hinf_state_feedback(bilinear_image(Pz, alpha),
+                                                          tol=GAMMA_TOL, balance=False))}
 
 
 def direct_versus_bilinear() -> FigureData:
-    """Both routes on the discrete hydraulic problem (section 4.4), [direct, bilinear] per array."""
+    """Both routes on the discrete hydraulic problem (section 4.4): brackets, then diagnostics.
+
+    The arrays are each route's proved bracket [γ_lower, γ] (``direct_bracket``,
+    ``bilinear_bracket``), compared as brackets. What the returned designs show at
+    the level each search stopped on — the exact norm, the Riccati residual and
+    forward error, cond(X), ‖K_c‖ (which grows without bound towards the optimum,
+    as D₁₂ has no full column rank), the levels tried — depends on that stopping
+    point and on round-off, so it is a diagnostic (``"<quantity>, <route>"``),
+    shown and not stored.
+    """
     rows = _route_rows(discrete_hydraulic_plant(), DISCRETE_HYDRAULIC_PERIOD / 2.0)
     return FigureData(name="ch5_direct_discrete_state_feedback",
                       title="Section 5.2: direct discrete H∞ state feedback and the bilinear "
                       "route (discrete hydraulic actuator)",
-                      arrays=rows,
-                      tolerances={"gamma": GAMMA_TOL, "closed_loop_norm": 2 * GAMMA_TOL,
-                                  "relative_residual": 1e6, "forward_error_over_norm": 1e6,
-                                  "X_condition": 1.0, "gain_norm": 1.0, "trials": 1.0})
+                      arrays={f"{route}_bracket": floats([row["gamma_lower"], row["gamma"]])
+                              for route, row in rows.items()},
+                      diagnostics={f"{key}, {route}": value for route, row in rows.items()
+                                   for key, value in row.items()})
 
 
 FIGURES: dict[str, Callable[[], FigureData]] = {

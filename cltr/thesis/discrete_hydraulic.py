@@ -24,6 +24,7 @@ from cltr.discrete import DiscreteHinfCLTR, hinf_cltr_discrete
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.lti import frequency_response, loop_sensitivities, singular_values
 from cltr.norms import hinf_norm
+from cltr.thesis.design_levels import design_level
 from cltr.thesis.figure_data import FigureData, floats, root_arrays
 from cltr.thesis.hydraulic_actuator import GAMMA_TOL, HYDRAULIC_GAMMA
 from cltr.thesis.plants import (
@@ -87,10 +88,28 @@ def text_weights_w_plane_plant() -> GeneralizedPlant:
 
 @cache
 def discrete_hydraulic_design() -> DiscreteHinfCLTR:
-    """The section-4.4 design on Table 4.4's weights at the optimal level (tolerance 10⁻⁴)."""
+    """The section-4.4 design on Table 4.4's weights at its recorded w-plane level.
+
+    The level is 1 % above the optimum that :func:`optimum_bracket` brackets
+    (``data/design_levels.yaml``), so that the figures do not depend on where the
+    γ search happened to stop.
+    """
     W1, W3 = toolbox_actuator_weights()
-    return hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W3, tol=GAMMA_TOL,
-                              balance=False)
+    return hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W3,
+                              gamma=design_level("discrete_hydraulic_cltr"), balance=False)
+
+
+@cache
+def optimum_bracket() -> np.ndarray:
+    """The proved bracket [γ_lower, γ] of the w-plane H∞/CLTR search on Table 4.4's weights.
+
+    Searched to ``GAMMA_TOL``; for this plant without a control weight it brackets
+    the ε-regularized state-feedback family of (2.6.2-1), ε ≥ 10⁻¹².
+    """
+    W1, W3 = toolbox_actuator_weights()
+    search = hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W3, tol=GAMMA_TOL,
+                                balance=False).w_plane
+    return floats([search.gamma_lower, search.gamma])
 
 
 def _discrete_weight(weight: ct.TransferFunction) -> ct.StateSpace:
@@ -109,11 +128,11 @@ def discrete_closed_loops() -> FigureData:
               "T_cs": singular_values(design.state_feedback_loop, OMEGA_4_4)[:, 0],
               "T_c": singular_values(design.closed_loop, OMEGA_4_4)[:, 0],
               "level": floats(design.w_plane.gamma),
+              "optimum_bracket": optimum_bracket(),
               "recovery_error": floats(design.recovery_error)}
     return FigureData(name="fig_4_23", title="Fig. 4.23 Designed and recovered closed-loop "
                       "transfer function (discrete H∞/CLTR)", arrays=arrays,
-                      tolerances={key: GAMMA_TOL for key in arrays if key != "recovery_error"}
-                      | {"recovery_error": 1.0})
+                      tolerances={"recovery_error": 1.0})
 
 
 def _sensitivity(name: str, which: int, title: str) -> FigureData:
@@ -123,8 +142,7 @@ def _sensitivity(name: str, which: int, title: str) -> FigureData:
     arrays = {"omega": OMEGA_4_4, "value": _magnitude(loops[which]),
               "inverse_weight": 1.0 / _magnitude(weight),
               "weighted_peak": floats(hinf_norm(weight * loops[which]).norm)}
-    return FigureData(name=name, title=title, arrays=arrays,
-                      tolerances=dict.fromkeys(arrays, GAMMA_TOL))
+    return FigureData(name=name, title=title, arrays=arrays)
 
 
 def thesis_table_4_4_plant(as_printed: bool = False) -> GeneralizedPlant:
@@ -206,8 +224,7 @@ def table_4_4() -> FigureData:
                       "system (w-plane)", arrays=arrays,
                       diagnostics={"D vs printed, excess (half-units)": compare_printed(
                           ours.ss.D.ravel(), printed(SOURCE, "table_4_4_D").part(
-                              np.s_[:, :])).excess},
-                      tolerances={"Kf": GAMMA_TOL, "Kc_norm": GAMMA_TOL})
+                              np.s_[:, :])).excess})
 
 
 #: The blocks of Table 4.4 compared: (output, input) of [z₁; z₂; y] ← [w; u].
@@ -246,7 +263,7 @@ def table_4_5() -> FigureData:
               **root_arrays("printed_poles", thesis.poles()),
               "printed_max_pole_modulus": floats(np.max(np.abs(thesis.poles())))}
     return FigureData(name="table_4_5", title="Table 4.5 State-space matrices for K(z)",
-                      arrays=arrays, tolerances={key: GAMMA_TOL for key in arrays})
+                      arrays=arrays)
 
 
 def discrete_hydraulic_puzzle() -> FigureData:

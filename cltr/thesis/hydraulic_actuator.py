@@ -12,7 +12,8 @@ Three designs for G_o(s) = 9000/(s³ + 30s² + 700s + 1000):
   D₁₂ = 0 for that problem, which DGKF cannot solve, so the smallest control
   weight used elsewhere in this book, W_KS = 10⁻³, is added;
 - H∞/CLTR (:func:`cltr.recovery.hinf_cltr`) with the same W₁, W₂ and no
-  control weight, at its optimal level — and the thesis's own run
+  control weight — both drawn at a recorded level 1 % above the optimum their
+  γ searches bracket (``data/design_levels.yaml``) — and the thesis's own run
   (:func:`cltr.thesis.hydraulic_actuator.thesis_cltr_run`) on Table 4.2, whose
   gains reproduce the printed ones and which Figs 4.20–4.22 draw.
 """
@@ -47,6 +48,7 @@ from cltr.recovery import (
     recovery_error_system,
 )
 from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
+from cltr.thesis.design_levels import design_level
 from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats, siso_recovery
 from cltr.thesis.plants import (
     hydraulic_actuator,
@@ -133,7 +135,7 @@ class HydraulicDesigns(ComparedDesigns):
     thesis_cltr: ThesisCLTRRun
 
     def controller_of(self, name: str) -> ct.StateSpace:
-        """The compensator of "lqg", "hinf", "cltr" (our optimum) or "thesis_cltr"."""
+        """The compensator of "lqg", "hinf", "cltr" (ours) or "thesis_cltr"."""
         if name == "thesis_cltr":
             return self.thesis_cltr.controller
         return super().controller_of(name)
@@ -145,11 +147,37 @@ def hydraulic_designs() -> HydraulicDesigns:
     Go = hydraulic_actuator()
     lqg = lqg_ltr(hydraulic_actuator_with_integrator(), HYDRAULIC_H, HYDRAULIC_RHO, q=HYDRAULIC_Q)
     integrator = ct.ss(ct.tf([1.0], [1.0, 0.0]))
-    W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
-    hinf = hinf_dgkf(augment(Go, ws=W1, wks=HYDRAULIC_WKS, wt=W2), tol=GAMMA_TOL, balance=False)
-    cltr = hinf_cltr(augment(Go, ws=W1, wt=W2), tol=GAMMA_TOL, balance=False)
+    hinf = hinf_dgkf(_hinf_plant(), design_level("hydraulic_hinf"), balance=False)
+    cltr = hinf_cltr(_cltr_plant(), design_level("hydraulic_cltr"), balance=False)
     return HydraulicDesigns(lqg=lqg, lqg_controller=integrator * lqg.controller, hinf=hinf,
                             cltr=cltr, plant=Go, thesis_cltr=thesis_cltr_run())
+
+
+def _hinf_plant() -> GeneralizedPlant:
+    W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
+    return augment(hydraulic_actuator(), ws=W1, wks=HYDRAULIC_WKS, wt=W2)
+
+
+def _cltr_plant() -> GeneralizedPlant:
+    W1, W2 = hydraulic_weights(HYDRAULIC_GAMMA)
+    return augment(hydraulic_actuator(), ws=W1, wt=W2)
+
+
+@cache
+def optimum_brackets() -> dict[str, np.ndarray]:
+    """The proved brackets [γ_lower, γ] of the searches behind the recorded design levels.
+
+    Keyed ``hydraulic_hinf``, ``hydraulic_cltr`` and ``table_4_2_cltr``
+    (``data/design_levels.yaml``): DGKF and H∞/CLTR on the plants of Figs 4.17–4.19
+    and on Table 4.2's plant, each searched to ``GAMMA_TOL`` in the plant's units.
+    For H∞/CLTR without a control weight the bracket is that of the ε-regularized
+    state-feedback family of (2.6.2-1), ε ≥ 10⁻¹².
+    """
+    searches = {"hydraulic_hinf": hinf_dgkf(_hinf_plant(), tol=GAMMA_TOL, balance=False),
+                "hydraulic_cltr": hinf_cltr(_cltr_plant(), tol=GAMMA_TOL, balance=False),
+                "table_4_2_cltr": hinf_cltr(thesis_table_4_2_plant(), tol=GAMMA_TOL,
+                                            balance=False)}
+    return {name: floats([search.gamma_lower, search.gamma]) for name, search in searches.items()}
 
 
 @cache
@@ -213,17 +241,7 @@ def _sensitivity_figure(name: str, design: str, which: int, title: str) -> Figur
         arrays["weighted_peak"] = floats(hinf_norm(ct.ss(weight) * loops[which]).norm)
     if which == 1:
         arrays["bandwidth"] = floats(bandwidth(loops[1]))
-    return _figure(name, title, arrays, tolerances=_search_tolerances(design, arrays))
-
-
-def _search_tolerances(design: str, arrays: dict[str, np.ndarray]) -> dict[str, float]:
-    """Arrays of a γ-searched design are fixed only to the search's tolerance.
-
-    The thesis's run is not searched, but its level is read from a printed
-    gain by a root search, and the gain's scale moves 2000 times faster than γ
-    there, so its arrays get the same tolerance.
-    """
-    return {} if design == "lqg" else dict.fromkeys(arrays, GAMMA_TOL)
+    return _figure(name, title, arrays)
 
 
 def weights_figure() -> FigureData:
@@ -235,11 +253,15 @@ def weights_figure() -> FigureData:
 
 
 def hinf_closed_loop() -> FigureData:
-    """Fig. 4.17: the H∞ design's closed loop T(jω)."""
+    """Fig. 4.17: the H∞ design's closed loop T(jω), its level and the optimum's bracket.
+
+    The design is drawn at the recorded level (``data/design_levels.yaml``), 1 %
+    above the bracket [γ_lower, γ] the search proves (``optimum_bracket``).
+    """
     _, T = hydraulic_designs().sensitivities("hinf")
-    arrays = {"T": _magnitude(T), "level": floats(hydraulic_designs().hinf.gamma)}
-    return _figure("fig_4_17", "Fig. 4.17 Closed-loop transfer function (H∞)", arrays,
-                   tolerances=_search_tolerances("hinf", arrays))
+    arrays = {"T": _magnitude(T), "level": floats(hydraulic_designs().hinf.gamma),
+              "optimum_bracket": optimum_brackets()["hydraulic_hinf"]}
+    return _figure("fig_4_17", "Fig. 4.17 Closed-loop transfer function (H∞)", arrays)
 
 
 def cltr_closed_loops() -> FigureData:
@@ -249,7 +271,7 @@ def cltr_closed_loops() -> FigureData:
               "T_c": singular_values(design.closed_loop, OMEGA_4_3)[:, 0],
               "level": floats(design.gamma)}
     return _figure("fig_4_20", "Fig. 4.20 Designed and recovered closed-loop transfer "
-                   "functions", arrays, tolerances=_search_tolerances("cltr", arrays),
+                   "functions", arrays,
                    diagnostics={"recovery error ‖T_c − T_cs‖∞ / ‖T_cs‖∞":
                                 design.recovery_error / design.closed_loop_norm})
 
@@ -328,14 +350,15 @@ def table_4_3() -> FigureData:
     ‖T_zw‖∞; ``thesis_run_CK`` is C_K recomputed by the thesis's procedure
     (:func:`toolbox_run_gain` at the level :func:`read_level` reads from C_K's
     largest entry) and ``thesis_run_CK_excess`` its difference in half units of
-    the printed digit; our H∞/CLTR design on the same (transcribed) plant gives the
-    optimal level, and its compensator's poles, DC gain and norm are listed
-    beside the thesis's. Poles are stored as real parts (``*_poles``) and
-    imaginary parts (``*_poles_imag``), sorted by real then imaginary part.
+    the printed digit; our H∞/CLTR design on the same (transcribed) plant, at the
+    recorded level 1 % above the optimum (``ours_optimum_bracket``), has its
+    compensator's poles, DC gain and norm listed beside the thesis's. Poles are
+    stored as real parts (``*_poles``) and imaginary parts (``*_poles_imag``),
+    sorted by real then imaginary part.
     """
     thesis_plant = thesis_table_4_2_plant()
     K_thesis = thesis_table_4_3_controller()
-    ours = hinf_cltr(thesis_plant, tol=GAMMA_TOL, balance=False)
+    ours = hinf_cltr(thesis_plant, design_level("table_4_2_cltr"), balance=False)
     arrays = {}
     for label, K in (("thesis", K_thesis), ("ours", ours.controller)):
         closed = thesis_plant.closed_loop(K)
@@ -356,12 +379,9 @@ def table_4_3() -> FigureData:
     C_K = printed(SOURCE, "table_4_3_CK")
     arrays["thesis_run_CK"] = printed_gain_run("table_4_3_CK").gain
     arrays["thesis_run_CK_excess"] = np.abs(arrays["thesis_run_CK"] - C_K.values) / C_K.half_units
-    tolerances = dict.fromkeys([key for key in arrays if key.startswith("ours")], GAMMA_TOL)
-    tolerances |= {"Kc_at_thesis_level": 1e-4, "thesis_run_CK": 1e-4,
-                   "thesis_run_CK_excess": 1e-4}
+    arrays["ours_optimum_bracket"] = optimum_brackets()["table_4_2_cltr"]
     return FigureData(name="table_4_3", title="Table 4.3 State-space matrices for K(s), "
-                      "compared by invariants", arrays=arrays, diagnostics=diagnostics,
-                      tolerances=tolerances)
+                      "compared by invariants", arrays=arrays, diagnostics=diagnostics)
 
 
 def _sorted_roots(roots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -374,7 +394,7 @@ def _sorted_roots(roots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def comparison_4_3_5() -> FigureData:
     """Section 4.3.5: closed-loop bandwidths and compensator orders of the designs.
 
-    ``orders`` lists LQG/LTR (with its integrator), DGKF, our H∞/CLTR optimum and
+    ``orders`` lists LQG/LTR (with its integrator), DGKF, our H∞/CLTR design and
     the thesis's H∞/CLTR run, in that order.
     """
     designs = hydraulic_designs()
@@ -387,11 +407,10 @@ def comparison_4_3_5() -> FigureData:
               designs.cltr.controller.nstates, designs.thesis_cltr.controller.nstates]
     arrays["orders"] = floats(orders)
     arrays["common_order"] = floats(orders[0] if len(set(orders)) == 1 else np.nan)
+    for name in ("hinf", "cltr"):
+        arrays[f"{name}_optimum_bracket"] = optimum_brackets()[f"hydraulic_{name}"]
     return FigureData(name="ch4_hydraulic_comparison", title="Section 4.3.5 Comparison between "
-                      "the designs", arrays=arrays,
-                      tolerances={f"{name}_{key}": GAMMA_TOL for name in ("hinf", "cltr",
-                                                                          "thesis_cltr")
-                                  for key in ("bandwidth", "T_at_30")})
+                      "the designs", arrays=arrays)
 
 
 def hydraulic_lqg_puzzle() -> FigureData:
@@ -435,7 +454,7 @@ def hydraulic_lqg_puzzle() -> FigureData:
                                          / _magnitude(hydraulic_designs().lqg.target_loop)
                                          - 1.0))),
                               "Kf": hydraulic_designs().lqg.Kf.ravel()},
-                      tolerances={"Kc": 1e-6, "Kc_excess": 1e-4, "Kc_excess_rank_one": 1e-4})
+                      tolerances={"Kc": 1e-6})
 
 
 def hydraulic_cltr_puzzle() -> FigureData:
@@ -471,9 +490,7 @@ def hydraulic_cltr_puzzle() -> FigureData:
         arrays[f"{name}_excess_spread"] = np.percentile(
             _rounding_excess(plant, value, sign), [5.0, 50.0, 95.0])
     return FigureData(name="ch4_hydraulic_cltr_puzzle", title="Section 4.3.4: the printed H∞/CLTR "
-                      "gains by the thesis's procedure", arrays=arrays,
-                      tolerances={key: 1e-4 for key in arrays
-                                  if "excess" in key or key.endswith("gain")})
+                      "gains by the thesis's procedure", arrays=arrays)
 
 
 def toolbox_run_gain(plant: GeneralizedPlant, level: float) -> tuple[np.ndarray, int]:

@@ -27,14 +27,15 @@ from scipy.optimize import brentq
 
 from cltr.extrema import largest_loop_gap
 from cltr.generalized import GeneralizedPlant, augment
-from cltr.hinf import hinf_dgkf
+from cltr.hinf import HinfDesign, hinf_dgkf
 from cltr.lti import bandwidth, singular_values
 from cltr.ltr import lqg_ltr
 from cltr.norms import hinf_norm
 from cltr.realization import balance_states
-from cltr.recovery import hinf_cltr
+from cltr.recovery import HinfCLTRDesign, hinf_cltr
 from cltr.riccati import RiccatiSolution
 from cltr.state_feedback import hinf_state_feedback
+from cltr.thesis.design_levels import design_level
 from cltr.thesis.double_mass_spring import fit_rho
 from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats
 from cltr.thesis.plants import (
@@ -101,9 +102,26 @@ def lss_designs() -> LSSDesigns:
     integrators = ct.ss(np.zeros((2, 2)), np.eye(2), np.eye(2), np.zeros((2, 2)))
     P = lss_plant()
     return LSSDesigns(lqg=lqg, lqg_controller=integrators * lqg.controller,
-                      hinf=hinf_dgkf(P, tol=GAMMA_TOL, balance=False),
-                      cltr=hinf_cltr(P, tol=GAMMA_TOL, balance=False),
+                      hinf=hinf_dgkf(P, design_level("lss_hinf")),
+                      cltr=hinf_cltr(P, design_level("lss_cltr")),
                       plant=G, rho=LSS_RHO, q=LSS_Q)
+
+
+@cache
+def optimum_brackets() -> dict[str, np.ndarray]:
+    """The proved brackets [γ_lower, γ] of the DGKF and H∞/CLTR searches on :func:`lss_plant`.
+
+    Keyed ``lss_hinf`` and ``lss_cltr`` (``data/design_levels.yaml``), searched to
+    ``GAMMA_TOL`` in balanced units: in the plant's units (W₂ = s/2000 and poles
+    up to 10³ rad/s) the searches' ends moved by up to 4 % between BLAS kernels.
+    """
+    P = lss_plant()
+    return {"lss_hinf": floats(_bracket(hinf_dgkf(P, tol=GAMMA_TOL))),
+            "lss_cltr": floats(_bracket(hinf_cltr(P, tol=GAMMA_TOL)))}
+
+
+def _bracket(design: HinfDesign | HinfCLTRDesign) -> list[float]:
+    return [design.gamma_lower, design.gamma]
 
 
 def optimal_weight_scale(method: str) -> float:
@@ -115,7 +133,7 @@ def optimal_weight_scale(method: str) -> float:
     recovers exactly on this stable plant, so only step 1 is searched.
     """
     design = {"hinf": hinf_dgkf, "cltr": hinf_state_feedback}[method]
-    return float(brentq(lambda g: design(lss_plant(g), tol=GAMMA_TOL, balance=False).gamma - 1.0,
+    return float(brentq(lambda g: design(lss_plant(g), tol=GAMMA_TOL).gamma - 1.0,
                         1.0, 4.0, xtol=1e-4))
 
 
@@ -123,18 +141,16 @@ def _sigma(sys: ct.StateSpace) -> np.ndarray:
     return singular_values(sys, OMEGA_LSS)
 
 
-def _figure(name: str, title: str, arrays: dict[str, np.ndarray], searched: bool = True,
-            **extra: object) -> FigureData:
-    tolerances = dict.fromkeys(arrays, GAMMA_TOL) if searched else {}
-    return FigureData(name=name, title=title, arrays={"omega": OMEGA_LSS, **arrays},
-                      tolerances=tolerances, **extra)
+def _figure(name: str, title: str, arrays: dict[str, np.ndarray], **extra: object
+            ) -> FigureData:
+    return FigureData(name=name, title=title, arrays={"omega": OMEGA_LSS, **arrays}, **extra)
 
 
 def weights_figure() -> FigureData:
     """Fig. 4.26: W₁ (γ = 1.5) and W₂ (the same in both channels)."""
     W1, W2 = lss_weights(LSS_GAMMA)
     return _figure("fig_4_26", "Fig. 4.26 Weighting functions", {
-        "W1": _sigma(ct.ss(W1))[:, 0], "W2": np.abs(W2(1j * OMEGA_LSS))}, searched=False)
+        "W1": _sigma(ct.ss(W1))[:, 0], "W2": np.abs(W2(1j * OMEGA_LSS))})
 
 
 def _balance(sigma: np.ndarray) -> np.ndarray:
@@ -147,7 +163,7 @@ def lqg_target_loop() -> FigureData:
     _, W2 = lss_weights(LSS_GAMMA)
     return _figure("fig_4_27", "Fig. 4.27 State-feedback loop transfer function", {
         "L": L, "inverse_W2": 1.0 / np.abs(W2(1j * OMEGA_LSS)),
-        "balance_low_high": floats(_balance(L)[[0, -1]])}, searched=False)
+        "balance_low_high": floats(_balance(L)[[0, -1]])})
 
 
 def lqg_loops() -> FigureData:
@@ -163,7 +179,6 @@ def lqg_loops() -> FigureData:
                                samples=gap[below])
     return _figure("fig_4_28", "Fig. 4.28 Designed and recovered loop transfer function",
                    {"L": L, "KG": KG, "relative_gap_below_1e3": floats(largest.value)},
-                   searched=False,
                    diagnostics={"relative gap at 10⁴ rad/s": float(
                        np.interp(4.0, np.log10(OMEGA_LSS), gap))})
 
@@ -182,14 +197,15 @@ def _sensitivity(name: str, design: str, which: int, title: str) -> FigureData:
     else:
         arrays["inverse_weight"] = 1.0 / np.abs(W2(1j * OMEGA_LSS))
         arrays["bandwidth"] = floats(bandwidth(loop, omega=OMEGA_LSS))
-    return _figure(name, title, arrays, searched=design != "lqg")
+    return _figure(name, title, arrays)
 
 
 def hinf_closed_loop() -> FigureData:
     """Fig. 4.31: σ of the H∞ closed loop T_zw = [W₁S; W₂T] and the level reached."""
     design = lss_designs().hinf
     return _figure("fig_4_31", "Fig. 4.31 Closed-loop transfer function (H∞)", {
-        "T_zw": _sigma(design.closed_loop), "level": floats(design.gamma)})
+        "T_zw": _sigma(design.closed_loop), "level": floats(design.gamma),
+        "optimum_bracket": optimum_brackets()["lss_hinf"]})
 
 
 def cltr_closed_loops() -> FigureData:
@@ -197,7 +213,8 @@ def cltr_closed_loops() -> FigureData:
     design = lss_designs().cltr
     return _figure("fig_4_34", "Fig. 4.34 Designed and recovered closed-loop transfer function",
                    {"T_cs": _sigma(design.state_feedback_loop)[:, 0],
-                    "T_c": _sigma(design.closed_loop)[:, 0], "level": floats(design.gamma)},
+                    "T_c": _sigma(design.closed_loop)[:, 0], "level": floats(design.gamma),
+                    "optimum_bracket": optimum_brackets()["lss_cltr"]},
                    diagnostics={"recovery error ‖T_c − T_cs‖∞ / ‖T_cs‖∞":
                                 design.recovery_error / design.closed_loop_norm})
 
@@ -216,7 +233,7 @@ def comparison_4_5_5() -> FigureData:
                               "hinf_order": floats(designs.hinf.controller.nstates),
                               "optimal_weight_scale": floats([optimal_weight_scale("hinf"),
                                                               optimal_weight_scale("cltr")])},
-                      tolerances={"bandwidths": GAMMA_TOL, "optimal_weight_scale": 1e-3})
+                      tolerances={"optimal_weight_scale": 1e-3})
 
 
 def lss_puzzle() -> FigureData:
@@ -257,8 +274,7 @@ def lss_puzzle() -> FigureData:
                     Kf_printed.values[1, 0], Kf_printed.values[0, 0]))),
                 "transcription_excess": floats(lss_transcription_excess()),
                 "plant_poles": np.sort(designs.plant.poles().real)},
-        tolerances={"Kc": 1e-6, "Kf": 1e-6, "Kc_excess": 1e-3, "Kf_excess": 1e-3,
-                    "rho_fitted": 1e-5, "Kf_excess_by_xi": 1e-3})
+        tolerances={"Kc": 1e-6, "Kf": 1e-6, "rho_fitted": 1e-5})
 
 
 def appendix_b() -> FigureData:
@@ -288,8 +304,7 @@ def appendix_b() -> FigureData:
                 "thesis_Bk_minus_B1": floats(np.abs(Bk[1:] - B1).max()),
                 "Ak_largest": floats(np.abs(designs.hinf.controller.A).max()),
                 "cltr_Kc_norm": floats(np.linalg.norm(designs.cltr.Kc, 2)),
-                "cltr_Kc_norm_at_level_1": floats(np.linalg.norm(
-                    hinf_cltr(P, 1.0, balance=False).Kc, 2))},
+                "cltr_Kc_norm_at_level_1": floats(np.linalg.norm(hinf_cltr(P, 1.0).Kc, 2))},
         tolerances={"Ak_largest": 1e-2, "cltr_Kc_norm": 1e-2})
 
 
@@ -333,7 +348,9 @@ def conditioning_report() -> FigureData:
     realization is from the curves the figures plot, which close the loop on
     the responses of G and K (``*_closed_loop_evaluation_error``); and how far
     those plotted curves are from a balanced direct solve of the closed loop,
-    an independent third evaluation (``*_evaluation_agreement``).
+    an independent third evaluation (``*_evaluation_agreement``). All of them
+    are round-off measures, so they are diagnostics, checked against bounds by
+    the page, and nothing of them is stored as reference data.
     """
     designs = lss_designs()
     diagnostics: dict[str, float] = {}
@@ -342,25 +359,23 @@ def conditioning_report() -> FigureData:
     diagnostics |= _riccati_rows("DGKF X∞", designs.hinf.X)
     diagnostics |= _riccati_rows("DGKF Y∞", designs.hinf.Y)
     diagnostics |= _riccati_rows("H∞/CLTR X", designs.cltr.state_feedback.X)
-    arrays: dict[str, np.ndarray] = {}
     for name in ("lqg", "hinf", "cltr"):
         S, T = designs.sensitivities(name)
-        arrays[f"{name}_eigenvector_condition"] = floats(np.linalg.cond(
+        diagnostics[f"{name}_eigenvector_condition"] = float(np.linalg.cond(
             np.linalg.eig(T.A)[1]))
         plotted = [np.linalg.svd(response, compute_uv=False)[:, 0]
                    for response in designs.sensitivity_responses(name, OMEGA_LSS)]
         independent = [balanced_direct_sigma(S), balanced_direct_sigma(T)]
-        arrays[f"{name}_closed_loop_evaluation_error"] = floats(max(
+        diagnostics[f"{name}_closed_loop_evaluation_error"] = float(max(
             _relative_gap(singular_values(loop, OMEGA_LSS)[:, 0], reference)
             for loop, reference in zip((S, T), plotted, strict=True)))
-        arrays[f"{name}_evaluation_agreement"] = floats(max(
+        diagnostics[f"{name}_evaluation_agreement"] = float(max(
             _relative_gap(curve, reference)
             for curve, reference in zip(plotted, independent, strict=True)))
-    arrays["cltr_recovery_evaluation_agreement"] = floats(
+    diagnostics["cltr_recovery_evaluation_agreement"] = float(
         evaluation_agreement(designs.cltr.closed_loop))
     return FigureData(name="ch4_lss_conditioning", title="Section 4.5: conditioning of the designs",
-                      arrays=arrays, diagnostics=diagnostics,
-                      tolerances=dict.fromkeys(arrays, 1.0))
+                      arrays={}, diagnostics=diagnostics)
 
 
 FIGURES: dict[str, Callable[[], FigureData]] = {

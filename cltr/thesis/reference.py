@@ -54,11 +54,17 @@ FIGURES = {**chapter2.FIGURES, **chapter3.FIGURES, **double_mass_spring.FIGURES,
            **discrete_hydraulic.FIGURES, **large_space_structure.FIGURES,
            **chapter5.FIGURES}
 
-#: Relative tolerance of a reference comparison. On the development machine
-#: the arrays came out bit-identical with 1 and 2 BLAS threads; 1e-7 leaves
-#: room for other BLAS builds and CPUs while staying far below the printed
-#: precision (3–5 digits) of any thesis number.
+#: Relative tolerance of a reference comparison: far below the printed precision
+#: (3–5 digits) of any thesis number, and above the spread every array without a
+#: tolerance of its own shows across the OpenBLAS kernels CI runs (native,
+#: Sandybridge, Prescott; measured by ``python -m cltr.thesis.reference spread``).
 DEFAULT_RTOL = 1e-7
+#: Absolute tolerance of an ``*excess*`` array: a computed number's distance from a
+#: printed one in half units of the printed digit, so an absolute quantity (1 decides
+#: "reproduced"). Entries near 0 are differences of two nearly equal numbers and
+#: carry the computed number's round-off magnified: the largest spread measured
+#: across the three kernels is 5.5e-3 half units (the entry a level is read from).
+EXCESS_ATOL = 1e-2
 
 
 def _reference_path(name: str) -> Path:
@@ -83,8 +89,8 @@ class ReferenceCheck:
     tolerances: dict[str, float]
 
     def tolerance(self, key: str) -> float:
-        """The tolerance of one array: its own (γ-search results) or ``rtol``."""
-        return self.tolerances.get(key, self.rtol)
+        """The tolerance of one array: its own, :data:`EXCESS_ATOL` for an excess, or ``rtol``."""
+        return self.tolerances.get(key, EXCESS_ATOL if _is_excess(key) else self.rtol)
 
     @property
     def passed(self) -> bool:
@@ -114,14 +120,44 @@ def _relative_deviation(computed: np.ndarray, stored: np.ndarray) -> float:
     return float(np.max(np.where(both_inf, 0.0, difference / scale)))
 
 
+def _is_excess(key: str) -> bool:
+    return "excess" in key
+
+
+def _absolute_deviation(computed: np.ndarray, stored: np.ndarray) -> float:
+    if computed.shape != stored.shape:
+        return float("inf")
+    return float(np.max(np.abs(computed - stored), initial=0.0))
+
+
+def _bracket_gap(computed: np.ndarray, stored: np.ndarray) -> float:
+    """How far apart two proved brackets [γ_lower, γ] are, relative to γ: 0 when they overlap.
+
+    Both bracket the same optimum, so they must intersect; where a search ends
+    inside its bracket depends on round-off, so their ends are not compared.
+    """
+    if computed.shape != (2,) or stored.shape != (2,):
+        return float("inf")
+    gap = max(computed[0], stored[0]) - min(computed[1], stored[1])
+    return max(float(gap), 0.0) / float(min(computed[1], stored[1]))
+
+
 def check_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCheck:
     """Compare a figure's arrays, entry by entry relative to each entry, with the stored ones.
 
     Entries far below an array's largest value are compared relative to
     10⁻¹² of that value, so that round-off zeros do not count as deviations.
+    Arrays named ``*_bracket`` are proved brackets [γ_lower, γ] of a γ search and
+    pass when they overlap the stored one (:func:`_bracket_gap`); ``*excess*``
+    arrays, in half units of a printed digit, are compared absolutely.
     """
     stored = load_reference(data.name)
-    deviations = {key: _relative_deviation(np.asarray(value, dtype=float), stored[key])
+
+    def deviation(key: str, value: np.ndarray) -> float:
+        compare = (_bracket_gap if key.endswith("_bracket") else
+                   _absolute_deviation if _is_excess(key) else _relative_deviation)
+        return compare(np.asarray(value, dtype=float), stored[key])
+    deviations = {key: deviation(key, value)
                   for key, value in data.arrays.items() if key in stored}
     missing = tuple(sorted(set(stored) ^ set(data.arrays)))
     return ReferenceCheck(data.name, deviations, missing, rtol, dict(data.tolerances))
