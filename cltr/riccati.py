@@ -635,8 +635,19 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
         if certified_stable(A - B @ np.linalg.solve(R, S.T)):
             yield lambda: _newton(np.zeros_like(A), evaluate, correct)
 
+    return _first_verified(candidates(), verified)
+
+
+def _first_verified(candidates: Iterator[Callable[[], NDArray[np.float64]]],
+                    verified: Callable[[NDArray[np.float64]], RiccatiSolution]
+                    ) -> RiccatiSolution:
+    """The first candidate solution that verifies; a certificate stops the search at once.
+
+    Every failure of a candidate is kept, and if none verifies the equation is
+    undecided (:class:`RiccatiAccuracyError` when the first two failed on accuracy).
+    """
     failures: list[RiccatiError] = []
-    for candidate in candidates():
+    for candidate in candidates:
         try:
             return verified(candidate())
         except RiccatiNoSolutionError:
@@ -649,7 +660,8 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
 
 
 def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLike | None = None,
-               *, require: Requirement = "psd", rtol: float = RESIDUAL_RTOL) -> RiccatiSolution:
+               *, require: Requirement = "psd", rtol: float = RESIDUAL_RTOL,
+               initial: ArrayLike | None = None) -> RiccatiSolution:
     """Solve and verify AᵀXA − X − (AᵀXB + S)(R + BᵀXB)⁻¹(BᵀXA + Sᵀ) + Q = 0.
 
     The discrete LQR equation of section 3.4 of the thesis.
@@ -658,7 +670,15 @@ def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
     ----------
     A, B, Q, R, S
         The equation's matrices; Q and R symmetric.
-    require, rtol
+    require, rtol, initial
+        As for :func:`solve_care`. As there, a refusal of scipy's solver is not a
+        verdict: the equation is solved again from the stable deflating subspace of
+        the balanced symplectic pencil, then by Newton's iteration (Hewer's) from
+        ``initial`` and from X = 0 where A − BR⁻¹Sᵀ is stable.
+
+    Raises
+    ------
+    RiccatiNoSolutionError, RiccatiError
         As for :func:`solve_care`.
 
     Examples
@@ -669,7 +689,6 @@ def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
     (True, True)
     """
     A, B, Q, R, S = _weights(A, B, Q, R, S)
-    X = _scipy_solution(sla.solve_discrete_are, A, B, Q, R, S, "discrete")
 
     def evaluate(X: NDArray[np.float64]) -> _Evaluation:
         gain = np.linalg.solve(R + B.T @ X @ B, B.T @ X @ A + S.T)
@@ -681,5 +700,55 @@ def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
                 ) -> NDArray[np.float64]:
         return sla.solve_discrete_lyapunov(closed_loop.T, residual)
 
-    X, current, error = _refine(X, evaluate, correct)
-    return _verify(X, current, error, "discrete", require, rtol)
+    def verified(X: NDArray[np.float64]) -> RiccatiSolution:
+        X, current, error = _refine(X, evaluate, correct)
+        return _verify(X, current, error, "discrete", require, rtol)
+
+    def candidates() -> Iterator[Callable[[], NDArray[np.float64]]]:
+        yield lambda: _scipy_solution(sla.solve_discrete_are, A, B, Q, R, S, "discrete")
+        yield lambda: _discrete_subspace_solution(A, B, Q, R, S)
+        if initial is not None:
+            guess = as_matrix("initial", initial, A.shape)
+            yield lambda: _newton(guess, evaluate, correct)
+        if certified_stable(A - B @ np.linalg.solve(R, S.T), "discrete"):
+            yield lambda: _newton(np.zeros_like(A), evaluate, correct)
+
+    return _first_verified(candidates(), verified)
+
+
+def _discrete_subspace_solution(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArray
+                                ) -> NDArray[np.float64]:
+    """X from the stable deflating subspace of the balanced symplectic pencil of the DARE.
+
+    The extended pencil [[A, 0, B], [−Q, I, −S], [Sᵀ, 0, R]] − λ[[I, 0, 0], [0, Aᵀ, 0],
+    [0, −Bᵀ, 0]] with its m input rows removed by an orthogonal transformation (as
+    for the continuous equation, R is never inverted), on the state-balanced
+    equation; its n eigenvalues inside the unit circle span the stabilizing
+    subspace. Eigenvalues within their error bound of the circle leave it undecided.
+    """
+    n, m = B.shape
+    A, B, Q, S, t = _balanced_equation(A, B, Q, S)
+    zeros, identity = np.zeros((n, n)), np.eye(n)
+    M = np.block([[A, zeros, B], [-Q, identity, -S], [S.T, np.zeros((m, n)), R]])
+    N = np.block([[identity, zeros, np.zeros((n, m))], [zeros, A.T, np.zeros((n, m))],
+                  [np.zeros((m, n)), -B.T, np.zeros((m, m))]])
+    q, _ = np.linalg.qr(M[:, 2 * n:], mode="complete")
+    complement = q[:, m:].T
+    M, N = complement @ M[:, :2 * n], complement @ N[:, :2 * n]
+    eigenvalues, left, right = sla.eig(M, N, left=True, right=True)
+    radius = _eigenvalue_radii(eigenvalues, left, right, M, N)
+    inside = np.isfinite(eigenvalues) & (np.abs(eigenvalues) < 1.0 - radius)
+    outside = ~np.isfinite(eigenvalues) | (np.abs(eigenvalues) > 1.0 + radius)
+    if not inside.sum() == outside.sum() == n:
+        raise RiccatiError(
+            f"discrete ARE: {2 * n - int(inside.sum()) - int(outside.sum())} eigenvalues of the "
+            "symplectic pencil lie within round-off of the unit circle and cannot be placed "
+            "(undecided)")
+    *_, Z = sla.ordqz(M, N, sort=lambda alpha, beta: np.abs(alpha) < np.abs(beta),
+                      output="complex")
+    U00, U10 = Z[:n, :n], Z[n:, :n]
+    if np.linalg.cond(U00) > 1.0 / np.finfo(float).eps:
+        raise RiccatiError("discrete ARE: no stabilizing solution could be formed, the stable "
+                           "subspace is not a graph (U₀₀ singular); undecided")
+    X = np.real(np.linalg.solve(U00.T, U10.T).T) / (t[:, None] * t[None, :])
+    return (X + X.T) / 2

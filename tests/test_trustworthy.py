@@ -9,6 +9,8 @@ destroyed, and the unit and realization changes that moved γ.
 
 from __future__ import annotations
 
+from unittest import mock
+
 import control as ct
 import mpmath as mp
 import numpy as np
@@ -29,6 +31,7 @@ from cltr import (
     hinf_state_feedback,
     lqg_ltr,
     solve_care,
+    solve_dare,
 )
 from cltr.gamma_search import search_gamma
 from cltr.lti import frequency_response
@@ -213,11 +216,30 @@ def test_care_fallback_solves_what_scipy_refuses():
     gamma = 4.0
     R = Ddot1 @ Ddot1.T - np.diag(np.r_[np.full(4, gamma**2), np.zeros(2)])
     arguments = (A.T, np.vstack([C1, C2]).T, B1 @ B1.T, R, B1 @ Ddot1.T)
-    with pytest.raises(np.linalg.LinAlgError, match="too close to the imaginary axis"):
-        sla.solve_continuous_are(*arguments[:4], s=arguments[4])
-    result = solve_care(*arguments, require="psd")
+    # Whether scipy refuses this equation depends on the BLAS kernel (it does with
+    # Sandybridge and Prescott, not with Haswell or Zen): the refusal is forced.
+    refusal = np.linalg.LinAlgError("the eigenvalues are too close to the imaginary axis")
+    with mock.patch.object(sla, "solve_continuous_are", side_effect=refusal) as refused:
+        result = solve_care(*arguments, require="psd")
+    assert refused.called
     assert result.stabilizing and result.relative_residual < 1e-8
     assert np.abs(result.X).max() < 1e-8
+
+
+def test_dare_fallback_solves_what_scipy_refuses():
+    # scipy's solve_discrete_are raised "Reordering failed" at one ρ of the delayed
+    # loop-shaping page on one CPU; the refusal is forced here on a resonant plant.
+    rng = np.random.default_rng(3)
+    A = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.9, -1.2, 1.1]])
+    B = rng.normal(size=(3, 2))
+    Q, R = np.eye(3), np.diag([1.0, 1e-3])
+    expected = sla.solve_discrete_are(A, B, Q, R)
+    refusal = ValueError("Reordering failed in ?tgsen")
+    with mock.patch.object(sla, "solve_discrete_are", side_effect=refusal) as refused:
+        result = solve_dare(A, B, Q, R)
+    assert refused.called and result.stabilizing
+    assert result.relative_residual < 1e-12
+    assert np.linalg.norm(result.X - expected) <= 1e-10 * np.linalg.norm(expected)
 
 
 def test_search_concludes_only_from_proofs():
