@@ -29,6 +29,7 @@ from cltr.errors import (
     StabilizabilityError,
     TimeDomainError,
 )
+from cltr.lti import balanced_frequency_response, frequency_response
 from cltr.validation import (
     SystemLike,
     as_matrix,
@@ -463,15 +464,8 @@ class GeneralizedPlant:
             If K does not map the ny measurements to the nu controls, or the
             loop is ill-posed (I − D₂₂D_K singular).
         """
-        self.require_measurement()
-        Ks = as_statespace(K, name="K", domain=self.domain)
-        if (Ks.ninputs, Ks.noutputs) != (self.ny, self.nu):
-            raise DimensionError(
-                f"K must map the {self.ny} measurements to the {self.nu} controls; "
-                f"it has {Ks.ninputs} inputs and {Ks.noutputs} outputs")
+        Ks = self._controller(K)
         loop = np.eye(self.ny) - self.D22 @ Ks.D
-        if np.linalg.cond(loop) > 1e12:
-            raise DimensionError("the LFT is ill-posed: I − D22 D_K is singular")
         # y = M⁻¹(C2 x + D22 C_K x_K + D21 w), u = C_K x_K + D_K y
         inverse = np.linalg.inv(loop)
         Cy = inverse @ np.hstack([self.C2, self.D22 @ Ks.C])
@@ -485,6 +479,42 @@ class GeneralizedPlant:
         C = np.hstack([self.C1, np.zeros((self.nz, Ks.nstates))]) + self.D12 @ Cu
         D = self.D11 + self.D12 @ Du
         return ct.ss(A, B, C, D, self.dt)
+
+    def _controller(self, K: SystemLike) -> ct.StateSpace:
+        """K as a state-space system, checked to close a well-posed LFT with this plant."""
+        self.require_measurement()
+        Ks = as_statespace(K, name="K", domain=self.domain)
+        if (Ks.ninputs, Ks.noutputs) != (self.ny, self.nu):
+            raise DimensionError(
+                f"K must map the {self.ny} measurements to the {self.nu} controls; "
+                f"it has {Ks.ninputs} inputs and {Ks.noutputs} outputs")
+        if np.linalg.cond(np.eye(self.ny) - self.D22 @ Ks.D) > 1e12:
+            raise DimensionError("the LFT is ill-posed: I − D22 D_K is singular")
+        return Ks
+
+    def closed_loop_response(self, K: SystemLike, omega: ArrayLike) -> NDArray[np.complex128]:
+        """T_zw(jω) = P₁₁ + P₁₂K(I − P₂₂K)⁻¹P₂₁ closed on the frequency responses of P and K.
+
+        The same T_zw as :meth:`closed_loop`, without forming its realization: with
+        compensator gains of 10¹⁴ that realization's response loses digits (σ̄(T_c)
+        of the large space structure moved by 4·10⁻⁴ between BLAS kernels). P and K
+        are evaluated separately, K on its power-of-two balanced realization, and the
+        LFT is closed at each frequency. Shape ``(len(omega), nz, nw)``.
+
+        Examples
+        --------
+        >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0]], D12=[[0.0]],
+        ...                      C2=[[1.0]], D21=[[0.0]])
+        >>> K = ct.ss([], [], [], [[-2.0]])
+        >>> bool(abs(P.closed_loop_response(K, [1.0])[0, 0, 0] - P.closed_loop(K)(1j)) < 1e-15)
+        True
+        """
+        P = frequency_response(self.ss, omega)
+        Kw = balanced_frequency_response(self._controller(K), omega)
+        z, w = slice(0, self.nz), slice(0, self.nw)
+        y, u = slice(self.nz, None), slice(self.nw, None)
+        loop = np.eye(self.ny) - P[:, y, u] @ Kw
+        return P[:, z, w] + P[:, z, u] @ Kw @ np.linalg.solve(loop, P[:, y, w])
 
     def state_feedback_closed_loop(self, Kc: ArrayLike) -> ct.StateSpace:
         """T_cs(s) = (C₁ − D₁₂K_c)(sI − A + B₂K_c)⁻¹B₁ + D₁₁ with u = −K_c x (eq. 2.6.2-3)."""

@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from cltr.errors import DimensionError
-from cltr.realization import balance_states
+from cltr.realization import balanced
 from cltr.validation import (
     SystemLike,
     as_statespace,
@@ -29,6 +29,7 @@ from cltr.validation import (
 
 __all__ = [
     "InternalStability",
+    "balanced_frequency_response",
     "bandwidth",
     "crossing_frequencies",
     "frequency_grid",
@@ -119,6 +120,22 @@ def frequency_response(sys: SystemLike, omega: ArrayLike) -> NDArray[np.complex1
     result = np.empty_like(values)
     result[order] = values
     return result
+
+
+def balanced_frequency_response(sys: SystemLike, omega: ArrayLike) -> NDArray[np.complex128]:
+    """:func:`frequency_response` of ``sys`` on its power-of-two balanced realization.
+
+    The scaling is exact (:func:`cltr.realization.balance_states`), so the transfer
+    function is the same; a compensator with gains of 10¹⁴–10¹⁶ is evaluated far more
+    accurately on it than on the realization a design formula returned.
+
+    Examples
+    --------
+    >>> K = ct.ss([[-1.0]], [[1e8]], [[1e-8]], [[0.0]])
+    >>> balanced_frequency_response(K, [0.0]).real.round(12)
+    array([[[1.]]])
+    """
+    return frequency_response(balanced(sys), omega)
 
 
 def singular_values(sys: SystemLike, omega: ArrayLike) -> NDArray[np.float64]:
@@ -270,10 +287,7 @@ def loop_sensitivity_responses(G: SystemLike, K: SystemLike, omega: ArrayLike
     """
     plant = as_statespace(G, name="G")
     controller = as_statespace(K, name="K", domain=domain_of(plant))
-    if controller.nstates:
-        A, B, C = balance_states(controller.A, controller.B, controller.C)
-        controller = ct.ss(A, B, C, controller.D, controller.dt)
-    loop = frequency_response(plant, omega) @ frequency_response(controller, omega)
+    loop = frequency_response(plant, omega) @ balanced_frequency_response(controller, omega)
     identity = np.eye(loop.shape[1])
     S = np.linalg.inv(identity + loop)
     return S, identity - S
@@ -313,7 +327,7 @@ def crossing_frequencies(sys: SystemLike, level: float, *, which: str = "max",
     >>> crossing_frequencies(G, 1.0).round(6)
     array([9.949874])
     """
-    G = as_statespace(sys, name="sys")
+    G = balanced(sys)          # the same response, evaluated far more accurately at high gain
     index = {"max": 0, "min": -1}[which]
 
     def excess(w: ArrayLike) -> NDArray[np.float64]:

@@ -8,7 +8,7 @@ from numpy.typing import NDArray
 
 from cltr.validation import SystemLike, as_statespace
 
-__all__ = ["balance_states", "balancing_factors", "minimal_realization"]
+__all__ = ["balance_states", "balanced", "balancing_factors", "minimal_realization"]
 
 
 def balancing_factors(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60) -> NDArray:
@@ -68,6 +68,26 @@ def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60
     """
     t = balancing_factors(A, B, C, sweeps)
     return A * t[None, :] / t[:, None], B / t[:, None], C * t[None, :]
+
+
+def balanced(sys: SystemLike) -> ct.StateSpace:
+    """``sys`` on its power-of-two balanced realization (:func:`balance_states`), same dt.
+
+    The same transfer function, exactly; evaluate a high-gain compensator's
+    response, poles or zeros on it (the zeros of the section-4.2 LQG/LTR
+    compensator, K_f ≈ 10⁹, moved by 3·10⁻⁸ between BLAS kernels on the design
+    formula's realization and by 6·10⁻¹⁰ on this one).
+
+    Examples
+    --------
+    >>> K = balanced(ct.ss([[-1.0]], [[1e8]], [[1e-8]], [[0.0]]))
+    >>> round(float(K.B[0, 0]), 3), float(K.dcgain())
+    (0.745, 1.0)
+    """
+    G = as_statespace(sys, name="sys")
+    if not G.nstates:
+        return G
+    return ct.ss(*balance_states(G.A, G.B, G.C), G.D, G.dt)
 
 
 #: Largest change of the frequency response, relative to its size, that a reduction

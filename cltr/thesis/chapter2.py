@@ -188,8 +188,8 @@ def observer_recovery() -> FigureData:
 
 # ----------------------------------------------------------------------------- sections 2.5–2.6
 
-#: γ search tolerance of the chapter-2 H∞ pages; searched γ are compared with
-#: their reference to twice this, the width of the final bisection bracket.
+#: γ search tolerance of the chapter-2 H∞ pages; a search's answer is its proved
+#: bracket, compared with the stored one as a bracket (they must overlap).
 SEARCH_TOL = 1e-4
 #: The S/KS mixed-sensitivity textbook problem (Skogestad & Postlethwaite):
 #: G = 200/((10s + 1)(0.05s + 1)²), W_P = (s/M + ω_B)/(s + ω_B A), W_u = 1.
@@ -224,13 +224,12 @@ def hinf_textbook() -> FigureData:
                 "inverse_wp": 1.0 / singular_values(wp, w),
                 "inverse_wu": 1.0 / singular_values(wu, w),
                 "closed_loop_norm": floats(design.closed_loop_norm),
-                "gamma_opt": floats(search.gamma), "closed_loop_norm_opt":
-                    floats(search.closed_loop_norm)},
+                "optimum_bracket": floats([search.gamma_lower, search.gamma])},
         diagnostics={"ρ(XY) (Y = 0 exactly here)": design.spectral_radius,
                      "X relative residual": design.X.relative_residual,
                      "Y relative residual": design.Y.relative_residual,
-                     "trials": float(len(search.trials))},
-        tolerances={"gamma_opt": 2 * SEARCH_TOL, "closed_loop_norm_opt": 2 * SEARCH_TOL})
+                     "‖T_zw‖∞ where the search stopped": search.closed_loop_norm,
+                     "trials": float(len(search.trials))})
 
 
 def hinf_state_feedback_examples() -> FigureData:
@@ -241,23 +240,20 @@ def hinf_state_feedback_examples() -> FigureData:
                         wt=ct.tf([9.5, 95.0], [1.0, 300.0]))
     w = H_OMEGA
     arrays: dict[str, NDArray[np.float64]] = {"omega": w}
-    tolerances: dict[str, float] = {}
     for name, P, level in (("textbook", textbook, TEXTBOOK_GAMMA),
                            ("hydraulic", hydraulic, HYDRAULIC_GAMMA)):
         search = hinf_state_feedback(P, tol=SEARCH_TOL, balance=False)
         design = hinf_state_feedback(P, level, balance=False)
-        arrays[f"{name}_gamma_opt"] = floats(search.gamma)
+        arrays[f"{name}_optimum_bracket"] = floats([search.gamma_lower, search.gamma])
         arrays[f"{name}_sigma_Tcs"] = singular_values(design.closed_loop, w)
         arrays[f"{name}_norm"] = floats(design.closed_loop_norm)
         arrays[f"{name}_eps"] = floats(design.eps)
         arrays[f"{name}_max_abs_Kc"] = floats(np.abs(design.Kc).max())
-        tolerances[f"{name}_gamma_opt"] = 2 * SEARCH_TOL
-    arrays["textbook_dgkf_gamma_opt"] = floats(
-        hinf_dgkf(textbook, tol=SEARCH_TOL, balance=False).gamma)
-    tolerances["textbook_dgkf_gamma_opt"] = 2 * SEARCH_TOL
+    dgkf = hinf_dgkf(textbook, tol=SEARCH_TOL, balance=False)
+    arrays["textbook_dgkf_optimum_bracket"] = floats([dgkf.gamma_lower, dgkf.gamma])
     return FigureData(name="ch2_hinf_state_feedback",
                       title="H∞ state feedback by one Riccati equation (section 2.6.2)",
-                      arrays=arrays, tolerances=tolerances)
+                      arrays=arrays)
 
 
 def cltr_plants() -> dict[str, ct.StateSpace]:
@@ -277,19 +273,25 @@ def hinf_cltr_examples() -> FigureData:
     w = H_OMEGA
     arrays: dict[str, NDArray[np.float64]] = {"omega": w}
     diagnostics: dict[str, float] = {}
+    tolerances: dict[str, float] = {}
     for name, G in cltr_plants().items():
         P = augment(G, ws=CLTR_WS, wt=CLTR_WT)
         design = hinf_cltr(P, CLTR_GAMMA, balance=False)
-        arrays[f"{name}_sigma_Tc"] = singular_values(design.closed_loop, w)
-        arrays[f"{name}_sigma_Tcs"] = singular_values(design.state_feedback_loop, w)
+        Tc = P.closed_loop_response(design.controller, w)
+        Tcs = frequency_response(design.state_feedback_loop, w)
+        arrays[f"{name}_sigma_Tc"] = np.linalg.svd(Tc, compute_uv=False)
+        arrays[f"{name}_sigma_Tcs"] = np.linalg.svd(Tcs, compute_uv=False)
         arrays[f"{name}_norm_Tc"] = floats(design.closed_loop_norm)
         arrays[f"{name}_norm_Tcs"] = floats(design.state_feedback.closed_loop_norm)
-        difference = design.closed_loop - design.state_feedback_loop
         if design.recovery == "perfect":
             diagnostics[f"{name}: ‖T_c − T_cs‖∞ / ‖T_cs‖∞"] = (
                 design.recovery_error / design.state_feedback.closed_loop_norm)
         else:
-            arrays[f"{name}_sigma_error"] = singular_values(difference, w)
+            # Above 10³ rad/s T_c − T_cs falls 10¹⁰ below its peak, a difference of two
+            # responses that agree to 7 digits there: its spread across the BLAS kernels
+            # is 2.9e-7 (the pointwise difference; the difference system's was 6.9e-6).
+            tolerances[f"{name}_sigma_error"] = 1e-6
+            arrays[f"{name}_sigma_error"] = np.linalg.svd(Tc - Tcs, compute_uv=False)
             arrays[f"{name}_recovery_error"] = floats(design.recovery_error)
         diagnostics[f"{name}: max |K_c|"] = float(np.abs(design.Kc).max())
         if design.observer_gain_design is not None:
@@ -297,7 +299,7 @@ def hinf_cltr_examples() -> FigureData:
             arrays[f"{name}_baseline_norm"] = floats(design.observer_gain_design.baseline_norm)
     return FigureData(name="ch2_hinf_cltr",
                       title="H∞/CLTR on stable, integrating and unstable plants (section 2.6)",
-                      arrays=arrays, diagnostics=diagnostics)
+                      arrays=arrays, diagnostics=diagnostics, tolerances=tolerances)
 
 
 #: Appendix A.1: Ā = [[0, −6], [1, 5]], c̄ = [0 1] (eigenvalues 2 and 3).

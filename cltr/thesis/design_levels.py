@@ -3,8 +3,9 @@
 A γ search stops anywhere in [γ_opt, γ_opt(1 + tol)], and which level it ends on
 depends on round-off near the optimum, so a design taken where it stopped is not a
 well-defined function of the plant. Each figure's design is therefore drawn at a
-recorded level, fixed once by a stated rule (a margin above the upper end of the
-search's bracket, rounded up), and the search's answer is reported as its bracket.
+recorded level, fixed once by a stated rule — ``margin``: a margin above the upper
+end of the search's bracket, rounded up; ``toolbox``: the toolbox's level 1, which
+the thesis ran — and the search's answer is reported as its bracket.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cache
+from typing import Literal
 
 import yaml
 
@@ -27,14 +29,21 @@ class DesignLevel:
 
     name: str
     level: float
+    rule: Literal["margin", "toolbox"]
     problem: str
     search: str
     margin: float
     digits: int
 
     def follows_rule(self, upper: float) -> bool:
-        """Whether ``level`` is what the rule gives for a search whose bracket ends at ``upper``."""
-        return self.level == level_by_rule(upper, self.margin, self.digits)
+        """Whether ``level`` is what its rule gives for a search whose bracket ends at ``upper``.
+
+        ``margin``: exactly :func:`level_by_rule`; ``toolbox``: 1, at least ``margin``
+        above ``upper``.
+        """
+        if self.rule == "margin":
+            return self.level == level_by_rule(upper, self.margin, self.digits)
+        return self.level == 1.0 and self.level >= (1.0 + self.margin) * upper
 
 
 def level_by_rule(upper: float, margin: float, digits: int) -> float:
@@ -54,9 +63,14 @@ def level_by_rule(upper: float, margin: float, digits: int) -> float:
 def _levels() -> dict[str, DesignLevel]:
     stored = yaml.safe_load((data_dir() / "design_levels.yaml").read_text())
     margin, digits = float(stored["margin"]), int(stored["digits"])
-    return {name: DesignLevel(name=name, level=float(entry["level"]), problem=entry["problem"],
-                              search=entry["search"], margin=margin, digits=digits)
-            for name, entry in stored["levels"].items()}
+    levels = {}
+    for name, entry in stored["levels"].items():
+        if entry["rule"] not in ("margin", "toolbox"):
+            raise CLTRError(f"design level {name!r}: unknown rule {entry['rule']!r}")
+        levels[name] = DesignLevel(name=name, level=float(entry["level"]), rule=entry["rule"],
+                                   problem=str(entry["problem"]), search=str(entry["search"]),
+                                   margin=margin, digits=digits)
+    return levels
 
 
 def design_level(name: str) -> float:

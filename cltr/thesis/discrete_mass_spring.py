@@ -49,6 +49,12 @@ THETA = np.linspace(0.01, np.pi, 400)
 STEP_TIME = np.arange(0.0, 41.0)
 #: Arrays refined by an optimizer or root finder (deterministic to its tolerance, not to 1e-7).
 REFINED = ("min_margin", "min_margin_at", "violation_band", "max_relative_gap")
+#: Tolerance of l_m(θ). At θ = 0.01 it is 3.3e-5: abs(G/G_o − 1) of two responses
+#: evaluated next to their common double pole at z = 1, where cond(e^{jθ}I − A) ≈ θ⁻²
+#: = 10⁴ leaves G a relative error of about 1e-12, so l_m one of about 3e-8 there.
+#: Measured: 8.2e-8 across the BLAS kernels, 3.45e-7 from the machine that first
+#: wrote the reference.
+L_M_TOL = 1e-6
 
 
 def discrete_mass_spring(k: float = 1.5, b: float = 0.25) -> ct.StateSpace:
@@ -95,7 +101,7 @@ def _bound() -> np.ndarray:
 def discrete_bound() -> FigureData:
     """Fig. 4.6: l_m(θ) = max over (k, b) of abs((G(e^jθ, k, b) − G_o)/G_o) (section 4.2.1)."""
     return FigureData(name="fig_4_6", title="Fig. 4.6 Uncertainty bound l_m(θ)",
-                      arrays={"theta": THETA, "l_m": _bound()})
+                      arrays={"theta": THETA, "l_m": _bound()}, tolerances={"l_m": L_M_TOL})
 
 
 def _response(sys: ct.StateSpace) -> np.ndarray:
@@ -148,7 +154,8 @@ def discrete_return_differences(which: str) -> dict[str, np.ndarray]:
 def _figure(name: str, title: str, which: str, keys: tuple[str, ...]) -> Callable[[], FigureData]:
     def figure() -> FigureData:
         arrays = discrete_return_differences(which)
-        return FigureData(name=name, title=title, tolerances=dict.fromkeys(REFINED, 1e-6),
+        return FigureData(name=name, title=title,
+                          tolerances=dict.fromkeys(REFINED, 1e-6) | {"l_m": L_M_TOL},
                           arrays={key: value for key, value in arrays.items()
                                   if key in keys or not key.endswith(("_L", "_KG"))})
     figure.__doc__ = f"{title} (:func:`discrete_return_differences`)."
@@ -201,7 +208,9 @@ def discrete_mass_spring_puzzle() -> FigureData:
                 "zoh_zeros": np.sort(np.real(Gz.zeros())),
                 "Kc": Kc, "Kc_rho_10": Kc_rho_10,
                 "q_fit": floats(fit_q()),
-                "compensator_numerator": ours.num[0][0] / ours.den[0][0][0],
+                # N(z) of K(z) = z·N(z)/D(z): the current estimator's zero at z = 0 is
+                # structural, and its computed coefficient (±2e-16) only round-off.
+                "compensator_numerator": _numerator(discrete_mass_spring_design().controller),
                 "compensator_denominator": ours.den[0][0] / ours.den[0][0][0],
                 "printed_K_poles_abs": np.sort(np.abs(printed_K.poles())),
                 "printed_K_closed_loop_max_pole": floats(np.max(np.abs(

@@ -15,9 +15,10 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from cltr.discrete import multiplicative_uncertainty_bound
-from cltr.extrema import largest_loop_gap, robust_stability_margin
+from cltr.extrema import robust_stability_margin
 from cltr.lti import frequency_response, is_stable
 from cltr.ltr import LQGLTRDesign, kalman_bucy_filter, lqg_ltr, lqr_loop_shaping
+from cltr.realization import balanced
 from cltr.thesis.figure_data import FigureData, floats, root_arrays, siso_recovery
 from cltr.thesis.plants import MASS_SPRING_NOMINAL, double_mass_spring
 from cltr.thesis.printed import compare_printed, printed
@@ -139,18 +140,17 @@ def mass_spring_stability_margin() -> FigureData:
 def mass_spring_loops() -> FigureData:
     """Fig. 4.4: the designed loop L(s) and the recovered loop K(s)G(s)."""
     design = mass_spring_design()
-    loops, low = siso_recovery(design.target_loop, design.recovered_loop, OMEGA_4_2, 1.0)
+    loops, low = siso_recovery(design, OMEGA_4_2, 1.0)
+    compensator = balanced(design.controller)
+    _, largest = siso_recovery(design, OMEGA_4_2, OMEGA_4_2[-1])
     return FigureData(name="fig_4_4", title="Fig. 4.4 Designed and recovered loop transfer "
                       "functions",
                       arrays={"omega": OMEGA_4_2, **loops,
                               "max_relative_error_below_1": floats(low),
-                              "max_relative_error": floats(largest_loop_gap(
-                                  design.target_loop, design.recovered_loop, OMEGA_4_2,
-                                  samples=loops["relative_error"]).value),
-                              **root_arrays("compensator_poles", design.controller.poles()),
-                              **root_arrays("compensator_zeros", design.controller.zeros())},
-                      tolerances={"relative_error": 1e-5, "max_relative_error_below_1": 1e-5,
-                                  "max_relative_error": 1e-5})
+                              "max_relative_error": floats(largest),
+                              # on the balanced realization: K_f ≈ 10⁹ (realization.balanced)
+                              **root_arrays("compensator_poles", compensator.poles()),
+                              **root_arrays("compensator_zeros", compensator.zeros())})
 
 
 def mass_spring_steps() -> FigureData:

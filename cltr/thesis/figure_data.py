@@ -13,15 +13,18 @@ from dataclasses import dataclass, field
 
 import control as ct
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
-from cltr.extrema import largest_loop_gap
+from cltr.extrema import refined_extremum
+from cltr.generalized import GeneralizedPlant
 from cltr.hinf import HinfDesign
 from cltr.lti import frequency_response, loop_sensitivities, loop_sensitivity_responses
 from cltr.ltr import LQGLTRDesign
+from cltr.observers import full_order_observer, recovery_error_response
 from cltr.recovery import HinfCLTRDesign
 
-__all__ = ["ComparedDesigns", "FigureData", "floats", "root_arrays", "siso_recovery"]
+__all__ = ["ComparedDesigns", "FigureData", "closed_loop_sigma", "floats", "input_recovery",
+           "largest_recovery_gap", "root_arrays", "siso_recovery"]
 
 
 @dataclass(frozen=True)
@@ -69,20 +72,61 @@ class ComparedDesigns:
         return loop_sensitivity_responses(self.plant, self.controller_of(name), omega)
 
 
-def siso_recovery(target: ct.StateSpace, recovered: ct.StateSpace, omega: NDArray[np.float64],
-                  up_to: float) -> tuple[dict[str, NDArray[np.float64]], float]:
+def closed_loop_sigma(P: GeneralizedPlant, K: ct.StateSpace, omega: NDArray[np.float64]
+                      ) -> NDArray[np.float64]:
+    """σ(T_zw(jω)), largest first, with T_zw closed on the responses of P and K.
+
+    What the closed-loop figures plot (:meth:`cltr.generalized.GeneralizedPlant.
+    closed_loop_response`): the closed loop's own realization carries the
+    compensator's gains (10⁸–10¹⁴) and its response loses digits.
+    """
+    return np.linalg.svd(P.closed_loop_response(K, omega), compute_uv=False)
+
+
+def input_recovery(design: LQGLTRDesign, omega: ArrayLike
+                   ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """L(jω) and the recovery error E(jω) = L − KG of an input-side LQG/LTR design.
+
+    E = M(I + M)⁻¹(I + L) of the full-order observer, evaluated point by point
+    (:func:`cltr.observers.recovery_error_response`): the series connection K·G
+    carries the filter gains (10⁷–10¹⁰) and its response is accurate to about
+    10⁻⁷ of L, which is 10⁻⁴ of an E of 10⁻³. KG is then L − E.
+    """
+    observer = full_order_observer(design.plant, design.Kc, design.Kf)
+    return (frequency_response(design.target_loop, omega),
+            recovery_error_response(observer, design.plant, design.Kc, omega))
+
+
+def _gap(L: NDArray[np.complex128], E: NDArray[np.complex128]) -> NDArray[np.float64]:
+    return np.linalg.norm(E, 2, axis=(1, 2)) / np.linalg.norm(L, 2, axis=(1, 2))
+
+
+def largest_recovery_gap(design: LQGLTRDesign, grid: NDArray[np.float64],
+                         samples: NDArray[np.float64]) -> float:
+    """Max σ̄(L − KG)/σ̄(L) over [grid[0], grid[-1]], refined off the grid from ``samples``.
+
+    Evaluated through :func:`input_recovery` at every point Brent's method tries.
+    """
+    def gap(frequency: float) -> float:
+        return float(_gap(*input_recovery(design, [frequency]))[0])
+    return refined_extremum(gap, grid, kind="max", samples=samples).value
+
+
+def siso_recovery(design: LQGLTRDesign, omega: NDArray[np.float64], up_to: float
+                  ) -> tuple[dict[str, NDArray[np.float64]], float]:
     """Abs L, abs KG and abs(KG − L)/abs(L) on ω, and that ratio's largest value for ω ≤ ``up_to``.
 
     The arrays are keyed ``L``, ``KG``, ``relative_error``; the largest value is
-    refined off the grid (:func:`cltr.extrema.largest_loop_gap`). What the SISO
-    recovery figures (Figs 4.4, 4.13) state: KG approaches L at low frequency.
+    refined off the grid (:func:`largest_recovery_gap`). What the SISO recovery
+    figures (Figs 4.4, 4.13) state: KG approaches L at low frequency. L and
+    L − KG come from :func:`input_recovery`.
     """
-    L = frequency_response(target, omega)[:, 0, 0]
-    KG = frequency_response(recovered, omega)[:, 0, 0]
-    relative = np.abs(KG - L) / np.abs(L)
+    L, E = input_recovery(design, omega)
+    relative = _gap(L, E)
     below = omega <= up_to
-    largest = largest_loop_gap(target, recovered, omega[below], samples=relative[below])
-    return {"L": np.abs(L), "KG": np.abs(KG), "relative_error": relative}, largest.value
+    largest = largest_recovery_gap(design, omega[below], relative[below])
+    return ({"L": np.abs(L[:, 0, 0]), "KG": np.abs(L - E)[:, 0, 0], "relative_error": relative},
+            largest)
 
 
 def floats(value: object) -> NDArray[np.float64]:

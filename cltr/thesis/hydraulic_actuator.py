@@ -41,6 +41,7 @@ from cltr.lti import (
 )
 from cltr.ltr import lqg_ltr, lqr_loop_shaping
 from cltr.norms import hinf_norm
+from cltr.realization import balanced
 from cltr.recovery import (
     hinf_cltr,
     observer_compensator,
@@ -49,7 +50,13 @@ from cltr.recovery import (
 )
 from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
 from cltr.thesis.design_levels import design_level
-from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats, siso_recovery
+from cltr.thesis.figure_data import (
+    ComparedDesigns,
+    FigureData,
+    closed_loop_sigma,
+    floats,
+    siso_recovery,
+)
 from cltr.thesis.plants import (
     hydraulic_actuator,
     hydraulic_actuator_with_integrator,
@@ -223,10 +230,9 @@ def lqg_loops() -> FigureData:
     The maximum is refined off the grid (:func:`cltr.thesis.figure_data.siso_recovery`).
     """
     design = hydraulic_designs().lqg
-    arrays, largest = siso_recovery(design.target_loop, design.recovered_loop, OMEGA_4_3, 10.0)
+    arrays, largest = siso_recovery(design, OMEGA_4_3, 10.0)
     return _figure("fig_4_13", "Fig. 4.13 Designed and recovered loop transfer functions",
-                   arrays | {"max_relative_error_below_10": floats(largest)},
-                   tolerances={"relative_error": 1e-5, "max_relative_error_below_10": 1e-5})
+                   arrays | {"max_relative_error_below_10": floats(largest)})
 
 
 def _sensitivity_figure(name: str, design: str, which: int, title: str) -> FigureData:
@@ -268,7 +274,7 @@ def cltr_closed_loops() -> FigureData:
     """Fig. 4.20: σ̄ of the thesis's T_cs and its recovered T_c (w → z), with ‖T_c − T_cs‖∞."""
     design = hydraulic_designs().thesis_cltr
     arrays = {"T_cs": singular_values(design.state_feedback_loop, OMEGA_4_3)[:, 0],
-              "T_c": singular_values(design.closed_loop, OMEGA_4_3)[:, 0],
+              "T_c": closed_loop_sigma(design.plant, design.controller, OMEGA_4_3)[:, 0],
               "level": floats(design.gamma)}
     return _figure("fig_4_20", "Fig. 4.20 Designed and recovered closed-loop transfer "
                    "functions", arrays,
@@ -309,8 +315,13 @@ def thesis_table_4_3_controller() -> ct.StateSpace:
 
 
 def _block(P: GeneralizedPlant, output: int, inputs: str) -> ct.StateSpace:
-    """The SISO block of P.ss from w (first input) or u to output ``output`` of [z; y]."""
-    return P.ss[output, 0 if inputs == "w" else P.nw]
+    """The SISO block of P.ss from w (first input) or u to output ``output`` of [z; y].
+
+    On its balanced realization (:func:`cltr.realization.balanced`): the blocks of
+    Table 4.2's plant keep all five states, and their DC gains and responses moved
+    by up to 1e-6 between machines on the unbalanced one.
+    """
+    return balanced(P.ss[output, 0 if inputs == "w" else P.nw])
 
 
 def table_4_2() -> FigureData:
@@ -363,7 +374,9 @@ def table_4_3() -> FigureData:
     for label, K in (("thesis", K_thesis), ("ours", ours.controller)):
         closed = thesis_plant.closed_loop(K)
         arrays[f"{label}_level"] = floats(hinf_norm(closed).norm)
-        for key, roots in (("poles", K.poles()), ("closed_loop_poles", closed.poles())):
+        # Poles on the balanced realizations: K_c is 10⁸–10¹⁰ (cltr.realization.balanced).
+        for key, roots in (("poles", balanced(K).poles()),
+                           ("closed_loop_poles", balanced(closed).poles())):
             arrays[f"{label}_{key}"], arrays[f"{label}_{key}_imag"] = _sorted_roots(roots)
         arrays[f"{label}_Kc_norm"] = floats(np.abs(K.C).max())
     arrays["ours_Kf"] = ours.Kf.ravel()

@@ -25,7 +25,6 @@ import control as ct
 import numpy as np
 from scipy.optimize import brentq
 
-from cltr.extrema import largest_loop_gap
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import HinfDesign, hinf_dgkf
 from cltr.lti import bandwidth, singular_values
@@ -37,7 +36,14 @@ from cltr.riccati import RiccatiSolution
 from cltr.state_feedback import hinf_state_feedback
 from cltr.thesis.design_levels import design_level
 from cltr.thesis.double_mass_spring import fit_rho
-from cltr.thesis.figure_data import ComparedDesigns, FigureData, floats
+from cltr.thesis.figure_data import (
+    ComparedDesigns,
+    FigureData,
+    closed_loop_sigma,
+    floats,
+    input_recovery,
+    largest_recovery_gap,
+)
 from cltr.thesis.plants import (
     LSS_SOURCE,
     large_space_structure,
@@ -49,7 +55,7 @@ from cltr.thesis.printed import printed
 
 __all__ = ["FIGURES", "LSS_GAMMA", "LSS_Q", "LSS_RHO", "LSS_XI", "LSSDesigns",
            "balancing_weight", "conditioning_report", "evaluation_agreement", "lss_designs",
-           "lss_plant", "optimal_weight_scale"]
+           "lss_plant", "optimal_weight_scale_bracket"]
 
 #: The W₁ scaling γ = 1.5 of the figures (section 4.5.1).
 LSS_GAMMA = 1.5
@@ -124,17 +130,25 @@ def _bracket(design: HinfDesign | HinfCLTRDesign) -> list[float]:
     return [design.gamma_lower, design.gamma]
 
 
-def optimal_weight_scale(method: str) -> float:
-    """The W₁ scaling γ at which the optimal level reaches 1 (the thesis's "optimal γ").
+def optimal_weight_scale_bracket(method: str) -> list[float]:
+    """A proved bracket of the W₁ scaling γ at which the optimal level reaches 1 (the "optimal γ").
 
     The thesis raises γ "until the computer program responds that no solution
-    exists", i.e. until the optimal ‖[W₁S; W₂T]‖∞ reaches one. For H∞/CLTR
-    the level is the state-feedback optimum of (2.6.2-1), which K_f = B₁
-    recovers exactly on this stable plant, so only step 1 is searched.
+    exists", i.e. until the optimal ‖[W₁S; W₂T]‖∞ reaches one. That optimum grows
+    with the scaling of W₁, so a scaling whose search finds level 1 feasible
+    (upper end γ(g) = 1) lies below the answer and one whose search proves level 1
+    infeasible (lower end γ_lower(g) = 1) above it; Brent's method finds both. For
+    H∞/CLTR the level is the state-feedback optimum of (2.6.2-1), which K_f = B₁
+    recovers exactly on this stable plant, so only step 1 is searched. Where a
+    search ends inside its bracket depends on round-off, so the answer is the
+    bracket, not a number.
     """
     design = {"hinf": hinf_dgkf, "cltr": hinf_state_feedback}[method]
-    return float(brentq(lambda g: design(lss_plant(g), tol=GAMMA_TOL).gamma - 1.0,
-                        1.0, 4.0, xtol=1e-4))
+
+    def end(which: str) -> float:
+        return float(brentq(lambda g: getattr(design(lss_plant(g), tol=GAMMA_TOL), which) - 1.0,
+                            1.0, 4.0, xtol=1e-6))
+    return [end("gamma"), end("gamma_lower")]
 
 
 def _sigma(sys: ct.StateSpace) -> np.ndarray:
@@ -169,16 +183,19 @@ def lqg_target_loop() -> FigureData:
 def lqg_loops() -> FigureData:
     """Fig. 4.28: σ(L) and σ(KG_α); the recovery gap max σ̄(L − KG)/σ̄(L) below 10³ rad/s.
 
-    The maximum is refined off the grid (:func:`cltr.extrema.refined_extremum`).
+    KG = L − E with E evaluated point by point (:func:`cltr.thesis.figure_data.
+    input_recovery`; K_f ≈ 10¹⁰); the maximum is refined off the grid
+    (:func:`cltr.thesis.figure_data.largest_recovery_gap`).
     """
     design = lss_designs().lqg
-    L, KG = _sigma(design.target_loop), _sigma(design.recovered_loop)
-    gap = _sigma(design.target_loop - design.recovered_loop)[:, 0] / L[:, 0]
+    L, E = input_recovery(design, OMEGA_LSS)
+    sigma_L = np.linalg.svd(L, compute_uv=False)
+    gap = np.linalg.norm(E, 2, axis=(1, 2)) / sigma_L[:, 0]
     below = OMEGA_LSS <= 1e3
-    largest = largest_loop_gap(design.target_loop, design.recovered_loop, OMEGA_LSS[below],
-                               samples=gap[below])
+    largest = largest_recovery_gap(design, OMEGA_LSS[below], gap[below])
     return _figure("fig_4_28", "Fig. 4.28 Designed and recovered loop transfer function",
-                   {"L": L, "KG": KG, "relative_gap_below_1e3": floats(largest.value)},
+                   {"L": sigma_L, "KG": np.linalg.svd(L - E, compute_uv=False),
+                    "relative_gap_below_1e3": floats(largest)},
                    diagnostics={"relative gap at 10⁴ rad/s": float(
                        np.interp(4.0, np.log10(OMEGA_LSS), gap))})
 
@@ -204,7 +221,8 @@ def hinf_closed_loop() -> FigureData:
     """Fig. 4.31: σ of the H∞ closed loop T_zw = [W₁S; W₂T] and the level reached."""
     design = lss_designs().hinf
     return _figure("fig_4_31", "Fig. 4.31 Closed-loop transfer function (H∞)", {
-        "T_zw": _sigma(design.closed_loop), "level": floats(design.gamma),
+        "T_zw": closed_loop_sigma(lss_plant(), design.controller, OMEGA_LSS),
+        "level": floats(design.gamma),
         "optimum_bracket": optimum_brackets()["lss_hinf"]})
 
 
@@ -213,14 +231,18 @@ def cltr_closed_loops() -> FigureData:
     design = lss_designs().cltr
     return _figure("fig_4_34", "Fig. 4.34 Designed and recovered closed-loop transfer function",
                    {"T_cs": _sigma(design.state_feedback_loop)[:, 0],
-                    "T_c": _sigma(design.closed_loop)[:, 0], "level": floats(design.gamma),
+                    "T_c": closed_loop_sigma(lss_plant(), design.controller, OMEGA_LSS)[:, 0],
+                    "level": floats(design.gamma),
                     "optimum_bracket": optimum_brackets()["lss_cltr"]},
                    diagnostics={"recovery error ‖T_c − T_cs‖∞ / ‖T_cs‖∞":
                                 design.recovery_error / design.closed_loop_norm})
 
 
 def comparison_4_5_5() -> FigureData:
-    """Section 4.5.5: −3 dB bandwidths of σ̄(T), compensator orders, the "optimal γ" of W₁."""
+    """Section 4.5.5: −3 dB bandwidths of σ̄(T), compensator orders, the "optimal γ" of W₁.
+
+    The "optimal γ" is a bracket per method (:func:`optimal_weight_scale_bracket`).
+    """
     designs = lss_designs()
     widths = {name: bandwidth(designs.sensitivities(name)[1], omega=OMEGA_LSS)
               for name in ("lqg", "hinf", "cltr")}
@@ -231,9 +253,9 @@ def comparison_4_5_5() -> FigureData:
                                                 designs.hinf.controller.nstates,
                                                 designs.cltr.controller.nstates]),
                               "hinf_order": floats(designs.hinf.controller.nstates),
-                              "optimal_weight_scale": floats([optimal_weight_scale("hinf"),
-                                                              optimal_weight_scale("cltr")])},
-                      tolerances={"optimal_weight_scale": 1e-3})
+                              **{f"{method}_optimal_weight_scale_bracket": floats(
+                                  optimal_weight_scale_bracket(method))
+                                 for method in ("hinf", "cltr")}})
 
 
 def lss_puzzle() -> FigureData:

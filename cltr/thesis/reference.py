@@ -59,6 +59,13 @@ FIGURES = {**chapter2.FIGURES, **chapter3.FIGURES, **double_mass_spring.FIGURES,
 #: tolerance of its own shows across the OpenBLAS kernels CI runs (native,
 #: Sandybridge, Prescott; measured by ``python -m cltr.thesis.reference spread``).
 DEFAULT_RTOL = 1e-7
+#: Entries of an array below this fraction of its largest are compared relative to it.
+#: A response evaluated on a realization whose (jωI − A) has condition κ carries an
+#: absolute error of about κ·u times the response's size, and κ reaches 10⁵–10⁶ on
+#: the high-gain loops of the thesis: below 10⁻¹⁰ of an array's peak (−200 dB) an entry
+#: has no stable digits. The case that fixed it: |T(e^{jπ})| of Fig. 4.25 is an exact
+#: zero computed as 6.9e-16, moving by 2e-16 between kernels.
+FLOOR = 1e-10
 #: Absolute tolerance of an ``*excess*`` array: a computed number's distance from a
 #: printed one in half units of the printed digit, so an absolute quantity (1 decides
 #: "reproduced"). Entries near 0 are differences of two nearly equal numbers and
@@ -115,8 +122,8 @@ def _relative_deviation(computed: np.ndarray, stored: np.ndarray) -> float:
         return 0.0
     both_inf = np.isinf(computed) & np.isinf(stored) & (np.sign(computed) == np.sign(stored))
     difference = np.where(both_inf, 0.0, np.abs(computed - stored))
-    scale = np.maximum(np.abs(stored), 1e-12 * np.max(np.abs(stored[np.isfinite(stored)]),
-                                                       initial=1e-300))
+    scale = np.maximum(np.abs(stored), FLOOR * np.max(np.abs(stored[np.isfinite(stored)]),
+                                                      initial=1e-300))
     return float(np.max(np.where(both_inf, 0.0, difference / scale)))
 
 
@@ -145,8 +152,8 @@ def _bracket_gap(computed: np.ndarray, stored: np.ndarray) -> float:
 def check_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCheck:
     """Compare a figure's arrays, entry by entry relative to each entry, with the stored ones.
 
-    Entries far below an array's largest value are compared relative to
-    10⁻¹² of that value, so that round-off zeros do not count as deviations.
+    Entries below :data:`FLOOR` times an array's largest value are compared
+    relative to that floor, so that round-off zeros do not count as deviations.
     Arrays named ``*_bracket`` are proved brackets [γ_lower, γ] of a γ search and
     pass when they overlap the stored one (:func:`_bracket_gap`); ``*excess*``
     arrays, in half units of a printed digit, are compared absolutely.
