@@ -18,13 +18,18 @@ from numpy.typing import ArrayLike, NDArray
 from cltr.extrema import refined_extremum
 from cltr.generalized import GeneralizedPlant
 from cltr.hinf import HinfDesign
-from cltr.lti import frequency_response, loop_sensitivities, loop_sensitivity_responses
+from cltr.lti import (
+    balanced_frequency_response,
+    frequency_response,
+    loop_sensitivities,
+    loop_sensitivity_responses,
+)
 from cltr.ltr import LQGLTRDesign
 from cltr.observers import full_order_observer, recovery_error_response
 from cltr.recovery import HinfCLTRDesign
 
 __all__ = ["ComparedDesigns", "FigureData", "closed_loop_sigma", "floats", "input_recovery",
-           "largest_recovery_gap", "root_arrays", "siso_recovery"]
+           "largest_recovery_gap", "recovered_loop_response", "root_arrays", "siso_recovery"]
 
 
 @dataclass(frozen=True)
@@ -90,11 +95,24 @@ def input_recovery(design: LQGLTRDesign, omega: ArrayLike
     E = M(I + M)⁻¹(I + L) of the full-order observer, evaluated point by point
     (:func:`cltr.observers.recovery_error_response`): the series connection K·G
     carries the filter gains (10⁷–10¹⁰) and its response is accurate to about
-    10⁻⁷ of L, which is 10⁻⁴ of an E of 10⁻³. KG is then L − E.
+    10⁻⁷ of L, which is 10⁻⁴ of an E of 10⁻³.
     """
     observer = full_order_observer(design.plant, design.Kc, design.Kf)
     return (frequency_response(design.target_loop, omega),
             recovery_error_response(observer, design.plant, design.Kc, omega))
+
+
+def recovered_loop_response(design: LQGLTRDesign, omega: ArrayLike) -> NDArray[np.complex128]:
+    """K(jω)G(jω) of an input-side design, closed on the responses of K and G.
+
+    K is evaluated on its balanced realization (:func:`cltr.lti.
+    balanced_frequency_response`) and multiplied by G(jω) at each frequency: on the
+    large space structure (K_f ≈ 10¹⁰) this moved by 1.5e-7 between BLAS kernels,
+    the series connection's realization by 3e-4 even balanced, and L − E cancels
+    wherever the recovery fails.
+    """
+    return (balanced_frequency_response(design.controller, omega)
+            @ frequency_response(design.plant, omega))
 
 
 def _gap(L: NDArray[np.complex128], E: NDArray[np.complex128]) -> NDArray[np.float64]:
@@ -119,13 +137,14 @@ def siso_recovery(design: LQGLTRDesign, omega: NDArray[np.float64], up_to: float
     The arrays are keyed ``L``, ``KG``, ``relative_error``; the largest value is
     refined off the grid (:func:`largest_recovery_gap`). What the SISO recovery
     figures (Figs 4.4, 4.13) state: KG approaches L at low frequency. L and
-    L − KG come from :func:`input_recovery`.
+    L − KG come from :func:`input_recovery`, KG from :func:`recovered_loop_response`.
     """
     L, E = input_recovery(design, omega)
     relative = _gap(L, E)
     below = omega <= up_to
     largest = largest_recovery_gap(design, omega[below], relative[below])
-    return ({"L": np.abs(L[:, 0, 0]), "KG": np.abs(L - E)[:, 0, 0], "relative_error": relative},
+    KG = recovered_loop_response(design, omega)
+    return ({"L": np.abs(L[:, 0, 0]), "KG": np.abs(KG[:, 0, 0]), "relative_error": relative},
             largest)
 
 

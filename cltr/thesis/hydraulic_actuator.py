@@ -276,8 +276,10 @@ def cltr_closed_loops() -> FigureData:
     arrays = {"T_cs": singular_values(design.state_feedback_loop, OMEGA_4_3)[:, 0],
               "T_c": closed_loop_sigma(design.plant, design.controller, OMEGA_4_3)[:, 0],
               "level": floats(design.gamma)}
+    # T_c is closed by K(s) with K_c = 4.5·10⁸: its curve moved by 1.5e-7 between the BLAS
+    # kernels (the smallest power of ten five times that is the tolerance).
     return _figure("fig_4_20", "Fig. 4.20 Designed and recovered closed-loop transfer "
-                   "functions", arrays,
+                   "functions", arrays, tolerances={"T_c": 1e-6},
                    diagnostics={"recovery error ‖T_c − T_cs‖∞ / ‖T_cs‖∞":
                                 design.recovery_error / design.closed_loop_norm})
 
@@ -393,8 +395,13 @@ def table_4_3() -> FigureData:
     arrays["thesis_run_CK"] = printed_gain_run("table_4_3_CK").gain
     arrays["thesis_run_CK_excess"] = np.abs(arrays["thesis_run_CK"] - C_K.values) / C_K.half_units
     arrays["ours_optimum_bracket"] = optimum_brackets()["table_4_2_cltr"]
+    # The printed K(s) carries C_K ≈ 4·10⁸ and our K_c is 10¹⁰: the closed loops' level and
+    # poles moved between the BLAS kernels by 1.3e-6 (thesis level), 6.1e-7 (thesis poles)
+    # and 2.0e-7 (ours); each tolerance is the smallest power of ten five times that.
     return FigureData(name="table_4_3", title="Table 4.3 State-space matrices for K(s), "
-                      "compared by invariants", arrays=arrays, diagnostics=diagnostics)
+                      "compared by invariants", arrays=arrays, diagnostics=diagnostics,
+                      tolerances={"thesis_level": 1e-5, "thesis_closed_loop_poles": 1e-5,
+                                  "ours_closed_loop_poles": 1e-6})
 
 
 def _sorted_roots(roots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -43,6 +43,7 @@ from cltr.thesis.figure_data import (
     floats,
     input_recovery,
     largest_recovery_gap,
+    recovered_loop_response,
 )
 from cltr.thesis.plants import (
     LSS_SOURCE,
@@ -66,6 +67,20 @@ LSS_Q = 1e10
 LSS_XI = 1e15
 OMEGA_LSS = np.logspace(-2, 6, 321)
 GAMMA_TOL = 1e-4
+#: Tolerances of the curves and bandwidths whose spread across the BLAS kernels
+#: (``python -m cltr.thesis.reference spread``) exceeds the default 1e-7: the smallest
+#: power of ten at least five times the spread measured. The LQG/LTR compensator
+#: carries K_f ≈ 10¹⁰ and the H∞/CLTR one K_c ≈ 10¹³, and the DGKF controller's
+#: matrices move by about 10⁻⁶ between kernels while its closed-loop norm moves by
+#: 10⁻¹¹ (D₁₂ = C_gB_g/2000 is small): the curves below carry that.
+CURVE_TOLERANCES = {
+    "fig_4_28": {"KG": 1e-6},              # K(jω)G(jω): spread 1.5e-7
+    "fig_4_29": {"value": 1e-4},           # LQG/LTR σ(S), σ_min at low ω: 6.0e-6
+    "fig_4_31": {"T_zw": 1e-5},            # DGKF T_zw: 1.9e-6
+    "fig_4_32": {"value": 1e-5},           # DGKF σ(S): 1.9e-6
+    "fig_4_36": {"bandwidth": 1e-4},       # H∞/CLTR −3 dB crossing of σ̄(T): 2.6e-6
+    "ch4_lss_comparison": {"bandwidths": 1e-4},   # the same crossing: 2.6e-6
+}
 
 
 def balancing_weight(G: ct.StateSpace) -> np.ndarray:
@@ -157,7 +172,8 @@ def _sigma(sys: ct.StateSpace) -> np.ndarray:
 
 def _figure(name: str, title: str, arrays: dict[str, np.ndarray], **extra: object
             ) -> FigureData:
-    return FigureData(name=name, title=title, arrays={"omega": OMEGA_LSS, **arrays}, **extra)
+    return FigureData(name=name, title=title, arrays={"omega": OMEGA_LSS, **arrays},
+                      tolerances=CURVE_TOLERANCES.get(name, {}), **extra)
 
 
 def weights_figure() -> FigureData:
@@ -183,8 +199,10 @@ def lqg_target_loop() -> FigureData:
 def lqg_loops() -> FigureData:
     """Fig. 4.28: σ(L) and σ(KG_α); the recovery gap max σ̄(L − KG)/σ̄(L) below 10³ rad/s.
 
-    KG = L − E with E evaluated point by point (:func:`cltr.thesis.figure_data.
-    input_recovery`; K_f ≈ 10¹⁰); the maximum is refined off the grid
+    E = L − KG evaluated point by point (:func:`cltr.thesis.figure_data.
+    input_recovery`; K_f ≈ 10¹⁰), KG closed on the responses of K and G
+    (:func:`cltr.thesis.figure_data.recovered_loop_response`); the maximum is refined off
+    the grid
     (:func:`cltr.thesis.figure_data.largest_recovery_gap`).
     """
     design = lss_designs().lqg
@@ -194,7 +212,8 @@ def lqg_loops() -> FigureData:
     below = OMEGA_LSS <= 1e3
     largest = largest_recovery_gap(design, OMEGA_LSS[below], gap[below])
     return _figure("fig_4_28", "Fig. 4.28 Designed and recovered loop transfer function",
-                   {"L": sigma_L, "KG": np.linalg.svd(L - E, compute_uv=False),
+                   {"L": sigma_L, "KG": np.linalg.svd(
+                       recovered_loop_response(design, OMEGA_LSS), compute_uv=False),
                     "relative_gap_below_1e3": floats(largest)},
                    diagnostics={"relative gap at 10⁴ rad/s": float(
                        np.interp(4.0, np.log10(OMEGA_LSS), gap))})
@@ -255,7 +274,8 @@ def comparison_4_5_5() -> FigureData:
                               "hinf_order": floats(designs.hinf.controller.nstates),
                               **{f"{method}_optimal_weight_scale_bracket": floats(
                                   optimal_weight_scale_bracket(method))
-                                 for method in ("hinf", "cltr")}})
+                                 for method in ("hinf", "cltr")}},
+                      tolerances=CURVE_TOLERANCES["ch4_lss_comparison"])
 
 
 def lss_puzzle() -> FigureData:

@@ -18,6 +18,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import subprocess
+import sys
+import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -44,8 +48,10 @@ __all__ = [
     "assert_matches_reference",
     "check_reference",
     "data_dir",
+    "deviation",
     "load_reference",
     "regenerate",
+    "spread",
 ]
 
 #: Every figure of the book by reference name.
@@ -59,7 +65,8 @@ FIGURES = {**chapter2.FIGURES, **chapter3.FIGURES, **double_mass_spring.FIGURES,
 #: tolerance of its own shows across the OpenBLAS kernels CI runs (native,
 #: Sandybridge, Prescott; measured by ``python -m cltr.thesis.reference spread``).
 DEFAULT_RTOL = 1e-7
-#: Entries of an array below this fraction of its largest are compared relative to it.
+#: Entries of an array below this fraction of its largest are zeros: two such agree, and
+#: an entry compared with one is compared relative to the floor.
 #: A response evaluated on a realization whose (jωI − A) has condition κ carries an
 #: absolute error of about κ·u times the response's size, and κ reaches 10⁵–10⁶ on
 #: the high-gain loops of the thesis: below 10⁻¹⁰ of an array's peak (−200 dB) an entry
@@ -121,10 +128,12 @@ def _relative_deviation(computed: np.ndarray, stored: np.ndarray) -> float:
     if computed.size == 0:
         return 0.0
     both_inf = np.isinf(computed) & np.isinf(stored) & (np.sign(computed) == np.sign(stored))
-    difference = np.where(both_inf, 0.0, np.abs(computed - stored))
-    scale = np.maximum(np.abs(stored), FLOOR * np.max(np.abs(stored[np.isfinite(stored)]),
-                                                      initial=1e-300))
-    return float(np.max(np.where(both_inf, 0.0, difference / scale)))
+    floor = FLOOR * np.max(np.abs(stored[np.isfinite(stored)]), initial=1e-300)
+    # Entries both below the floor have no stable digits: they agree (both are zero).
+    agree = both_inf | ((np.abs(computed) <= floor) & (np.abs(stored) <= floor))
+    difference = np.where(agree, 0.0, np.abs(computed - stored))
+    scale = np.maximum(np.abs(stored), floor)
+    return float(np.max(difference / scale))
 
 
 def _is_excess(key: str) -> bool:
@@ -149,22 +158,29 @@ def _bracket_gap(computed: np.ndarray, stored: np.ndarray) -> float:
     return max(float(gap), 0.0) / float(min(computed[1], stored[1]))
 
 
+def deviation(key: str, computed: np.ndarray, stored: np.ndarray) -> float:
+    """How far array ``key`` is from its stored value, in the measure its name calls for.
+
+    A proved bracket (``*_bracket``) by :func:`_bracket_gap`, an ``*excess*`` in half
+    units absolutely, anything else entry by entry relative to each entry (or to
+    :data:`FLOOR` times the array's largest).
+    """
+    compare = (_bracket_gap if key.endswith("_bracket") else
+               _absolute_deviation if _is_excess(key) else _relative_deviation)
+    return compare(np.asarray(computed, dtype=float), np.asarray(stored, dtype=float))
+
+
 def check_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCheck:
     """Compare a figure's arrays, entry by entry relative to each entry, with the stored ones.
 
-    Entries below :data:`FLOOR` times an array's largest value are compared
-    relative to that floor, so that round-off zeros do not count as deviations.
+    Entries below :data:`FLOOR` times an array's largest value are round-off zeros:
+    two of them agree, and any other entry is compared relative to the floor.
     Arrays named ``*_bracket`` are proved brackets [γ_lower, γ] of a γ search and
     pass when they overlap the stored one (:func:`_bracket_gap`); ``*excess*``
     arrays, in half units of a printed digit, are compared absolutely.
     """
     stored = load_reference(data.name)
-
-    def deviation(key: str, value: np.ndarray) -> float:
-        compare = (_bracket_gap if key.endswith("_bracket") else
-                   _absolute_deviation if _is_excess(key) else _relative_deviation)
-        return compare(np.asarray(value, dtype=float), stored[key])
-    deviations = {key: deviation(key, value)
+    deviations = {key: deviation(key, value, stored[key])
                   for key, value in data.arrays.items() if key in stored}
     missing = tuple(sorted(set(stored) ^ set(data.arrays)))
     return ReferenceCheck(data.name, deviations, missing, rtol, dict(data.tolerances))
@@ -194,23 +210,99 @@ def regenerate(names: Sequence[str] | None = None) -> list[Path]:
     return written
 
 
+#: The OpenBLAS kernels ``spread`` compares by default: the machine's own and two that
+#: any x86-64 CPU runs, standing in for other CPUs.
+KERNELS = ("native", "Sandybridge", "Prescott")
+
+
+def _dump(path: Path, names: Sequence[str]) -> None:
+    """Write every array of figures ``names`` and its tolerance to the npz file ``path``."""
+    arrays: dict[str, np.ndarray] = {}
+    for name in names:
+        data = FIGURES[name]()
+        check = ReferenceCheck(name, {}, (), DEFAULT_RTOL, dict(data.tolerances))
+        for key, value in data.arrays.items():
+            arrays[f"{name}/{key}"] = np.asarray(value, dtype=float)
+            arrays[f"tolerance:{name}/{key}"] = np.asarray(check.tolerance(key))
+    np.savez(path, **arrays)
+
+
+def spread(names: Sequence[str], kernels: Sequence[str] = KERNELS
+           ) -> dict[str, tuple[float, float]]:
+    """The largest deviation of every array between OpenBLAS kernels, with its tolerance.
+
+    Each kernel computes the figures in a child process with ``OPENBLAS_CORETYPE``
+    set (``native`` leaves it unset), two at a time; every array is then compared
+    with the first kernel's by :func:`deviation`. Returns ``{"figure/key": (spread,
+    tolerance)}``. This measures whether a number is defined well enough to be
+    stored: one that moves by more than its tolerance is not.
+    """
+    with tempfile.TemporaryDirectory() as folder:
+        jobs = []
+        for kernel in kernels:
+            environment = dict(os.environ)
+            environment.pop("OPENBLAS_CORETYPE", None)
+            if kernel != "native":
+                environment["OPENBLAS_CORETYPE"] = kernel
+            path = Path(folder) / f"{kernel}.npz"
+            jobs.append((path, [sys.executable, "-m", "cltr.thesis.reference", "dump", str(path),
+                                *names], environment))
+        running: list[subprocess.Popen] = []
+        for _, command, environment in jobs:
+            if len(running) >= max(os.cpu_count() or 1, 1):
+                running.pop(0).wait()
+            running.append(subprocess.Popen(command, env=environment))
+        for process in running:
+            process.wait()
+        failed = [kernel for kernel, (path, *_) in zip(kernels, jobs, strict=True)
+                  if not path.exists()]
+        if failed:
+            raise RuntimeError(f"the figures could not be computed with kernel(s) {failed}")
+        runs = []
+        for path, *_ in jobs:
+            with np.load(path, allow_pickle=False) as stored:
+                runs.append({key: stored[key] for key in stored.files})
+    first = runs[0]
+    return {key: (max(deviation(key.split("/", 1)[1], run[key], first[key]) for run in runs[1:]),
+                  float(first[f"tolerance:{key}"]))
+            for key in first if not key.startswith("tolerance:")}
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Command line: ``regenerate`` writes references, ``check`` compares against them."""
+    """Command line: ``regenerate``, ``check`` against the references, ``spread`` over kernels."""
     parser = argparse.ArgumentParser(prog="python -m cltr.thesis.reference", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("action", choices=["regenerate", "check"])
+    parser.add_argument("action", choices=["regenerate", "check", "spread", "dump"],
+                        help="spread: recompute under each OpenBLAS kernel of --kernels and "
+                             "report every array that moves by more than a tenth of its "
+                             "tolerance (status 1 if any moves by more than the tolerance)")
     parser.add_argument("names", nargs="*", help=f"figures to process (default all: "
                                                  f"{', '.join(sorted(FIGURES))})")
+    parser.add_argument("--kernels", nargs="+", default=list(KERNELS),
+                        help="OpenBLAS kernels for spread (native = as the machine picks)")
     args = parser.parse_args(argv)
+    if args.action == "dump":
+        _dump(Path(args.names[0]), args.names[1:] or sorted(FIGURES))
+        return 0
     unknown = sorted(set(args.names) - set(FIGURES))
     if unknown:
         parser.error(f"unknown figure name(s): {', '.join(unknown)}")
+    names = args.names or sorted(FIGURES)
     if args.action == "regenerate":
-        for path in regenerate(args.names):
+        for path in regenerate(names):
             print(f"wrote {path}")
         return 0
+    if args.action == "spread":
+        results = spread(names, args.kernels)
+        worst = sorted(results.items(), key=lambda item: -item[1][0] / item[1][1])
+        print(f"spread over kernels {', '.join(args.kernels)} ({len(results)} arrays):")
+        for key, (value, tolerance) in worst:
+            if value > 0.1 * tolerance:
+                flag = "  <-- exceeds" if value > tolerance else ""
+                print(f"  {key:60s} {value:.2e} (tol {tolerance:.0e}){flag}")
+        return 1 if any(value > tolerance for value, tolerance in results.values()) else 0
     failures = 0
-    for name in args.names or sorted(FIGURES):
+    for name in names:
         check = check_reference(FIGURES[name]())
         print(check.report())
         failures += not check.passed
