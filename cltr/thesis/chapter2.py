@@ -291,6 +291,7 @@ def hinf_cltr_examples() -> FigureData:
             # responses that agree to 7 digits there: its spread across the BLAS kernels
             # is 2.9e-7 (the pointwise difference; the difference system's was 6.9e-6).
             tolerances[f"{name}_sigma_error"] = 1e-6
+            tolerances[f"{name}_sigma_Tc"] = 1e-6          # its T_c: 2.4e-8
             arrays[f"{name}_sigma_error"] = np.linalg.svd(Tc - Tcs, compute_uv=False)
             arrays[f"{name}_recovery_error"] = floats(design.recovery_error)
         diagnostics[f"{name}: max |K_c|"] = float(np.abs(design.Kc).max())

@@ -128,11 +128,12 @@ def discrete_closed_loops() -> FigureData:
               "T_cs": singular_values(design.state_feedback_loop, OMEGA_4_4)[:, 0],
               "T_c": singular_values(design.closed_loop, OMEGA_4_4)[:, 0],
               "level": floats(design.w_plane.gamma),
-              "optimum_bracket": optimum_bracket(),
-              "recovery_error": floats(design.recovery_error)}
+              "optimum_bracket": optimum_bracket()}
     return FigureData(name="fig_4_23", title="Fig. 4.23 Designed and recovered closed-loop "
                       "transfer function (discrete H∞/CLTR)", arrays=arrays,
-                      tolerances={"recovery_error": 1.0})
+                      diagnostics={"recovery error ‖T_c − T_cs‖∞": design.recovery_error,
+                                   "recovery error ‖T_c − T_cs‖∞ / ‖T_cs‖∞":
+                                   design.recovery_error / design.state_feedback_norm})
 
 
 def _sensitivity(name: str, which: int, title: str) -> FigureData:

@@ -68,16 +68,19 @@ LSS_XI = 1e15
 OMEGA_LSS = np.logspace(-2, 6, 321)
 GAMMA_TOL = 1e-4
 #: Tolerances of the curves and bandwidths whose spread across the BLAS kernels
-#: (``python -m cltr.thesis.reference spread``) exceeds the default 1e-7: the smallest
-#: power of ten at least five times the spread measured. The LQG/LTR compensator
+#: (``python -m cltr.thesis.reference spread``) is above a fifth of the default 1e-7:
+#: the smallest power of ten at least five times the spread measured (K(jω)G(jω) of
+#: Fig. 4.28 and the gap: 1.5e-7 and 6.0e-8). The LQG/LTR compensator
 #: carries K_f ≈ 10¹⁰ and the H∞/CLTR one K_c ≈ 10¹³, and the DGKF controller's
 #: matrices move by about 10⁻⁶ between kernels while its closed-loop norm moves by
 #: 10⁻¹¹ (D₁₂ = C_gB_g/2000 is small): the curves below carry that.
 CURVE_TOLERANCES = {
-    "fig_4_28": {"KG": 1e-6},              # K(jω)G(jω): spread 1.5e-7
+    "fig_4_28": {"KG": 1e-6, "relative_gap_below_1e3": 1e-6},   # 1.5e-7 and 6.0e-8
     "fig_4_29": {"value": 1e-4},           # LQG/LTR σ(S), σ_min at low ω: 6.0e-6
+    "fig_4_30": {"value": 1e-6},           # LQG/LTR σ(T): 8.0e-8
     "fig_4_31": {"T_zw": 1e-5},            # DGKF T_zw: 1.9e-6
     "fig_4_32": {"value": 1e-5},           # DGKF σ(S): 1.9e-6
+    "fig_4_33": {"bandwidth": 1e-6},       # DGKF −3 dB crossing of σ̄(T): 8.9e-8
     "fig_4_36": {"bandwidth": 1e-4},       # H∞/CLTR −3 dB crossing of σ̄(T): 2.6e-6
     "ch4_lss_comparison": {"bandwidths": 1e-4},   # the same crossing: 2.6e-6
 }
