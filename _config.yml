@@ -8,7 +8,7 @@ only_build_toc_files: true
 
 execute:
   execute_notebooks: force     # every build recomputes every number
-  allow_errors: false          # a failing cell fails the build
+  allow_errors: false          # a failing cell fails the build (with the option below)
   stderr_output: show          # warnings stay visible to the reader
   timeout: 600
 
@@ -42,6 +42,9 @@ sphinx:
     - sphinx.ext.napoleon
     - sphinx-mathjax-offline          # MathJax 3 copied into _static: equations render offline
   config:
+    # allow_errors: false only warns; this makes a notebook that fails to execute end
+    # the build with a non-zero status instead of "build succeeded" with a traceback page.
+    nb_execution_raise_on_error: true
     nb_render_markdown_format: myst    # Markdown outputs (the scorecard) may hold tables
     autodoc_typehints: none
     autodoc_member_order: bysource

@@ -14,6 +14,7 @@ reproduced entry is then compared with.
 
 from __future__ import annotations
 
+import argparse
 import html
 from collections import Counter
 from dataclasses import dataclass
@@ -288,3 +289,24 @@ def details_html(entries: list[ScorecardEntry]) -> str:
                            for label, value in rows if value)
             parts.append(f"<details><summary>{summary}</summary><dl>{body}</dl></details>")
     return "\n".join(parts)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command line: ``verify`` runs every reproduced entry's checks; status 1 if one fails.
+
+    Run it under another OpenBLAS kernel (``OPENBLAS_CORETYPE=Sandybridge``) to see
+    that a reproduced entry holds on another CPU too.
+    """
+    parser = argparse.ArgumentParser(prog="python -m cltr.thesis.scorecard",
+                                     description=main.__doc__)
+    parser.add_argument("action", choices=["verify"])
+    parser.parse_args(argv)
+    results = verify(load_scorecard())
+    for entry, passed in results.items():
+        print(f"{'holds ' if passed else 'FAILS '} {entry}")
+    print(f"{sum(results.values())} of {len(results)} reproduced entries hold")
+    return 0 if all(results.values()) else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
