@@ -247,9 +247,10 @@
   issue: 5
   status: properties hold
   design: substitute
-  design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one); the thesis's toolbox controller
-    is not printed
-  measured: '|T(jω)| between 0.890 and 1.000 for ω ≤ 10 rad/s (DGKF level 0.6158 with W_KS = 10⁻³)'
+  design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one), drawn at the recorded level
+    0.622, 1 % above the optimum's proved bracket [0.61570, 0.61575] (data/design_levels.yaml); the
+    thesis's toolbox controller is not printed
+  measured: '|T(jω)| between 0.892 and 1.000 for ω ≤ 10 rad/s (DGKF at level 0.622 with W_KS = 10⁻³)'
   reason: the stated property (closed loop almost one at the frequencies of interest) holds; DGKF needs
     the added control weight because D₁₂ = 0
   check: fig_4_17
@@ -261,9 +262,10 @@
   issue: 5
   status: properties hold
   design: substitute
-  design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one); the thesis's toolbox controller
-    is not printed
-  measured: ‖W₁S‖∞ = 0.528 at level 0.616
+  design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one), drawn at the recorded level
+    0.622, 1 % above the optimum's proved bracket [0.61570, 0.61575]; the thesis's toolbox controller is
+    not printed
+  measured: ‖W₁S‖∞ = 0.535 at level 0.622
   reason: S lies below W₁⁻¹ as stated
   check: fig_4_18
 - id: Fig. 4.19
@@ -274,9 +276,10 @@
   issue: 5
   status: properties hold
   design: substitute
-  design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one); the thesis's toolbox controller
-    is not printed
-  measured: ‖W₂T‖∞ = 0.610 at level 0.616 (T close to W₂⁻¹ near 30 rad/s)
+  design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one), drawn at the recorded level
+    0.622, 1 % above the optimum's proved bracket [0.61570, 0.61575]; the thesis's toolbox controller is
+    not printed
+  measured: ‖W₂T‖∞ = 0.609 at level 0.622 (T close to W₂⁻¹ near 30 rad/s)
   reason: T lies below W₂⁻¹ as stated
   check: fig_4_19
 - id: Fig. 4.20
@@ -326,10 +329,11 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our w-plane H∞/CLTR optimum on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+  design_note: our w-plane H∞/CLTR design at the recorded level 0.906 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
     T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
     K_c row)
-  measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 0 (exact) at the optimal level 0.896'
+  measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 4e-11 (round-off of the w → z map; exactly 0 in the w-plane)
+    at the recorded w-plane level 0.906, 1 % above the optimum''s proved bracket [0.89591, 0.89608]'
   reason: the stated property (identical curves) holds
   check: fig_4_23
 - id: Fig. 4.24
@@ -340,10 +344,10 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our w-plane H∞/CLTR optimum on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+  design_note: our w-plane H∞/CLTR design at the recorded level 0.906 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
     T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
     K_c row)
-  measured: ‖W₁S‖∞ = 0.839 ≤ level 0.896 (W₁ discretized by Tustin, as the w-plane design implies)
+  measured: ‖W₁S‖∞ = 0.847 ≤ level 0.906 (W₁ discretized by Tustin, as the w-plane design implies)
   reason: S lies below W₁⁻¹, pushed towards it
   check: fig_4_24
 - id: Fig. 4.25
@@ -354,10 +358,10 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our w-plane H∞/CLTR optimum on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+  design_note: our w-plane H∞/CLTR design at the recorded level 0.906 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
     T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
     K_c row)
-  measured: '‖W₃T‖∞ = 0.883 ≤ level 0.896: T pushed against W₃⁻¹'
+  measured: '‖W₃T‖∞ = 0.876 ≤ level 0.906: T pushed against W₃⁻¹'
   reason: the stated property holds
   check: fig_4_25
 - id: Fig. 4.26
@@ -437,9 +441,10 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+  design_note: ours at the toolbox's level 1 with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: 'optimal level ‖[W₁S; W₂T]‖∞ = 0.928 at γ = 1.5: the closed loop is below one'
+  measured: '‖[W₁S; W₂T]‖∞ = 0.996 at the toolbox''s level 1 (the optimum at γ = 1.5 lies in the proved
+    bracket [0.9243, 0.9276]): the closed loop is below one'
   reason: The OCR copy has no plot images; the stated property (closed-loop singular values almost one)
     holds
   check: fig_4_31
@@ -451,9 +456,9 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+  design_note: ours at the toolbox's level 1 with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: '‖W₁S‖∞ = 0.928 = the level: S pushed against W₁⁻¹'
+  measured: '‖W₁S‖∞ = 0.992 at level 1: S pushed against W₁⁻¹'
   reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_32
 - id: Fig. 4.33
@@ -463,9 +468,9 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+  design_note: ours at the toolbox's level 1 with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: ‖T‖∞ = 1.150, bandwidth 2530 rad/s
+  measured: ‖T‖∞ = 1.183, bandwidth 2687 rad/s (DGKF at level 1)
   reason: The OCR copy has no plot images; T stays under W₂⁻¹ at high frequency
   check: fig_4_33
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
@@ -476,9 +481,10 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+  design_note: ours at the toolbox's level 1 with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 0 (exact, the 2n-state error system) at level 0.927'
+  measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 0 (exact, the 2n-state error system) at the toolbox''s level
+    1 (‖T_c‖∞ = 0.993; the state-feedback optimum lies in [0.9243, 0.9268])'
   reason: The OCR copy has no plot images; the stated property (identical curves) holds
   check: fig_4_34
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
@@ -489,9 +495,9 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+  design_note: ours at the toolbox's level 1 with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: ‖W₁S‖∞ = 0.927 = the level
+  measured: ‖W₁S‖∞ = 0.993 at level 1
   reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_35
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
@@ -502,9 +508,9 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our optimum with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
+  design_note: ours at the toolbox's level 1 with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: ‖T‖∞ = 1.149, bandwidth 2526 rad/s
+  measured: ‖T‖∞ = 1.180, bandwidth 2666 rad/s (H∞/CLTR at level 1)
   reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_36
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
@@ -666,7 +672,8 @@
   example: hydraulic actuator, H∞
   issue: 5
   status: deviates
-  measured: at γ = 2 DGKF (W_KS = 10⁻³) reaches level 0.616 < 1 and H∞/CLTR 0.595; Table 4.2, from which
+  measured: at γ = 2 the optimum is proved to lie in [0.61570, 0.61575] for DGKF (W_KS = 10⁻³) and in
+    [0.59480, 0.59491] for H∞/CLTR (the ε ≥ 10⁻¹² family of (2.6.2-1)), both < 1; Table 4.2, from which
     both printed H∞/CLTR gains are reproduced, is built with γ = 4.8
   cause: inconsistent with another printed number
   reason: the text's γ = 2.0 and the γ of Table 4.2 disagree; the gains follow the table
@@ -800,10 +807,10 @@
   issue: 6
   status: deviates
   measured: 8 states (reproduced); B_K equals the printed B₁ except one digit (5.1621 against 5.2621);
-    largest A_K entry 2.5e10 printed, 3.7e14 ours
+    largest A_K entry 2.5e10 printed, 1.9e9 ours (the DGKF compensator at level 1)
   cause: damaged beyond recovery
   reason: A_K and C_K are missing two half-rows each, so no invariant survives; the gain scale grows without
-    bound as γ approaches the optimum, and ours is within 1e-4 of it
+    bound as γ approaches the optimum, so it says only how close to it each design is
   check: appendix_b
 - id: 4.2 discrete G_o(z) denominator
   kind: number
@@ -935,8 +942,8 @@
   example: large space structure, H∞
   issue: 6
   status: deviates
-  measured: the optimal level reaches one at γ = 1.836 (DGKF) and 1.848 (H∞/CLTR state feedback); at γ
-    = 1.5 DGKF reaches 0.928
+  measured: the optimal level reaches one at a γ proved to lie in [1.8442, 1.8663] (DGKF) and [1.8482,
+    1.8558] (H∞/CLTR state feedback); at γ = 1.5 the DGKF optimum lies in [0.9243, 0.9276]
   cause: different run
   reason: 'the toolbox demo josedemo.m stops at the same value with the words "a new Gam of 1.5 can push
     the H-Inf cost function close to its limit": 1.5 is the demo''s choice, not the optimum'
@@ -958,8 +965,8 @@
   example: large space structure, H∞/CLTR
   issue: 6
   status: deviates
-  measured: ‖K_c‖ = 1.9e15 at the optimal level (tolerance 1e-4) and 2.5e12 at level 1; the printed gain
-    has norm 3.2e9
+  measured: ‖K_c‖ = 5.5e13 at the toolbox's level 1 (towards the optimum it grows without bound, so there
+    it is not defined); the printed gain has norm 3.2e9
   cause: damaged beyond recovery
   reason: K_c depends on the realization (the toolbox's, mostly lost) and grows without bound as the level
     approaches the optimum
@@ -980,8 +987,8 @@
   example: large space structure, comparison
   issue: 6
   status: deviates
-  measured: '−3 dB bandwidths of σ̄(T): 2530 (H∞), 2526 (H∞/CLTR), 239 rad/s (LQG/LTR with the printed
-    gains; the thesis says 300)'
+  measured: '−3 dB bandwidths of σ̄(T): 2687 (H∞), 2666 (H∞/CLTR), both at the toolbox''s level 1, and 239
+    rad/s (LQG/LTR with the printed gains; the thesis says 300)'
   cause: definition differs
   reason: 2000 rad/s is the W₂⁻¹ crossover, the specification, not the −3 dB point; the LQG/LTR design
     whose gains reproduce the printed ones is slow because its K_f does not recover L (Fig. 4.28), consistent

@@ -333,7 +333,9 @@ def appendix_b() -> FigureData:
     - the thesis's own consistency: its H∞/CLTR K_f equals its B₁ (rows 2–8)
       and its H∞ compensator's B_K equals the same B₁;
     - the largest entry of our H∞ compensator's A_K against the printed 2.48e10
-      (not invariant, but the scale shows how close to the optimum each is).
+      (not invariant, but the scale shows how close to the optimum each is), and
+      ‖K_c‖ of our H∞/CLTR design, both at the toolbox's level 1: towards the
+      optimum both grow without bound, so there they are not defined.
     """
     designs = lss_designs()
     P = lss_plant()
@@ -348,9 +350,7 @@ def appendix_b() -> FigureData:
                 "thesis_Kf_minus_B1": floats(np.abs(Kf[1:] - B1).max()),
                 "thesis_Bk_minus_B1": floats(np.abs(Bk[1:] - B1).max()),
                 "Ak_largest": floats(np.abs(designs.hinf.controller.A).max()),
-                "cltr_Kc_norm": floats(np.linalg.norm(designs.cltr.Kc, 2)),
-                "cltr_Kc_norm_at_level_1": floats(np.linalg.norm(hinf_cltr(P, 1.0).Kc, 2))},
-        tolerances={"Ak_largest": 1e-2, "cltr_Kc_norm": 1e-2})
+                "cltr_Kc_norm_at_level_1": floats(np.linalg.norm(designs.cltr.Kc, 2))})
 
 
 def _riccati_rows(name: str, solution: RiccatiSolution) -> dict[str, float]:
