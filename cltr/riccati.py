@@ -55,18 +55,21 @@ DEFINITENESS_SAFETY = 10.0
 
 
 def _eigenvalue_radii(eigenvalues: NDArray[np.complex128], left: NDArray, right: NDArray,
-                      M: NDArray, N: NDArray | None = None) -> NDArray[np.float64]:
+                      M: NDArray, N: NDArray | None = None, formed: float = 0.0
+                      ) -> NDArray[np.float64]:
     """First-order error bounds of the eigenvalues of M − λN (N = I when ``None``).
 
     |δλ| ≤ u·(‖M‖ + |λ|‖N‖)·‖x‖‖y‖/|yᴴNx| for a backward error of u relative to
-    the pencil, times :data:`EIGENVALUE_SAFETY`.
+    the pencil, times :data:`EIGENVALUE_SAFETY`. ``formed`` is the size of the terms
+    M was formed from where it is a difference (A − BK): its rounding error is u
+    times that size, not times ‖M‖, and the larger of the two is used.
     """
     unit = np.finfo(float).eps
     norm_n = float(np.linalg.norm(N, "fro")) if N is not None else 1.0
     Nx = right if N is None else N @ right
     overlap = np.abs(np.sum(left.conj() * Nx, axis=0))
     size = np.linalg.norm(left, axis=0) * np.linalg.norm(right, axis=0)
-    scale = float(np.linalg.norm(M, "fro")) + np.abs(eigenvalues) * norm_n
+    scale = max(float(np.linalg.norm(M, "fro")), formed) + np.abs(eigenvalues) * norm_n
     with np.errstate(divide="ignore"):
         condition = np.where(overlap > 0, size / np.maximum(overlap, np.finfo(float).tiny), np.inf)
     return EIGENVALUE_SAFETY * unit * scale * condition
@@ -103,13 +106,21 @@ def stability_margins(A: ArrayLike, domain: Domain = "continuous") -> NDArray[np
     return _stability(as_matrix("A", A), domain)[1]
 
 
-def _stability(A: NDArray, domain: Domain) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
-    """The eigenvalues of A and their certified stability margins (one decomposition)."""
+def _stability(A: NDArray, domain: Domain, terms: NDArray | None = None
+               ) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
+    """The eigenvalues of A and their certified stability margins (one decomposition).
+
+    ``terms`` bounds, entry by entry, the terms A was formed from (abs(A₀) + abs(B)abs(K)
+    for a closed loop A₀ − BK): where they cancel, the rounding error of A is u times
+    their size, far above u·‖A‖ (a closed loop −1 + 1 computed as −1.1e-16 is not stable).
+    """
     if A.size == 0:
         return np.zeros(0, dtype=complex), np.zeros(0)
-    balanced, _ = sla.matrix_balance(A)
+    balanced, transform = sla.matrix_balance(A)
     eigenvalues, left, right = sla.eig(balanced, left=True, right=True)
-    radius = _eigenvalue_radii(eigenvalues, left, right, balanced)
+    formed = 0.0 if terms is None else float(np.linalg.norm(
+        np.linalg.solve(transform, terms @ transform), "fro"))
+    radius = _eigenvalue_radii(eigenvalues, left, right, balanced, formed=formed)
     inside = -eigenvalues.real if domain == "continuous" else 1.0 - np.abs(eigenvalues)
     return eigenvalues, inside - radius
 
@@ -211,6 +222,8 @@ class _Evaluation:
     gain: NDArray[np.float64]
     closed_loop: NDArray[np.float64]
     terms: list[NDArray[np.float64]]
+    #: abs(A) + abs(B)·abs(K): the size of what the closed loop A − BK was formed from.
+    closed_loop_terms: NDArray[np.float64] | None = None
 
     @property
     def residual_norm(self) -> float:
@@ -240,7 +253,8 @@ def _continuous_evaluator(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDA
         gain = np.linalg.solve(R, B.T @ X + S.T)
         quadratic = (X @ B + S) @ gain
         residual = A.T @ X + X @ A - quadratic + Q
-        return _Evaluation(residual, gain, A - B @ gain, [A.T @ X, X @ A, quadratic, Q])
+        return _Evaluation(residual, gain, A - B @ gain, [A.T @ X, X @ A, quadratic, Q],
+                           np.abs(A) + np.abs(B) @ np.abs(gain))
     return evaluate
 
 
@@ -391,10 +405,10 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
             require: Requirement, rtol: float, certify: bool = True) -> RiccatiSolution:
     """Check a refined solution and package it, raising where a check fails."""
     norm, relative = current.residual_norm, current.relative_residual
-    eigenvalues, margins = _stability(current.closed_loop, domain)
-    stabilizing = bool(np.all(margins > 0))
     if not np.isfinite(forward_error):
         forward_error = 0.0
+    eigenvalues, margins = _stability(current.closed_loop, domain, current.closed_loop_terms)
+    stabilizing = bool(np.all(margins > 0))
     floor = _zero_floor(current)          # zero threshold for the eigenvalues of X
     kind = definiteness(X, absolute=max(forward_error, floor))
     solution = RiccatiSolution(
@@ -621,7 +635,24 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
 
     def verified(X: NDArray[np.float64]) -> RiccatiSolution:
         X, current, error = _refine(X, evaluate, correct)
-        return _verify(X, current, error, "continuous", require, rtol, certify_stability)
+        solution = _verify(X, current, error, "continuous", require, rtol, certify_stability)
+        # Newton's iteration (in the refinement too) converges, linearly, even to a
+        # solution whose closed loop is on the axis: the double root of (X − 1)² = 0 is
+        # approached as X = 1 − 7e-9, "stable" by −7e-9. A closed loop within √u of the
+        # axis (relative to the terms it is formed from) is stabilizing only if the
+        # Hamiltonian's eigenvalues are certified off the axis.
+        if solution.stabilizing and solution.closed_loop_eigenvalues.size:
+            nearest = float(np.min(np.abs(solution.closed_loop_eigenvalues.real)))
+            scale = float(np.linalg.norm(current.closed_loop_terms, "fro"))
+            if nearest <= np.sqrt(np.finfo(float).eps) * scale:
+                spectrum = _spectrum(*_balanced_pencil(A, B, Q, R, S)[:2])
+                if not spectrum.stable == spectrum.unstable == A.shape[0]:
+                    raise RiccatiError(
+                        f"continuous ARE: closed-loop eigenvalue {nearest:.3g} from the axis, and "
+                        f"{2 * A.shape[0] - spectrum.stable - spectrum.unstable} Hamiltonian "
+                        "eigenvalues within round-off of it: stabilization is not certified "
+                        "(undecided)")
+        return solution
 
     def candidates() -> Iterator[Callable[[], NDArray[np.float64]]]:
         # scipy's refusal (or an unverifiable answer) is not a verdict: solve again from
@@ -694,7 +725,8 @@ def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
         gain = np.linalg.solve(R + B.T @ X @ B, B.T @ X @ A + S.T)
         quadratic = (A.T @ X @ B + S) @ gain
         residual = A.T @ X @ A - X - quadratic + Q
-        return _Evaluation(residual, gain, A - B @ gain, [A.T @ X @ A, X, quadratic, Q])
+        return _Evaluation(residual, gain, A - B @ gain, [A.T @ X @ A, X, quadratic, Q],
+                           np.abs(A) + np.abs(B) @ np.abs(gain))
 
     def correct(closed_loop: NDArray[np.float64], residual: NDArray[np.float64]
                 ) -> NDArray[np.float64]:

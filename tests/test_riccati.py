@@ -96,3 +96,24 @@ def test_definiteness_classes():
     assert definiteness(np.diag([-1.0, 2.0])) == "indefinite"
     assert definiteness(-np.eye(2)) == "negative definite"
     assert definiteness(np.diag([-1.0, 1e-3]), absolute=1e-2) == "negative semidefinite"
+
+
+def test_closed_loop_formed_by_cancellation_is_not_called_stabilizing():
+    # −2X + X² + 1 = (X − 1)² = 0 (A = −1, B = 1, Q = 1, R = −1): the only solution X = 1
+    # leaves the closed loop A − BR⁻¹BᵀX = 0, computed as −1.1e-16 from −1 + 1. It was
+    # returned stabilizing=True; the rounding error of −1 + 1 is u·2, not u·1e-16.
+    with pytest.raises(RiccatiError, match="not stabilizing beyond round-off"):
+        solve_care([[-1.0]], [[1.0]], [[1.0]], [[-1.0]], require=None)
+
+
+def test_newton_is_not_taken_to_a_double_root():
+    # Newton's iteration from X = 0 reaches X = 1 − 7e-9 on the same equation, whose closed
+    # loop −7e-9 looks stable; the Hamiltonian's eigenvalues (0, 0) are within round-off of
+    # the axis, so no stabilizing solution can be certified and Newton is not tried.
+    from unittest import mock
+
+    import scipy.linalg as sla
+
+    with mock.patch.object(sla, "solve_continuous_are", return_value=np.array([[1.0 - 7.45e-9]])):
+        with pytest.raises(RiccatiError, match="undecided"):
+            solve_care([[-1.0]], [[1.0]], [[1.0]], [[-1.0]], require=None)
