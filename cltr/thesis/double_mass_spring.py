@@ -134,7 +134,7 @@ def mass_spring_stability_margin() -> FigureData:
                               "min_margin": floats(margin.value),
                               "min_margin_at": floats(margin.at),
                               "min_margin_grid": floats(margin.grid_value)},
-                      tolerances={"min_margin": 1e-6, "min_margin_at": 1e-4})
+                      tolerances={"min_margin": 1e-6})
 
 
 def mass_spring_loops() -> FigureData:

@@ -319,7 +319,7 @@ def lss_puzzle() -> FigureData:
                     Kf_printed.values[1, 0], Kf_printed.values[0, 0]))),
                 "transcription_excess": floats(lss_transcription_excess()),
                 "plant_poles": np.sort(designs.plant.poles().real)},
-        tolerances={"Kc": 1e-6, "Kf": 1e-6, "rho_fitted": 1e-5})
+        tolerances={"Kc": 1e-6, "Kf": 1e-6})
 
 
 def appendix_b() -> FigureData:
