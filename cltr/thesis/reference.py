@@ -75,9 +75,10 @@ DEFAULT_RTOL = 1e-7
 FLOOR = 1e-10
 #: Absolute tolerance of an ``*excess*`` array: a computed number's distance from a
 #: printed one in half units of the printed digit, so an absolute quantity (1 decides
-#: "reproduced"). Entries near 0 are differences of two nearly equal numbers and
-#: carry the computed number's round-off magnified: the largest spread measured
-#: across the three kernels is 5.5e-3 half units (the entry a level is read from).
+#: "reproduced"), and a relative comparison of a distance near 0 measures nothing. For
+#: the gains compared (4–5 printed digits, abs(value) up to 10⁵ half units) 0.01 half
+#: unit is the default relative tolerance 1e-7 of the number itself. Measured across the
+#: three kernels: up to 4.7e-3 half units on the gains of 10⁸ of section 4.3.
 EXCESS_ATOL = 1e-2
 
 
