@@ -15,16 +15,19 @@ archive (read with ``allow_pickle=False``), which holds
 - ``a0``, ``a1``, …: the arrays the manifest refers to, bit for bit;
 - ``__format__``: ``"cltr-design 1"``.
 
-Only dataclasses defined in :mod:`cltr` are rebuilt on loading; any other name
-in a manifest is refused.
+Only the library's own dataclasses are rebuilt on loading, from a registry built
+from the library's modules; nothing named in a file is imported or called, and any
+other name in a manifest, or a class's fields that do not match it, is refused.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import functools
 import importlib
 import json
 import os
+import pkgutil
 from typing import Any
 
 import control as ct
@@ -67,23 +70,49 @@ def _encode(value: Any, arrays: dict[str, np.ndarray]) -> Any:
         return {"__tuple__": items} if isinstance(value, tuple) else items
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         cls = type(value)
-        if not cls.__module__.startswith("cltr."):
+        name = f"{cls.__module__}.{cls.__qualname__}"
+        if _registry().get(name) is not cls:
             raise ArgumentTypeError(f"save_design stores cltr designs; {cls.__qualname__} "
-                                    f"is from {cls.__module__}")
-        return {"__dataclass__": f"{cls.__module__}.{cls.__qualname__}",
+                                    f"from {cls.__module__} is not one of the library's classes")
+        return {"__dataclass__": name,
                 "fields": {field.name: _encode(getattr(value, field.name), arrays)
                            for field in dataclasses.fields(value)}}
     raise ArgumentTypeError(f"save_design cannot store a {type(value).__name__}")
 
 
-def _design_class(path: str) -> type:
-    """The cltr dataclass named ``path``; anything else is refused."""
-    module, _, name = path.rpartition(".")
-    if not module.startswith("cltr."):
-        raise ParameterError(f"the file names {path!r}, which is not a cltr class")
-    cls = getattr(importlib.import_module(module), name, None)
-    if not (isinstance(cls, type) and dataclasses.is_dataclass(cls)):
-        raise ParameterError(f"the file names {path!r}, which is not a cltr design class")
+#: Packages of cltr whose classes are never rebuilt from a file: the reproduction, the
+#: benchmarks (whose __main__ runs them) and the command line.
+_NOT_STORED = ("thesis", "bench", "__main__")
+
+
+@functools.cache
+def _registry() -> dict[str, type]:
+    """Every dataclass the library defines, by ``module.Class``: the only classes a file may name.
+
+    The registry is built from the library's own modules (the package's files, never a
+    name read from a design file), so loading a file imports nothing and calls nothing
+    it names; a name outside the registry is refused.
+    """
+    import cltr
+
+    classes: dict[str, type] = {}
+    for info in pkgutil.iter_modules(cltr.__path__):
+        if info.name in _NOT_STORED:
+            continue
+        module = importlib.import_module(f"cltr.{info.name}")
+        for value in vars(module).values():
+            if (isinstance(value, type) and dataclasses.is_dataclass(value)
+                    and value.__module__ == module.__name__):
+                classes[f"{value.__module__}.{value.__qualname__}"] = value
+    return classes
+
+
+def _design_class(path: object) -> type:
+    """The registered cltr dataclass named ``path``; anything else is refused."""
+    cls = _registry().get(path) if isinstance(path, str) else None
+    if cls is None:
+        raise ParameterError(f"the file names {path!r}, which is not a cltr design class "
+                             "(only the library's own result classes are rebuilt)")
     return cls
 
 
@@ -108,8 +137,15 @@ def _decode(entry: Any, arrays: Any) -> Any:
         t = entry["__transferfunction__"]
         return ct.tf(_decode(t["num"], arrays), _decode(t["den"], arrays), t["dt"],
                      inputs=t["inputs"], outputs=t["outputs"], name=t["name"])
-    cls = _design_class(entry["__dataclass__"])
-    values = {name: _decode(item, arrays) for name, item in entry["fields"].items()}
+    cls = _design_class(entry.get("__dataclass__"))
+    fields = entry.get("fields")
+    expected = {field.name for field in dataclasses.fields(cls)}
+    if not isinstance(fields, dict) or set(fields) != expected:
+        stored = set(fields) if isinstance(fields, dict) else set()
+        raise ParameterError(
+            f"the file's {cls.__qualname__} does not have that class's fields (missing: "
+            f"{sorted(expected - stored)}, unknown: {sorted(stored - expected)})")
+    values = {name: _decode(item, arrays) for name, item in fields.items()}
     instance = object.__new__(cls)          # frozen dataclasses: set the stored fields as-is
     for name, value in values.items():
         object.__setattr__(instance, name, value)

@@ -4,7 +4,9 @@ output-side LTR, discrete augment, one-call designs and integral action."""
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import inspect
+import json
 import warnings
 
 import control as ct
@@ -152,6 +154,36 @@ def test_load_refuses_other_files(tmp_path):
     np.savez(tmp_path / "other.npz", x=np.ones(2))
     with pytest.raises(cltr.ParameterError, match="not a 'cltr-design 1' file"):
         cltr.load_design(tmp_path / "other.npz")
+
+
+def _tampered(source, target, change):
+    with np.load(source, allow_pickle=False) as archive:
+        arrays = {key: archive[key] for key in archive.files}
+    manifest = json.loads(str(arrays["__manifest__"]))
+    change(manifest)
+    arrays["__manifest__"] = np.array(json.dumps(manifest))
+    np.savez(target, **arrays)
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    # Loading a file whose manifest named cltr.bench.__main__.X ran the benchmark suite.
+    (lambda m: m.update({"__dataclass__": "cltr.bench.__main__.X"}), "not a cltr design class"),
+    (lambda m: m.update({"__dataclass__": "os.system"}), "not a cltr design class"),
+    (lambda m: m.update({"__dataclass__": 3}), "not a cltr design class"),
+    (lambda m: m["fields"].pop("gamma"), r"missing: \['gamma'\]"),
+    (lambda m: m["fields"].update({"payload": 1}), r"unknown: \['payload'\]"),
+])
+def test_load_builds_only_registered_classes_with_their_fields(designs, tmp_path, change,
+                                                                message, monkeypatch):
+    designs["HinfCLTRDesign"].save(tmp_path / "design.npz")
+    _tampered(tmp_path / "design.npz", tmp_path / "tampered.npz", change)
+    imported = []
+    real_import = importlib.import_module
+    monkeypatch.setattr(importlib, "import_module",
+                        lambda name, *a: imported.append(name) or real_import(name, *a))
+    with pytest.raises(cltr.ParameterError, match=message):
+        cltr.load_design(tmp_path / "tampered.npz")
+    assert "cltr.bench.__main__" not in imported and "os" not in imported
 
 
 @pytest.mark.parametrize("name", sorted(SHARED))
