@@ -49,3 +49,17 @@ def test_round_off_zeros_below_the_floor_agree():
     stored = np.array([1.0, 1e-13, 0.5])
     assert deviation("value", np.array([1.0, -3e-12, 0.5]), stored) == 0.0
     assert deviation("value", np.array([1.0, 2e-9, 0.5]), stored) > 1.0
+
+
+def test_roots_are_compared_as_complex_numbers():
+    from cltr.thesis.reference import deviations
+
+    # A double pole at −1 split by round-off into −1 ± 1e-8j is 1e-8 away, not 100 % away.
+    stored = {"p_real": np.array([-1.0, -1.0, -5.0]), "p_imag": np.array([0.0, 0.0, 0.0])}
+    computed = {"p_real": np.array([-1.0, -1.0, -5.0]), "p_imag": np.array([-1e-8, 1e-8, 0.0])}
+    moved = deviations(computed, stored)
+    assert moved["p_imag"] == moved["p_real"] == pytest.approx(1e-8)
+    # Table 4.3's naming: the real parts without a suffix.
+    assert deviations({"q": np.array([2.0]), "q_imag": np.array([1.0])},
+                      {"q": np.array([2.0]), "q_imag": np.array([-1.0])})["q"] == \
+        pytest.approx(2 / np.sqrt(5))

@@ -221,11 +221,15 @@ def table_4_4() -> FigureData:
                   flipped)).norm),
               "Kf": discrete_hydraulic_design().w_plane.Kf.ravel(),
               "Kc_norm": floats(np.linalg.norm(discrete_hydraulic_design().w_plane.Kc))}
+    # W₁ = Gam(1 + s/30)²/(0.01(1 + s)²) puts a double pole at w = −1: round-off splits it
+    # by about √(u‖A‖), and a relative perturbation of 1e-13 of the plant's matrices moved
+    # it by 1.5e-7 (roots compared as complex numbers); five times that, rounded up.
     return FigureData(name="table_4_4", title="Table 4.4 State-space matrices of the augmented "
                       "system (w-plane)", arrays=arrays,
                       diagnostics={"D vs printed, excess (half-units)": compare_printed(
                           ours.ss.D.ravel(), printed(SOURCE, "table_4_4_D").part(
-                              np.s_[:, :])).excess})
+                              np.s_[:, :])).excess},
+                      tolerances={"poles_real": 1e-6, "poles_imag": 1e-6})
 
 
 #: The blocks of Table 4.4 compared: (output, input) of [z₁; z₂; y] ← [w; u].

@@ -49,6 +49,7 @@ __all__ = [
     "check_reference",
     "data_dir",
     "deviation",
+    "deviations",
     "load_reference",
     "regenerate",
     "spread",
@@ -171,6 +172,40 @@ def deviation(key: str, computed: np.ndarray, stored: np.ndarray) -> float:
     return compare(np.asarray(computed, dtype=float), np.asarray(stored, dtype=float))
 
 
+def _root_partner(key: str, keys: set[str]) -> str | None:
+    """The real-part array of a root array's ``*_imag`` (named ``*_real`` or without suffix)."""
+    if not key.endswith("_imag"):
+        return None
+    base = key[: -len("_imag")]
+    return next((name for name in (f"{base}_real", base) if name in keys), None)
+
+
+def deviations(computed: dict[str, np.ndarray], stored: dict[str, np.ndarray]
+               ) -> dict[str, float]:
+    """:func:`deviation` of every array ``computed`` and ``stored`` share, roots as complex numbers.
+
+    A root array is stored as its real and imaginary parts (``p_real``/``p`` and
+    ``p_imag``); the two are compared together, each root relative to its modulus (or to
+    :data:`FLOOR` times the largest): the imaginary part of a double real pole, split
+    by round-off into ±10⁻⁸, is not an error relative to itself.
+    """
+    shared = set(computed) & set(stored)
+    result = {key: deviation(key, computed[key], stored[key]) for key in shared}
+    for key in shared:
+        partner = _root_partner(key, shared)
+        if partner is None:
+            continue
+        roots = [np.asarray(arrays[partner], float) + 1j * np.asarray(arrays[key], float)
+                 for arrays in (computed, stored)]
+        if roots[0].shape != roots[1].shape:
+            continue
+        floor = FLOOR * np.max(np.abs(roots[1]), initial=1e-300)
+        value = float(np.max(np.abs(roots[0] - roots[1]) / np.maximum(np.abs(roots[1]), floor),
+                             initial=0.0))
+        result[key] = result[partner] = value
+    return result
+
+
 def check_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCheck:
     """Compare a figure's arrays, entry by entry relative to each entry, with the stored ones.
 
@@ -178,13 +213,13 @@ def check_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCh
     two of them agree, and any other entry is compared relative to the floor.
     Arrays named ``*_bracket`` are proved brackets [γ_lower, γ] of a γ search and
     pass when they overlap the stored one (:func:`_bracket_gap`); ``*excess*``
-    arrays, in half units of a printed digit, are compared absolutely.
+    arrays, in half units of a printed digit, are compared absolutely; roots as
+    complex numbers (:func:`deviations`).
     """
     stored = load_reference(data.name)
-    deviations = {key: deviation(key, value, stored[key])
-                  for key, value in data.arrays.items() if key in stored}
     missing = tuple(sorted(set(stored) ^ set(data.arrays)))
-    return ReferenceCheck(data.name, deviations, missing, rtol, dict(data.tolerances))
+    return ReferenceCheck(data.name, deviations(data.arrays, stored), missing, rtol,
+                          dict(data.tolerances))
 
 
 def assert_matches_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCheck:
@@ -263,10 +298,19 @@ def spread(names: Sequence[str], kernels: Sequence[str] = KERNELS
         for path, *_ in jobs:
             with np.load(path, allow_pickle=False) as stored:
                 runs.append({key: stored[key] for key in stored.files})
-    first = runs[0]
-    return {key: (max(deviation(key.split("/", 1)[1], run[key], first[key]) for run in runs[1:]),
-                  float(first[f"tolerance:{key}"]))
-            for key in first if not key.startswith("tolerance:")}
+    def figures(run: dict[str, np.ndarray]) -> dict[str, dict[str, np.ndarray]]:
+        grouped: dict[str, dict[str, np.ndarray]] = {}
+        for key, value in run.items():
+            if not key.startswith("tolerance:"):
+                name, array = key.split("/", 1)
+                grouped.setdefault(name, {})[array] = value
+        return grouped
+    first = figures(runs[0])
+    moved = [{name: deviations(arrays, first[name]) for name, arrays in figures(run).items()}
+             for run in runs[1:]]
+    return {f"{name}/{key}": (max(run[name][key] for run in moved),
+                              float(runs[0][f"tolerance:{name}/{key}"]))
+            for name, arrays in first.items() for key in arrays}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
