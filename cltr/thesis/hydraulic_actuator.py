@@ -397,11 +397,14 @@ def table_4_3() -> FigureData:
     arrays["ours_optimum_bracket"] = optimum_brackets()["table_4_2_cltr"]
     # The printed K(s) carries C_K ≈ 4·10⁸ and our K_c is 10¹⁰: the closed loops' level and
     # poles moved between the BLAS kernels by 1.3e-6 (thesis level), 6.1e-7 (thesis poles)
-    # and 2.0e-7 (ours); each tolerance is the smallest power of ten five times that.
+    # and 2.0e-7 (ours; roots as complex numbers, so the imaginary parts with the real);
+    # each tolerance is the smallest power of ten five times that.
     return FigureData(name="table_4_3", title="Table 4.3 State-space matrices for K(s), "
                       "compared by invariants", arrays=arrays, diagnostics=diagnostics,
                       tolerances={"thesis_level": 1e-5, "thesis_closed_loop_poles": 1e-5,
-                                  "ours_closed_loop_poles": 1e-6})
+                                  "thesis_closed_loop_poles_imag": 1e-5,
+                                  "ours_closed_loop_poles": 1e-6,
+                                  "ours_closed_loop_poles_imag": 1e-6})
 
 
 def _sorted_roots(roots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
