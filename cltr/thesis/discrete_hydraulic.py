@@ -36,7 +36,8 @@ from cltr.thesis.plants import (
 from cltr.thesis.printed import compare_printed, printed
 
 __all__ = ["DISCRETE_HYDRAULIC_PERIOD", "FIGURES", "discrete_hydraulic_actuator",
-           "discrete_hydraulic_design", "implied_sampling_period", "table_4_4", "table_4_5",
+           "discrete_hydraulic_design", "implied_sampling_period", "optimum_bracket", "table_4_4",
+           "table_4_5",
            "text_weights_w_plane_plant", "thesis_table_4_4_plant", "thesis_table_4_5_controller",
            "w_plane_plant"]
 
@@ -90,7 +91,8 @@ def text_weights_w_plane_plant() -> GeneralizedPlant:
 def discrete_hydraulic_design() -> DiscreteHinfCLTR:
     """The section-4.4 design on Table 4.4's weights at its recorded w-plane level.
 
-    The level is 1 % above the optimum that :func:`optimum_bracket` brackets
+    The level is 1 % above the optimum that
+    :func:`cltr.thesis.discrete_hydraulic.optimum_bracket` brackets
     (``data/design_levels.yaml``), so that the figures do not depend on where the
     γ search happened to stop.
     """

@@ -81,8 +81,9 @@ def closed_loop_sigma(P: GeneralizedPlant, K: ct.StateSpace, omega: NDArray[np.f
                       ) -> NDArray[np.float64]:
     """σ(T_zw(jω)), largest first, with T_zw closed on the responses of P and K.
 
-    What the closed-loop figures plot (:meth:`cltr.generalized.GeneralizedPlant.
-    closed_loop_response`): the closed loop's own realization carries the
+    What the closed-loop figures plot
+    (:meth:`cltr.generalized.GeneralizedPlant.closed_loop_response`): the closed
+    loop's own realization carries the
     compensator's gains (10⁸–10¹⁴) and its response loses digits.
     """
     return np.linalg.svd(P.closed_loop_response(K, omega), compute_uv=False)
@@ -105,8 +106,9 @@ def input_recovery(design: LQGLTRDesign, omega: ArrayLike
 def recovered_loop_response(design: LQGLTRDesign, omega: ArrayLike) -> NDArray[np.complex128]:
     """K(jω)G(jω) of an input-side design, closed on the responses of K and G.
 
-    K is evaluated on its balanced realization (:func:`cltr.lti.
-    balanced_frequency_response`) and multiplied by G(jω) at each frequency: on the
+    K is evaluated on its balanced realization
+    (:func:`cltr.lti.balanced_frequency_response`) and multiplied by G(jω) at each
+    frequency: on the
     large space structure (K_f ≈ 10¹⁰) this moved by 1.5e-7 between BLAS kernels,
     the series connection's realization by 3e-4 even balanced, and L − E cancels
     wherever the recovery fails.

@@ -84,6 +84,7 @@ __all__ = [
     "hydraulic_lqg_puzzle",
     "lqg_loops",
     "lqg_target_loop",
+    "optimum_brackets",
     "printed_gain_run",
     "read_level",
     "table_4_1",

@@ -56,7 +56,7 @@ from cltr.thesis.printed import printed
 
 __all__ = ["FIGURES", "LSS_GAMMA", "LSS_Q", "LSS_RHO", "LSS_XI", "LSSDesigns",
            "balancing_weight", "conditioning_report", "evaluation_agreement", "lss_designs",
-           "lss_plant", "optimal_weight_scale_bracket"]
+           "lss_plant", "optimal_weight_scale_bracket", "optimum_brackets"]
 
 #: The W₁ scaling γ = 1.5 of the figures (section 4.5.1).
 LSS_GAMMA = 1.5
@@ -202,8 +202,9 @@ def lqg_target_loop() -> FigureData:
 def lqg_loops() -> FigureData:
     """Fig. 4.28: σ(L) and σ(KG_α); the recovery gap max σ̄(L − KG)/σ̄(L) below 10³ rad/s.
 
-    E = L − KG evaluated point by point (:func:`cltr.thesis.figure_data.
-    input_recovery`; K_f ≈ 10¹⁰), KG closed on the responses of K and G
+    E = L − KG evaluated point by point
+    (:func:`cltr.thesis.figure_data.input_recovery`; K_f ≈ 10¹⁰), KG closed on the
+    responses of K and G
     (:func:`cltr.thesis.figure_data.recovered_loop_response`); the maximum is refined off
     the grid
     (:func:`cltr.thesis.figure_data.largest_recovery_gap`).

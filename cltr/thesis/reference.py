@@ -43,7 +43,10 @@ from cltr.thesis.figure_data import FigureData
 
 __all__ = [
     "DEFAULT_RTOL",
+    "EXCESS_ATOL",
     "FIGURES",
+    "FLOOR",
+    "KERNELS",
     "ReferenceCheck",
     "assert_matches_reference",
     "check_reference",
@@ -61,12 +64,12 @@ FIGURES = {**chapter2.FIGURES, **chapter3.FIGURES, **double_mass_spring.FIGURES,
            **discrete_hydraulic.FIGURES, **large_space_structure.FIGURES,
            **chapter5.FIGURES}
 
-#: Relative tolerance of a reference comparison: far below the printed precision
+#: Relative tolerance of a reference comparison. It lies far below the printed precision
 #: (3–5 digits) of any thesis number, and above the spread every array without a
 #: tolerance of its own shows across the OpenBLAS kernels CI runs (native,
 #: Sandybridge, Prescott; measured by ``python -m cltr.thesis.reference spread``).
 DEFAULT_RTOL = 1e-7
-#: Entries of an array below this fraction of its largest are zeros: two such agree, and
+#: Entries of an array below this fraction of its largest are zeros. Two such agree, and
 #: an entry compared with one is compared relative to the floor.
 #: A response evaluated on a realization whose (jωI − A) has condition κ carries an
 #: absolute error of about κ·u times the response's size, and κ reaches 10⁵–10⁶ on
@@ -74,8 +77,8 @@ DEFAULT_RTOL = 1e-7
 #: has no stable digits. The case that fixed it: |T(e^{jπ})| of Fig. 4.25 is an exact
 #: zero computed as 6.9e-16, moving by 2e-16 between kernels.
 FLOOR = 1e-10
-#: Absolute tolerance of an ``*excess*`` array: a computed number's distance from a
-#: printed one in half units of the printed digit, so an absolute quantity (1 decides
+#: Absolute tolerance of an ``*excess*`` array. An excess is a computed number's distance
+#: from a printed one in half units of the printed digit, an absolute quantity (1 decides
 #: "reproduced"), and a relative comparison of a distance near 0 measures nothing. For
 #: the gains compared (4–5 printed digits, abs(value) up to 10⁵ half units) 0.01 half
 #: unit is the default relative tolerance 1e-7 of the number itself. Measured across the
@@ -163,7 +166,7 @@ def _bracket_gap(computed: np.ndarray, stored: np.ndarray) -> float:
 def deviation(key: str, computed: np.ndarray, stored: np.ndarray) -> float:
     """How far array ``key`` is from its stored value, in the measure its name calls for.
 
-    A proved bracket (``*_bracket``) by :func:`_bracket_gap`, an ``*excess*`` in half
+    A proved bracket (``*_bracket``) by how far it is from overlapping, an ``*excess*`` in half
     units absolutely, anything else entry by entry relative to each entry (or to
     :data:`FLOOR` times the array's largest).
     """
@@ -212,7 +215,7 @@ def check_reference(data: FigureData, rtol: float = DEFAULT_RTOL) -> ReferenceCh
     Entries below :data:`FLOOR` times an array's largest value are round-off zeros:
     two of them agree, and any other entry is compared relative to the floor.
     Arrays named ``*_bracket`` are proved brackets [γ_lower, γ] of a γ search and
-    pass when they overlap the stored one (:func:`_bracket_gap`); ``*excess*``
+    pass when they overlap the stored one; ``*excess*``
     arrays, in half units of a printed digit, are compared absolutely; roots as
     complex numbers (:func:`deviations`).
     """
@@ -246,8 +249,8 @@ def regenerate(names: Sequence[str] | None = None) -> list[Path]:
     return written
 
 
-#: The OpenBLAS kernels ``spread`` compares by default: the machine's own and two that
-#: any x86-64 CPU runs, standing in for other CPUs.
+#: The OpenBLAS kernels ``spread`` compares by default. They are the machine's own and
+#: two that any x86-64 CPU runs, standing in for other CPUs.
 KERNELS = ("native", "Sandybridge", "Prescott")
 
 
