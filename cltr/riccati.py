@@ -654,19 +654,30 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
                         "(undecided)")
         return solution
 
-    def candidates() -> Iterator[Callable[[], NDArray[np.float64]]]:
-        # scipy's refusal (or an unverifiable answer) is not a verdict: solve again from
-        # the stable subspace of the balanced pencil, which certifies a refusal; then by
-        # Newton's iteration from the caller's guess and from X = 0 if A − BR⁻¹Sᵀ is stable.
-        yield lambda: _scipy_solution(sla.solve_continuous_are, A, B, Q, R, S, "continuous")
-        yield lambda: _subspace_solution(A, B, Q, R, S)
-        if initial is not None:
-            guess = as_matrix("initial", initial, A.shape)
-            yield lambda: _newton(guess, evaluate, correct)
-        if certified_stable(A - B @ np.linalg.solve(R, S.T)):
-            yield lambda: _newton(np.zeros_like(A), evaluate, correct)
+    return _first_verified(_candidates("continuous", (A, B, Q, R, S), initial, evaluate,
+                                       correct), verified)
 
-    return _first_verified(candidates(), verified)
+
+def _candidates(domain: Domain, equation: tuple[NDArray, ...], initial: ArrayLike | None,
+                evaluate: Evaluator, correct: Corrector
+                ) -> Iterator[Callable[[], NDArray[np.float64]]]:
+    """The solutions to try, in order, for a CARE or DARE ``equation`` = (A, B, Q, R, S).
+
+    scipy's refusal (or an unverifiable answer) is not a verdict: the equation is solved
+    again from the stable deflating subspace of its balanced pencil (Hamiltonian or
+    symplectic), then by Newton's iteration from the caller's guess and from X = 0 where
+    A − BR⁻¹Sᵀ is stable.
+    """
+    A, B, Q, R, S = equation
+    solver, subspace = ((sla.solve_continuous_are, _subspace_solution) if domain == "continuous"
+                        else (sla.solve_discrete_are, _discrete_subspace_solution))
+    yield lambda: _scipy_solution(solver, A, B, Q, R, S, domain)
+    yield lambda: subspace(A, B, Q, R, S)
+    if initial is not None:
+        guess = as_matrix("initial", initial, A.shape)
+        yield lambda: _newton(guess, evaluate, correct)
+    if certified_stable(A - B @ np.linalg.solve(R, S.T), domain):
+        yield lambda: _newton(np.zeros_like(A), evaluate, correct)
 
 
 def _first_verified(candidates: Iterator[Callable[[], NDArray[np.float64]]],
@@ -736,16 +747,8 @@ def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
         X, current, error = _refine(X, evaluate, correct)
         return _verify(X, current, error, "discrete", require, rtol)
 
-    def candidates() -> Iterator[Callable[[], NDArray[np.float64]]]:
-        yield lambda: _scipy_solution(sla.solve_discrete_are, A, B, Q, R, S, "discrete")
-        yield lambda: _discrete_subspace_solution(A, B, Q, R, S)
-        if initial is not None:
-            guess = as_matrix("initial", initial, A.shape)
-            yield lambda: _newton(guess, evaluate, correct)
-        if certified_stable(A - B @ np.linalg.solve(R, S.T), "discrete"):
-            yield lambda: _newton(np.zeros_like(A), evaluate, correct)
-
-    return _first_verified(candidates(), verified)
+    return _first_verified(_candidates("discrete", (A, B, Q, R, S), initial, evaluate, correct),
+                           verified)
 
 
 def _discrete_subspace_solution(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArray
