@@ -56,6 +56,7 @@ __all__ = [
     "load_reference",
     "regenerate",
     "spread",
+    "tolerance_of",
 ]
 
 #: Every figure of the book by reference name.
@@ -97,6 +98,11 @@ def load_reference(name: str) -> dict[str, np.ndarray]:
     return {key: np.asarray(value, dtype=float) for key, value in stored["arrays"].items()}
 
 
+def tolerance_of(key: str, tolerances: dict[str, float], rtol: float = DEFAULT_RTOL) -> float:
+    """Array ``key``'s tolerance: its own, :data:`EXCESS_ATOL` for an excess, else ``rtol``."""
+    return tolerances.get(key, EXCESS_ATOL if _is_excess(key) else rtol)
+
+
 @dataclass(frozen=True)
 class ReferenceCheck:
     """The largest deviation of each array from its reference, relative to the array's size."""
@@ -109,7 +115,7 @@ class ReferenceCheck:
 
     def tolerance(self, key: str) -> float:
         """The tolerance of one array: its own, :data:`EXCESS_ATOL` for an excess, or ``rtol``."""
-        return self.tolerances.get(key, EXCESS_ATOL if _is_excess(key) else self.rtol)
+        return tolerance_of(key, self.tolerances, self.rtol)
 
     @property
     def passed(self) -> bool:
@@ -259,10 +265,9 @@ def _dump(path: Path, names: Sequence[str]) -> None:
     arrays: dict[str, np.ndarray] = {}
     for name in names:
         data = FIGURES[name]()
-        check = ReferenceCheck(name, {}, (), DEFAULT_RTOL, dict(data.tolerances))
         for key, value in data.arrays.items():
             arrays[f"{name}/{key}"] = np.asarray(value, dtype=float)
-            arrays[f"tolerance:{name}/{key}"] = np.asarray(check.tolerance(key))
+            arrays[f"tolerance:{name}/{key}"] = np.asarray(tolerance_of(key, data.tolerances))
     np.savez(path, **arrays)
 
 
