@@ -75,7 +75,7 @@ DEFAULT_RTOL = 1e-7
 #: A response evaluated on a realization whose (jωI − A) has condition κ carries an
 #: absolute error of about κ·u times the response's size, and κ reaches 10⁵–10⁶ on
 #: the high-gain loops of the thesis: below 10⁻¹⁰ of an array's peak (−200 dB) an entry
-#: has no stable digits. The case that fixed it: |T(e^{jπ})| of Fig. 4.25 is an exact
+#: has no stable digits. The case that fixed it: ∣T(e^{jπ})∣ of Fig. 4.25 is an exact
 #: zero computed as 6.9e-16, moving by 2e-16 between kernels.
 FLOOR = 1e-10
 #: Absolute tolerance of an ``*excess*`` array. An excess is a computed number's distance
