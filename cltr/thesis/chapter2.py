@@ -39,7 +39,7 @@ from cltr.observers import (
 )
 from cltr.recovery import hinf_cltr
 from cltr.state_feedback import hinf_state_feedback
-from cltr.thesis.figure_data import FigureData, floats
+from cltr.thesis.figure_data import FigureData, floats, proved_bracket
 from cltr.thesis.plants import TWO_BY_TWO_H, hydraulic_actuator, two_by_two_example
 
 __all__ = [
@@ -224,7 +224,7 @@ def hinf_textbook() -> FigureData:
                 "inverse_wp": 1.0 / singular_values(wp, w),
                 "inverse_wu": 1.0 / singular_values(wu, w),
                 "closed_loop_norm": floats(design.closed_loop_norm),
-                "optimum_bracket": floats([search.gamma_lower, search.gamma])},
+                "optimum_bracket": proved_bracket(search)},
         diagnostics={"ρ(XY) (Y = 0 exactly here)": design.spectral_radius,
                      "X relative residual": design.X.relative_residual,
                      "Y relative residual": design.Y.relative_residual,
@@ -244,13 +244,13 @@ def hinf_state_feedback_examples() -> FigureData:
                            ("hydraulic", hydraulic, HYDRAULIC_GAMMA)):
         search = hinf_state_feedback(P, tol=SEARCH_TOL, balance=False)
         design = hinf_state_feedback(P, level, balance=False)
-        arrays[f"{name}_optimum_bracket"] = floats([search.gamma_lower, search.gamma])
+        arrays[f"{name}_optimum_bracket"] = proved_bracket(search)
         arrays[f"{name}_sigma_Tcs"] = singular_values(design.closed_loop, w)
         arrays[f"{name}_norm"] = floats(design.closed_loop_norm)
         arrays[f"{name}_eps"] = floats(design.eps)
         arrays[f"{name}_max_abs_Kc"] = floats(np.abs(design.Kc).max())
     dgkf = hinf_dgkf(textbook, tol=SEARCH_TOL, balance=False)
-    arrays["textbook_dgkf_optimum_bracket"] = floats([dgkf.gamma_lower, dgkf.gamma])
+    arrays["textbook_dgkf_optimum_bracket"] = proved_bracket(dgkf)
     return FigureData(name="ch2_hinf_state_feedback",
                       title="H∞ state feedback by one Riccati equation (section 2.6.2)",
                       arrays=arrays)

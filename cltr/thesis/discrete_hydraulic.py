@@ -25,7 +25,7 @@ from cltr.generalized import GeneralizedPlant, augment
 from cltr.lti import frequency_response, loop_sensitivities, singular_values
 from cltr.norms import hinf_norm
 from cltr.thesis.design_levels import design_level
-from cltr.thesis.figure_data import FigureData, floats, root_arrays
+from cltr.thesis.figure_data import FigureData, floats, proved_bracket, root_arrays
 from cltr.thesis.hydraulic_actuator import GAMMA_TOL, HYDRAULIC_GAMMA
 from cltr.thesis.plants import (
     hydraulic_actuator,
@@ -109,9 +109,8 @@ def optimum_bracket() -> np.ndarray:
     the ε-regularized state-feedback family of (2.6.2-1), ε ≥ 10⁻¹².
     """
     W1, W3 = toolbox_actuator_weights()
-    search = hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W3, tol=GAMMA_TOL,
-                                balance=False).w_plane
-    return floats([search.gamma_lower, search.gamma])
+    return proved_bracket(hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W3,
+                                             tol=GAMMA_TOL, balance=False).w_plane)
 
 
 def _discrete_weight(weight: ct.TransferFunction) -> ct.StateSpace:

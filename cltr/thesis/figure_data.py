@@ -9,6 +9,7 @@ and bounded but not stored, because their last digits depend on the machine.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import control as ct
@@ -29,7 +30,8 @@ from cltr.observers import full_order_observer, recovery_error_response
 from cltr.recovery import HinfCLTRDesign
 
 __all__ = ["ComparedDesigns", "FigureData", "closed_loop_sigma", "floats", "input_recovery",
-           "largest_recovery_gap", "recovered_loop_response", "root_arrays", "siso_recovery"]
+           "largest_recovery_gap", "proved_bracket", "recovered_loop_response", "recovery_gap",
+           "root_arrays", "siso_recovery"]
 
 
 @dataclass(frozen=True)
@@ -89,18 +91,24 @@ def closed_loop_sigma(P: GeneralizedPlant, K: ct.StateSpace, omega: NDArray[np.f
     return np.linalg.svd(P.closed_loop_response(K, omega), compute_uv=False)
 
 
-def input_recovery(design: LQGLTRDesign, omega: ArrayLike
-                   ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-    """L(jω) and the recovery error E(jω) = L − KG of an input-side LQG/LTR design.
+#: ω ↦ (L(jω), E(jω)), as :func:`input_recovery` returns it.
+LoopResponses = Callable[[ArrayLike], tuple[NDArray[np.complex128], NDArray[np.complex128]]]
+
+
+def input_recovery(design: LQGLTRDesign) -> LoopResponses:
+    """ω ↦ (L(jω), E(jω)) of an input-side design, E = L − KG its recovery error.
 
     E = M(I + M)⁻¹(I + L) of the full-order observer, evaluated point by point
     (:func:`cltr.observers.recovery_error_response`): the series connection K·G
     carries the filter gains (10⁷–10¹⁰) and its response is accurate to about
-    10⁻⁷ of L, which is 10⁻⁴ of an E of 10⁻³.
+    10⁻⁷ of L, which is 10⁻⁴ of an E of 10⁻³. The observer is built once.
     """
     observer = full_order_observer(design.plant, design.Kc, design.Kf)
-    return (frequency_response(design.target_loop, omega),
-            recovery_error_response(observer, design.plant, design.Kc, omega))
+
+    def responses(omega: ArrayLike) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+        return (frequency_response(design.target_loop, omega),
+                recovery_error_response(observer, design.plant, design.Kc, omega))
+    return responses
 
 
 def recovered_loop_response(design: LQGLTRDesign, omega: ArrayLike) -> NDArray[np.complex128]:
@@ -108,27 +116,28 @@ def recovered_loop_response(design: LQGLTRDesign, omega: ArrayLike) -> NDArray[n
 
     K is evaluated on its balanced realization
     (:func:`cltr.lti.balanced_frequency_response`) and multiplied by G(jω) at each
-    frequency: on the
-    large space structure (K_f ≈ 10¹⁰) this moved by 1.5e-7 between BLAS kernels,
-    the series connection's realization by 3e-4 even balanced, and L − E cancels
-    wherever the recovery fails.
+    frequency: on the large space structure (K_f ≈ 10¹⁰) this moved by 1.5e-7 between
+    BLAS kernels, the series connection's realization by 3e-4 even balanced, and L − E
+    cancels wherever the recovery fails.
     """
     return (balanced_frequency_response(design.controller, omega)
             @ frequency_response(design.plant, omega))
 
 
-def _gap(L: NDArray[np.complex128], E: NDArray[np.complex128]) -> NDArray[np.float64]:
+def recovery_gap(L: NDArray[np.complex128], E: NDArray[np.complex128]) -> NDArray[np.float64]:
+    """σ̄(L − KG)/σ̄(L) = σ̄(E)/σ̄(L) at each frequency."""
     return np.linalg.norm(E, 2, axis=(1, 2)) / np.linalg.norm(L, 2, axis=(1, 2))
 
 
-def largest_recovery_gap(design: LQGLTRDesign, grid: NDArray[np.float64],
+def largest_recovery_gap(responses: LoopResponses, grid: NDArray[np.float64],
                          samples: NDArray[np.float64]) -> float:
     """Max σ̄(L − KG)/σ̄(L) over [grid[0], grid[-1]], refined off the grid from ``samples``.
 
-    Evaluated through :func:`input_recovery` at every point Brent's method tries.
+    ``responses`` is :func:`input_recovery` of the design, evaluated at every point
+    Brent's method tries.
     """
     def gap(frequency: float) -> float:
-        return float(_gap(*input_recovery(design, [frequency]))[0])
+        return float(recovery_gap(*responses([frequency]))[0])
     return refined_extremum(gap, grid, kind="max", samples=samples).value
 
 
@@ -141,13 +150,19 @@ def siso_recovery(design: LQGLTRDesign, omega: NDArray[np.float64], up_to: float
     figures (Figs 4.4, 4.13) state: KG approaches L at low frequency. L and
     L − KG come from :func:`input_recovery`, KG from :func:`recovered_loop_response`.
     """
-    L, E = input_recovery(design, omega)
-    relative = _gap(L, E)
+    responses = input_recovery(design)
+    L, E = responses(omega)
+    relative = recovery_gap(L, E)
     below = omega <= up_to
-    largest = largest_recovery_gap(design, omega[below], relative[below])
+    largest = largest_recovery_gap(responses, omega[below], relative[below])
     KG = recovered_loop_response(design, omega)
     return ({"L": np.abs(L[:, 0, 0]), "KG": np.abs(KG[:, 0, 0]), "relative_error": relative},
             largest)
+
+
+def proved_bracket(search: object) -> NDArray[np.float64]:
+    """[γ_lower, γ] of a γ search's result: what the reference data compares as a bracket."""
+    return floats([search.gamma_lower, search.gamma])
 
 
 def floats(value: object) -> NDArray[np.float64]:

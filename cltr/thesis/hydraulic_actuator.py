@@ -55,6 +55,7 @@ from cltr.thesis.figure_data import (
     FigureData,
     closed_loop_sigma,
     floats,
+    proved_bracket,
     siso_recovery,
 )
 from cltr.thesis.plants import (
@@ -185,7 +186,7 @@ def optimum_brackets() -> dict[str, np.ndarray]:
                 "hydraulic_cltr": hinf_cltr(_cltr_plant(), tol=GAMMA_TOL, balance=False),
                 "table_4_2_cltr": hinf_cltr(thesis_table_4_2_plant(), tol=GAMMA_TOL,
                                             balance=False)}
-    return {name: floats([search.gamma_lower, search.gamma]) for name, search in searches.items()}
+    return {name: proved_bracket(search) for name, search in searches.items()}
 
 
 @cache

@@ -26,12 +26,12 @@ import numpy as np
 from scipy.optimize import brentq
 
 from cltr.generalized import GeneralizedPlant, augment
-from cltr.hinf import HinfDesign, hinf_dgkf
+from cltr.hinf import hinf_dgkf
 from cltr.lti import bandwidth, singular_values
 from cltr.ltr import lqg_ltr
 from cltr.norms import hinf_norm
 from cltr.realization import balance_states
-from cltr.recovery import HinfCLTRDesign, hinf_cltr
+from cltr.recovery import hinf_cltr
 from cltr.riccati import RiccatiSolution
 from cltr.state_feedback import hinf_state_feedback
 from cltr.thesis.design_levels import design_level
@@ -43,7 +43,9 @@ from cltr.thesis.figure_data import (
     floats,
     input_recovery,
     largest_recovery_gap,
+    proved_bracket,
     recovered_loop_response,
+    recovery_gap,
 )
 from cltr.thesis.plants import (
     LSS_SOURCE,
@@ -140,12 +142,8 @@ def optimum_brackets() -> dict[str, np.ndarray]:
     up to 10³ rad/s) the searches' ends moved by up to 4 % between BLAS kernels.
     """
     P = lss_plant()
-    return {"lss_hinf": floats(_bracket(hinf_dgkf(P, tol=GAMMA_TOL))),
-            "lss_cltr": floats(_bracket(hinf_cltr(P, tol=GAMMA_TOL)))}
-
-
-def _bracket(design: HinfDesign | HinfCLTRDesign) -> list[float]:
-    return [design.gamma_lower, design.gamma]
+    return {"lss_hinf": proved_bracket(hinf_dgkf(P, tol=GAMMA_TOL)),
+            "lss_cltr": proved_bracket(hinf_cltr(P, tol=GAMMA_TOL))}
 
 
 def optimal_weight_scale_bracket(method: str) -> list[float]:
@@ -210,13 +208,13 @@ def lqg_loops() -> FigureData:
     (:func:`cltr.thesis.figure_data.largest_recovery_gap`).
     """
     design = lss_designs().lqg
-    L, E = input_recovery(design, OMEGA_LSS)
-    sigma_L = np.linalg.svd(L, compute_uv=False)
-    gap = np.linalg.norm(E, 2, axis=(1, 2)) / sigma_L[:, 0]
+    responses = input_recovery(design)
+    L, E = responses(OMEGA_LSS)
+    gap = recovery_gap(L, E)
     below = OMEGA_LSS <= 1e3
-    largest = largest_recovery_gap(design, OMEGA_LSS[below], gap[below])
+    largest = largest_recovery_gap(responses, OMEGA_LSS[below], gap[below])
     return _figure("fig_4_28", "Fig. 4.28 Designed and recovered loop transfer function",
-                   {"L": sigma_L, "KG": np.linalg.svd(
+                   {"L": np.linalg.svd(L, compute_uv=False), "KG": np.linalg.svd(
                        recovered_loop_response(design, OMEGA_LSS), compute_uv=False),
                     "relative_gap_below_1e3": floats(largest)},
                    diagnostics={"relative gap at 10⁴ rad/s": float(
