@@ -29,7 +29,13 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
-from cltr.errors import DimensionError, RiccatiAccuracyError, RiccatiError, RiccatiNoSolutionError
+from cltr.errors import (
+    DimensionError,
+    ParameterError,
+    RiccatiAccuracyError,
+    RiccatiError,
+    RiccatiNoSolutionError,
+)
 from cltr.realization import balancing_factors
 from cltr.validation import Domain, as_matrix, unstable_region
 
@@ -52,6 +58,9 @@ EIGENVALUE_SAFETY = 100.0
 #: A negative eigenvalue of X certifies "not ≥ 0" only beyond this many times
 #: its error estimate; between one and this many, the sign is undecided.
 DEFINITENESS_SAFETY = 10.0
+#: Relative error, in units of the unit round-off, assumed for each term of the
+#: equation's data (the rounding of A, B, Q, R, S and of the products F(X) is made of).
+DATA_ERROR_UNITS = 10.0
 
 
 def _eigenvalue_radii(eigenvalues: NDArray[np.complex128], left: NDArray, right: NDArray,
@@ -143,7 +152,10 @@ class RiccatiSolution:
     relative_residual
         ``residual`` divided by the sum of the Frobenius norms of the equation's terms.
     forward_error
-        Estimated error of X: the Frobenius norm of the last Newton correction.
+        Estimated error of X: the larger of the last Newton correction (Frobenius
+        norm) and the error that rounding the equation's data causes, ‖L⁻¹(I)‖₂
+        times a few units of round-off times the terms' scale (L the closed-loop
+        Lyapunov or Stein operator).
     stabilizing
         Whether A − BK is Hurwitz (continuous) or Schur (discrete) beyond the
         error bounds of its eigenvalues (:func:`certified_stable`). Only a
@@ -197,12 +209,17 @@ def definiteness(X: ArrayLike, rtol: float = 1e-10, absolute: float = 0.0) -> De
     return "indefinite"
 
 
-def _weights(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLike | None
-             ) -> tuple[NDArray[np.float64], ...]:
+def _weights(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayLike | None,
+             require: object = None) -> tuple[NDArray[np.float64], ...]:
+    """The equation's matrices checked: shapes, symmetry, at least one state, ``require``."""
+    if require not in ("psd", "pd", None):
+        raise ParameterError(f"require must be 'psd', 'pd' or None, got {require!r}")
     A = as_matrix("A", A)
     n = A.shape[0]
     if A.shape != (n, n):
         raise DimensionError(f"A must be square, got {A.shape}")
+    if n == 0:
+        raise DimensionError("the Riccati equation has no states (A is 0 × 0)")
     B = as_matrix("B", B, (n, None))
     m = B.shape[1]
     Q = as_matrix("Q", Q, (n, n))
@@ -401,12 +418,44 @@ def _newton(X: NDArray[np.float64], evaluate: Evaluator, correct: Corrector,
     return X
 
 
-def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, domain: Domain,
-            require: Requirement, rtol: float, certify: bool = True) -> RiccatiSolution:
-    """Check a refined solution and package it, raising where a check fails."""
+def _data_error(current: _Evaluation, correct: Corrector) -> float:
+    """The error of X that rounding errors in the equation's data cause, to first order.
+
+    A relative error of u in each term of F(X) (``DATA_ERROR_UNITS`` units of it)
+    perturbs F by δF with ‖δF‖₂ ≤ that times the terms' scale, and X by
+    L⁻¹(δF), where L is the closed-loop Lyapunov (or Stein) operator. L⁻¹ is a
+    positive map, so its norm is ‖L⁻¹(I)‖₂: one more closed-loop solve. This is
+    the floor of any honest error estimate: the last Newton correction alone can
+    be 10⁻⁴⁸ for an X of 10⁻¹³ that is zero in exact arithmetic and whose data
+    cancel (Q − SR⁻¹Sᵀ of a filter with D₂₁ square). ``inf`` where the solve fails.
+    """
+    n = current.closed_loop.shape[0]
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", RuntimeWarning)
+            response = correct(current.closed_loop, np.eye(n))
+    except (np.linalg.LinAlgError, ValueError, RuntimeWarning):
+        return float("inf")
+    sensitivity = float(np.linalg.norm(response, 2)) if n else 0.0
+    if not np.isfinite(sensitivity):
+        return float("inf")
+    return float(DATA_ERROR_UNITS * np.finfo(float).eps * current.scale * sensitivity)
+
+
+def _verify(X: NDArray[np.float64], current: _Evaluation, newton_error: float,
+            data_error: float, domain: Domain, require: Requirement, rtol: float,
+            certify: bool = True) -> RiccatiSolution:
+    """Check a refined solution and package it, raising where a check fails.
+
+    ``newton_error`` is the last Newton correction, ``data_error`` the error the
+    rounding of the data causes (:func:`_data_error`); the forward error is the
+    larger. A negative eigenvalue certifies "no solution ≥ 0" only when both are
+    finite.
+    """
     norm, relative = current.residual_norm, current.relative_residual
-    if not np.isfinite(forward_error):
-        forward_error = 0.0
+    known = [e for e in (newton_error, data_error) if np.isfinite(e)]
+    forward_error = float(max(known, default=0.0))
+    certifiable = len(known) == 2
     eigenvalues, margins = _stability(current.closed_loop, domain, current.closed_loop_terms)
     stabilizing = bool(np.all(margins > 0))
     floor = _zero_floor(current)          # zero threshold for the eigenvalues of X
@@ -433,7 +482,8 @@ def _verify(X: NDArray[np.float64], current: _Evaluation, forward_error: float, 
                    f"but must be {' or '.join(accepted)}")
         # The stabilizing solution is unique: a verified one that is negative in some
         # direction by well beyond its error proves there is no solution ≥ 0.
-        if require == "psd" and solution.min_eigenvalue < -DEFINITENESS_SAFETY * error:
+        if (require == "psd" and certifiable
+                and solution.min_eigenvalue < -DEFINITENESS_SAFETY * error):
             raise RiccatiNoSolutionError(message)
         raise RiccatiError(message + " (within round-off of the boundary: undecided)")
     return solution
@@ -626,7 +676,10 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
     >>> sol.stabilizing, sol.definiteness
     (True, 'positive definite')
     """
-    A, B, Q, R, S = _weights(A, B, Q, R, S)
+    A, B, Q, R, S = _weights(A, B, Q, R, S, require)
+    if np.linalg.matrix_rank(R) < R.shape[0]:
+        raise ParameterError("R of the continuous ARE must be nonsingular (it is inverted in "
+                             "R⁻¹(BᵀX + Sᵀ)); a singular control weight has no such equation")
     evaluate = _continuous_evaluator(A, B, Q, R, S)
 
     def correct(closed_loop: NDArray[np.float64], residual: NDArray[np.float64]
@@ -635,7 +688,8 @@ def solve_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
 
     def verified(X: NDArray[np.float64]) -> RiccatiSolution:
         X, current, error = _refine(X, evaluate, correct)
-        solution = _verify(X, current, error, "continuous", require, rtol, certify_stability)
+        solution = _verify(X, current, error, _data_error(current, correct), "continuous",
+                           require, rtol, certify_stability)
         # Newton's iteration (in the refinement too) converges, linearly, even to a
         # solution whose closed loop is on the axis: the double root of (X − 1)² = 0 is
         # approached as X = 1 − 7e-9, "stable" by −7e-9. A closed loop within √u of the
@@ -730,7 +784,7 @@ def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
     >>> bool(sol.stabilizing), bool(sol.relative_residual < 1e-12)
     (True, True)
     """
-    A, B, Q, R, S = _weights(A, B, Q, R, S)
+    A, B, Q, R, S = _weights(A, B, Q, R, S, require)
 
     def evaluate(X: NDArray[np.float64]) -> _Evaluation:
         gain = np.linalg.solve(R + B.T @ X @ B, B.T @ X @ A + S.T)
@@ -745,7 +799,8 @@ def solve_dare(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, S: ArrayL
 
     def verified(X: NDArray[np.float64]) -> RiccatiSolution:
         X, current, error = _refine(X, evaluate, correct)
-        return _verify(X, current, error, "discrete", require, rtol)
+        return _verify(X, current, error, _data_error(current, correct), "discrete", require,
+                       rtol)
 
     return _first_verified(_candidates("discrete", (A, B, Q, R, S), initial, evaluate, correct),
                            verified)
