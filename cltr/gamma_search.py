@@ -26,7 +26,7 @@ conditions — then run the full, verified test once at the bracket's lower end
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import ClassVar, Generic, Literal, TypeVar
 
 import numpy as np
@@ -38,10 +38,10 @@ from cltr.errors import (
     ParameterError,
     UndecidedGammaError,
 )
-from cltr.validation import as_real
+from cltr.validation import as_real, as_tolerance
 
 __all__ = ["GammaSearch", "GammaTrial", "Outcome", "TrialLog", "check_gamma", "confirm_gamma",
-           "search_gamma"]
+           "reconciled", "retried", "search_gamma"]
 
 Result = TypeVar("Result")
 Outcome = Literal["feasible", "infeasible", "undecided"]
@@ -96,13 +96,9 @@ def check_gamma(gamma: object, name: str = "gamma") -> float:
         raise ParameterError(f"{name} must be finite and positive, got {value}")
     if not np.isfinite(value * value) or value > 1e150:
         raise ParameterError(f"{name} = {value:.3g} is too large: γ² overflows the equations")
-    return value
-
-
-def _check_tol(tol: float) -> float:
-    value = float(tol)
-    if not np.isfinite(value) or not 0 < value < 1:
-        raise ParameterError(f"tol must be a relative tolerance in (0, 1), got {tol}")
+    if value < 1e-150:
+        raise ParameterError(f"{name} = {value:.3g} is too small: γ² underflows the equations "
+                             "(rescale z or w)")
     return value
 
 
@@ -233,7 +229,7 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
     >>> round(search.gamma, 5), round(search.gamma_lower, 5)
     (2.0, 2.0)
     """
-    tol = _check_tol(tol)
+    tol = as_tolerance("tol", tol)
     trials = TrialLog(display=display)
     proved = [float(lower)]
     test = attempt                         # becomes prove if a screening proves wrong
@@ -345,3 +341,70 @@ def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result
     return GammaSearch(gamma=resumed.gamma, result=resumed.result,
                        trials=(*trials, *resumed.trials), lower=search.lower,
                        gamma_lower=proved_resumed)
+
+
+def reconciled(search: GammaSearch[Result], achieved: float) -> GammaSearch[Result]:
+    """The search with every certificate that its own design contradicts demoted to undecided.
+
+    A design whose loop reaches ‖T_zw‖∞ = ``achieved`` proves the optimum is at most
+    that, so a level above it "proved infeasible" was a false certificate (round-off
+    the certificate's error estimate missed). Such trials are logged as undecided
+    with the contradiction as their reason, and ``gamma_lower`` is the largest level
+    still proved (at least ``lower``, unless ``lower`` itself is contradicted).
+
+    Examples
+    --------
+    >>> search = GammaSearch(1.0, None, (GammaTrial(0.9, "infeasible", "round-off"),),
+    ...                      lower=0.0, gamma_lower=0.9)
+    >>> reconciled(search, achieved=0.5).gamma_lower
+    0.0
+    """
+    if not np.isfinite(achieved):
+        return search
+    trials = tuple(
+        replace(t, outcome="undecided",
+                reason=f"certificate contradicted (the design reaches {achieved:.6g}): {t.reason}")
+        if t.outcome == "infeasible" and t.gamma > achieved else t
+        for t in search.trials)
+    proved = [t.gamma for t in trials if t.outcome == "infeasible"]
+    lower = search.lower if search.lower <= achieved else 0.0
+    return replace(search, trials=trials, lower=lower, gamma_lower=max([lower, *proved]))
+
+
+#: A search whose bracket [gamma_lower, gamma] is wider than this many tolerances left
+#: levels undecided at its lower end, and is retried in another formulation.
+OPEN_BRACKET = 3
+
+
+def retried(search: Callable[[], GammaSearch[Result]], switch: Callable[[], None], tol: float,
+            shared_proofs: bool = True) -> GammaSearch[Result]:
+    """Run ``search``; if it stays undecided or its bracket stays open, ``switch`` and run again.
+
+    Balanced units make most problems better conditioned, not every one (a tiny D₁₂
+    at unit level makes R of (2.6.2-1) singular to working precision). Where both
+    runs' proofs are about the same problem (``shared_proofs``), the result is the
+    lower feasible level of the two with the higher proved lower end; where they are
+    not (the ε-regularized families of a singular D₁₂ differ between coordinates,
+    since εQ with Q = I does), it is the run with the lower level, with its own
+    proofs. Every trial of both is kept (the second run's marked "plant units").
+    """
+    try:
+        first: GammaSearch[Result] | None = search()
+    except UndecidedGammaError:
+        first = None
+    if first is not None and first.gamma <= max(first.gamma_lower, 0.0) * (1 + tol) ** OPEN_BRACKET:
+        return first
+    switch()
+    try:
+        second = search()
+    except (UndecidedGammaError, InfeasibleGammaError):
+        if first is None:
+            raise
+        return first                         # a verified design outranks the other run
+    if first is None:
+        return second
+    best = min(first, second, key=lambda found: found.gamma)
+    runs = (first, second) if shared_proofs else (best,)
+    proved = max(found.gamma_lower for found in runs if found.gamma_lower <= best.gamma)
+    marked = tuple(replace(t, reason=f"plant units: {t.reason}") for t in second.trials)
+    return replace(best, trials=first.trials + marked, gamma_lower=proved)

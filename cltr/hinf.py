@@ -32,7 +32,15 @@ from cltr.errors import (
     RiccatiNoSolutionError,
     UndecidedGammaError,
 )
-from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gamma
+from cltr.gamma_search import (
+    GammaSearch,
+    GammaTrial,
+    check_gamma,
+    confirm_gamma,
+    reconciled,
+    retried,
+    search_gamma,
+)
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable, named_controller
 from cltr.norms import hinf_norm, hinf_norm_below
@@ -317,12 +325,13 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
             "eigenvalues of A − B1 D21⁻¹ C2 at s = 0")
     # Solve in balanced units (states, u, y, and one factor each for z and w) and map
     # the controller back, so that the result does not depend on units or realization.
-    scaled, scaling = P.solving_form(balance)
-    normalized = _normalize(scaled)    # the rank tests, on the units-free plant
+    form = list(P.solving_form(balance))    # [plant solved, scaling]; see the retry below
+    normalized = _normalize(form[0])     # the rank tests, on the units-free plant
 
     neighbour: list[tuple[NDArray, NDArray]] = []
 
     def attempt(level: float, exact: bool = False, screen: bool = False) -> HinfDesign:
+        scaled, scaling = form
         plant, unit = scaling.level_problem(scaled, level)
         at_level = _normalize(plant, check=False)
         controller, X, Y, radius = _central_controller(
@@ -359,17 +368,26 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
                           closed_loop=closed, closed_loop_norm=norm, trials=())
 
-    lower = scaling.gamma(_feedthrough_bound(normalized.D11, P.nu, P.ny))
+    lower = form[1].gamma(_feedthrough_bound(normalized.D11, P.nu, P.ny))
     if gamma is not None:
         level = check_gamma(gamma)
         design = attempt(level, exact=True)
         return replace(design, trials=(GammaTrial(level, "feasible", "feasible"),),
                        gamma_lower=lower)
-    search = search_gamma(lambda level: attempt(level, screen=True), lower=lower, tol=tol,
-                          start=scaling.search_start, prove=attempt, display=display)
-    confirmed = confirm_gamma(lambda level: attempt(level, exact=True), search, tol,
-                              display=display)
-    return replace(confirmed.result, trials=confirmed.trials, gamma_lower=confirmed.gamma_lower)
+
+    def searched() -> GammaSearch[HinfDesign]:
+        return confirm_gamma(lambda level: attempt(level, exact=True), search_gamma(
+            lambda level: attempt(level, screen=True), lower=lower, tol=tol,
+            start=form[1].search_start, prove=attempt, display=display), tol, display=display)
+
+    def in_plant_units() -> None:
+        # Another formulation of the same problem: the plant's own coordinates.
+        form[:] = P.solving_form(False)
+        neighbour.clear()
+
+    search = retried(searched, in_plant_units, tol) if balance else searched()
+    search = reconciled(search, search.result.closed_loop_norm)
+    return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)
 
 
 def _feedthrough_bound(D11: NDArray, nu: int, ny: int) -> float:

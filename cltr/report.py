@@ -5,7 +5,9 @@ report reads the fields the designs share (see the user's guide, "Reading a
 design"):
 
 - ``gamma`` and ``gamma_lower``: the proved bracket of the synthesis level γ (for
-  H∞/CLTR, the state-feedback level of step 1);
+  H∞/CLTR, the state-feedback level of step 1); where D₁₂ is singular,
+  ``regularized_gamma_lower`` is the lower end of the ε-family's bracket and
+  ``gamma_lower`` the bound proved for the problem itself;
 - ``closed_loop_norm``: the level reached, ‖T_zw‖∞ of ``closed_loop``, exact;
 - ``recovery`` and ``recovery_error``: how the observer recovers the target, and
   the exact ‖T_c − T_cs‖∞ (H∞/CLTR) or ‖L − KG‖∞ (LQG/LTR);
@@ -48,7 +50,8 @@ class DesignReport:
     """Mixin of the design dataclasses: a short ``repr``, ``summary()`` and ``save(path)``."""
 
     def _fields(self) -> dict[str, Any]:
-        names = ("recovery", "gamma", "gamma_lower", "closed_loop_norm", "recovery_error")
+        names = ("recovery", "gamma", "gamma_lower", "regularized_gamma_lower",
+                 "closed_loop_norm", "recovery_error")
         return {name: getattr(self, name) for name in names if hasattr(self, name)}
 
     def __repr__(self) -> str:
@@ -57,8 +60,13 @@ class DesignReport:
         if "recovery" in fields:
             parts.append(f"recovery={fields['recovery']!r}")
         if "gamma" in fields:
-            parts.append(f"γ ∈ [{_number(fields.get('gamma_lower', 0.0))}, "
-                         f"{_number(fields['gamma'])}]")
+            regularized = fields.get("regularized_gamma_lower")
+            if regularized is None:
+                parts.append(f"γ ∈ [{_number(fields.get('gamma_lower', 0.0))}, "
+                             f"{_number(fields['gamma'])}]")
+            else:
+                parts.append(f"γ = {_number(fields['gamma'])} (ε-family bracket from "
+                             f"{_number(regularized)}; optimum ≥ {_number(fields['gamma_lower'])})")
         for name in ("closed_loop_norm", "recovery_error"):
             if name in fields:
                 parts.append(f"{name}={_number(fields[name])}")
@@ -86,9 +94,17 @@ class DesignReport:
             if trials:
                 undecided = sum(t.outcome == "undecided" for t in trials)
                 tried = f" ({len(trials)} levels tested, {undecided} undecided)"
-            lines.append(f"  synthesis level γ       {_number(fields['gamma'])}, proved bracket "
-                         f"[{_number(fields.get('gamma_lower', 0.0))}, "
-                         f"{_number(fields['gamma'])}]{tried}")
+            regularized = fields.get("regularized_gamma_lower")
+            if regularized is None:
+                lines.append(f"  synthesis level γ       {_number(fields['gamma'])}, "
+                             f"proved bracket [{_number(fields.get('gamma_lower', 0.0))}, "
+                             f"{_number(fields['gamma'])}]{tried}")
+            else:
+                lines.append(f"  synthesis level γ       {_number(fields['gamma'])}, bracket "
+                             f"of the ε-regularized family (ε ≥ 1e-12) [{_number(regularized)}, "
+                             f"{_number(fields['gamma'])}]{tried}")
+                lines.append(f"  proved for the problem  optimum ≥ {_number(fields['gamma_lower'])}"
+                             " (D12 is singular: the level reached is the result)")
         if "closed_loop_norm" in fields:
             lines.append(f"  level reached           ‖closed loop‖∞ = "
                          f"{_number(fields['closed_loop_norm'])}")
@@ -130,3 +146,8 @@ class RecoveredDesign(DesignReport):
     def gamma_lower(self) -> float:
         """The largest state-feedback level γ proved infeasible, the lower end of the bracket."""
         return self.state_feedback.gamma_lower
+
+    @property
+    def regularized_gamma_lower(self) -> float | None:
+        """For a singular D₁₂, the ε-family's proved lower end at step 1 (``None`` otherwise)."""
+        return getattr(self.state_feedback, "regularized_gamma_lower", None)

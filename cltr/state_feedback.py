@@ -29,7 +29,6 @@ solves and verifies.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import control as ct
@@ -45,7 +44,15 @@ from cltr.errors import (
     RiccatiNoSolutionError,
     UndecidedGammaError,
 )
-from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gamma
+from cltr.gamma_search import (
+    GammaSearch,
+    GammaTrial,
+    check_gamma,
+    confirm_gamma,
+    reconciled,
+    retried,
+    search_gamma,
+)
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.report import DesignReport
@@ -123,11 +130,21 @@ class HinfStateFeedback(DesignReport):
     trials
         Every (γ, ε) tried, its outcome and why.
     gamma_lower
-        The largest γ proved infeasible (for every ε ≥ 10⁻¹² of the grid), or the
-        a-priori bound σ̄(D₁₁): the optimum of the ε-family lies in
-        [``gamma_lower``, ``gamma``], equal to ``gamma`` within ``tol`` when every
-        trial was decided. For a singular problem (D₁₂ without full column rank)
-        the infimum approached as ε → 0 can lie below ``gamma_lower``.
+        A proved lower bound on the optimum of the problem posed: the optimum
+        lies in [``gamma_lower``, ``closed_loop_norm``]. Where D₁₂ has full column
+        rank it is the largest γ proved infeasible (its ε = 0 equation decides),
+        equal to ``gamma`` within ``tol`` when every trial was decided; where D₁₂
+        is singular it is σ̄(D₁₁) = ‖T_cs(∞)‖, which no static state feedback
+        can go below (the search's certificates bound only the ε-family, see
+        ``regularized_gamma_lower``). Never above the level the design reaches: a
+        certificate that design contradicts is demoted to undecided
+        (:func:`cltr.gamma_search.reconciled`).
+    regularized_gamma_lower
+        For singular D₁₂ only (``None`` otherwise): the largest γ proved
+        infeasible for every ε ≥ 10⁻¹² of the grid, the lower end of the
+        ε-family's bracket [``regularized_gamma_lower``, ``gamma``]. The
+        problem's own infimum, approached as ε → 0, can lie below it: for a
+        singular problem ``closed_loop_norm``, the level reached, is the result.
     warnings
         The :mod:`cltr.diagnostics` warnings the design issued, as text.
     """
@@ -142,6 +159,7 @@ class HinfStateFeedback(DesignReport):
     trials: tuple[GammaTrial, ...]
     gamma_lower: float = 0.0
     warnings: tuple[str, ...] = ()
+    regularized_gamma_lower: float | None = None
 
     @property
     def controller(self) -> ct.StateSpace:
@@ -152,6 +170,12 @@ class HinfStateFeedback(DesignReport):
 def _psd_sqrt(M: NDArray) -> NDArray:
     values, vectors = np.linalg.eigh((M + M.T) / 2)
     return vectors @ np.diag(np.sqrt(np.clip(values, 0.0, None))) @ vectors.T
+
+
+def _rank(singular_values: NDArray) -> int:
+    """The rank of D₁₂ that section 2.6.2's factorization D₁₂ = UΣ₂ uses."""
+    largest = singular_values[0] if singular_values.size else 0.0
+    return int(np.sum(singular_values > 1e-12 * max(1.0, largest)))
 
 
 def zhou_khargonekar_data(P: GeneralizedPlant, gamma: float) -> ZhouKhargonekarData:
@@ -178,7 +202,7 @@ def zhou_khargonekar_data(P: GeneralizedPlant, gamma: float) -> ZhouKhargonekarD
     N = np.linalg.inv(margin)
     R = np.eye(P.nz) + D11 @ N @ D11.T
     left, singular, right_t = np.linalg.svd(D12)
-    rank = int(np.sum(singular > 1e-12 * max(1.0, singular[0] if singular.size else 0.0)))
+    rank = _rank(singular)
     U = left[:, :rank] * singular[:rank]
     Sigma2 = right_t[:rank]
     Phi = right_t[rank:]
@@ -205,7 +229,13 @@ def riccati_matrices(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float,
     H = data
     M = H.Xi + (H.Phi.T @ H.Phi / eps if H.Phi.size else 0.0)
     A_bar = H.A_H - H.B_H @ H.Xi @ H.E_H.T @ H.C_H
-    Q_bar = H.C_H.T @ (np.eye(P.nz) - H.E_H @ H.Xi @ H.E_H.T) @ H.C_H + eps * Q
+    # E_HΞ_HE_Hᵀ is the orthogonal projector onto range(E_H), so C_Hᵀ(I − E_HΞ_HE_Hᵀ)C_H
+    # is the Gram matrix of C_H's part orthogonal to it: formed so, it has no cancellation
+    # (it is exactly 0 for a square D₁₂, where the difference left 10⁻¹⁶ of noise that a
+    # Hamiltonian with a 10¹³ quadratic term turned into a false "no solution").
+    rank = H.Sigma2.shape[0]
+    orthogonal = np.linalg.svd(H.E_H)[0][:, rank:].T @ H.C_H
+    Q_bar = orthogonal.T @ orthogonal + eps * Q
     B_bar = np.hstack([H.D_H, H.B_H])
     R_bar = sla.block_diag(-np.eye(P.nw), np.linalg.inv(M))
     return A_bar, B_bar, (Q_bar + Q_bar.T) / 2, (R_bar + R_bar.T) / 2
@@ -521,16 +551,18 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         return cautions(replace(design, gamma_lower=lower,
                                 trials=(GammaTrial(design.gamma, "feasible", describe(design)),)))
 
-    def searched() -> HinfStateFeedback:
-        search = confirm_gamma(lambda level: attempt(level, exact=True),
-                               search_gamma(lambda level: attempt(level, screen=True),
-                                            lower=lower, tol=tol, describe=describe,
-                                            prove=attempt, start=form[1].search_start,
-                                            display=display), tol, display=display)
-        return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)
+    def searched() -> GammaSearch[HinfStateFeedback]:
+        return confirm_gamma(lambda level: attempt(level, exact=True),
+                             search_gamma(lambda level: attempt(level, screen=True),
+                                          lower=lower, tol=tol, describe=describe,
+                                          prove=attempt, start=form[1].search_start,
+                                          display=display), tol, display=display)
 
+    # A singular D12's certificates are about the ε-family of the coordinates solved in.
+    singular = _rank(np.linalg.svd(P.D12, compute_uv=False)) < P.nu
     try:
-        design = retried(searched, in_plant_units, tol) if balance else searched()
+        search = (retried(searched, in_plant_units, tol, shared_proofs=not singular) if balance
+                  else searched())
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
         findings = P.axis_zero_findings(measured=False)
         if not findings:
@@ -539,39 +571,15 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         if isinstance(exc, UndecidedGammaError):
             raise UndecidedGammaError(str(exc) + note, exc.gamma_lower, exc.gamma_upper) from exc
         raise InfeasibleGammaError(str(exc) + note) from exc
-    return cautions(design)
-
-
-#: A search whose bracket [gamma_lower, gamma] is wider than this many tolerances left
-#: levels undecided at its lower end, and is retried in another formulation.
-OPEN_BRACKET = 3
-
-
-def retried(search: Callable[[], HinfStateFeedback], switch: Callable[[], None], tol: float
-            ) -> HinfStateFeedback:
-    """Run ``search``; if it stays undecided or its bracket stays open, ``switch`` and run again.
-
-    Balanced units make most problems better conditioned, not every one (a tiny D₁₂
-    at unit level makes R of (2.6.2-1) singular to working precision). Both runs'
-    proofs are about the same problem, so the result is the lower feasible level of
-    the two with the higher proved lower end, and every trial of both.
-    """
-    try:
-        first: HinfStateFeedback | None = search()
-    except UndecidedGammaError:
-        first = None
-    if first is not None and first.gamma <= max(first.gamma_lower, 0.0) * (1 + tol) ** OPEN_BRACKET:
-        return first
-    switch()
-    try:
-        second = search()
-    except (UndecidedGammaError, InfeasibleGammaError):
-        if first is None:
-            raise
-        return first                         # a verified design outranks the other run
-    if first is None:
-        return second
-    best = min(first, second, key=lambda design: design.gamma)
-    proved = max(d.gamma_lower for d in (first, second) if d.gamma_lower <= best.gamma)
-    marked = tuple(replace(t, reason=f"plant units: {t.reason}") for t in second.trials)
-    return replace(best, trials=first.trials + marked, gamma_lower=proved)
+    if singular:
+        # The certificates are about the ε-regularized equation (ε ≥ 10⁻¹² of the grid),
+        # whose infimum need not be the problem's, and which a design of the problem
+        # reaching below them does not contradict. σ̄(D11) = ‖T_cs(∞)‖ bounds every
+        # static state feedback.
+        proved = lower if lower <= search.result.closed_loop_norm else 0.0
+        return cautions(replace(search.result, trials=search.trials, gamma_lower=proved,
+                                regularized_gamma_lower=search.gamma_lower))
+    # D12 has full column rank: the certificates are about the problem posed, and one
+    # its own design contradicts is false.
+    search = reconciled(search, search.result.closed_loop_norm)
+    return cautions(replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower))

@@ -452,7 +452,7 @@ def test_full_rank_d12_is_decided_at_eps_zero_in_any_units():
 def test_a_retry_never_discards_a_verified_design():
     from dataclasses import dataclass
 
-    from cltr.state_feedback import retried
+    from cltr.gamma_search import retried
 
     @dataclass(frozen=True)
     class Found:

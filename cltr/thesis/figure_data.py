@@ -161,8 +161,15 @@ def siso_recovery(design: LQGLTRDesign, omega: NDArray[np.float64], up_to: float
 
 
 def proved_bracket(search: object) -> NDArray[np.float64]:
-    """[γ_lower, γ] of a γ search's result: what the reference data compares as a bracket."""
-    return floats([search.gamma_lower, search.gamma])
+    """[γ_lower, γ] of a γ search's result: what the reference data compares as a bracket.
+
+    For a singular D₁₂ (the thesis's H∞/CLTR problems have D₁₂ = 0) this is the
+    bracket of the ε-regularized family, whose lower end is
+    ``regularized_gamma_lower``: the certificates bound that family, not the
+    problem's own infimum.
+    """
+    regularized = getattr(search, "regularized_gamma_lower", None)
+    return floats([search.gamma_lower if regularized is None else regularized, search.gamma])
 
 
 def floats(value: object) -> NDArray[np.float64]:
