@@ -14,6 +14,7 @@ __all__ = [
     "ArgumentTypeError",
     "CLTRError",
     "ConvergenceError",
+    "DesignFileError",
     "DimensionError",
     "InfeasibleGammaError",
     "NonFiniteError",
@@ -47,6 +48,10 @@ class ArgumentTypeError(CLTRError, TypeError):
 
 class ParameterError(CLTRError, ValueError):
     """A scalar parameter outside its range: ρ ≤ 0, q ≤ 0, a tolerance ≤ 0, γ not real."""
+
+
+class DesignFileError(CLTRError, ValueError):
+    """A design file that is not one: damaged, truncated, edited, or naming what it may not."""
 
 
 class NonFiniteError(CLTRError, ValueError):

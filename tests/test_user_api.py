@@ -7,6 +7,7 @@ import dataclasses
 import importlib
 import inspect
 import json
+import typing
 import warnings
 
 import control as ct
@@ -16,6 +17,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import cltr
+from cltr import storage
 from cltr.diagnostics import HIGH_GAIN
 from cltr.lti import frequency_response
 from cltr.report import DesignReport
@@ -152,17 +154,30 @@ def test_save_and_load_round_trip_exactly(designs, name, tmp_path):
 
 def test_load_refuses_other_files(tmp_path):
     np.savez(tmp_path / "other.npz", x=np.ones(2))
-    with pytest.raises(cltr.ParameterError, match="not a 'cltr-design 1' file"):
+    with pytest.raises(cltr.DesignFileError, match="not a 'cltr-design 2' file"):
         cltr.load_design(tmp_path / "other.npz")
 
 
-def _tampered(source, target, change):
+def _contents(source):
     with np.load(source, allow_pickle=False) as archive:
         arrays = {key: archive[key] for key in archive.files}
-    manifest = json.loads(str(arrays["__manifest__"]))
+    return json.loads(str(arrays.pop("__manifest__"))), arrays
+
+
+def _write(target, manifest, arrays, digest=True):
+    """A design file with ``manifest``, signed with a fresh digest unless ``digest=False``."""
+    arrays = {k: v for k, v in arrays.items() if k != "__digest__"}
+    text = json.dumps(manifest)
+    data = {k: v for k, v in arrays.items() if not k.startswith("__")}
+    extra = {"__digest__": np.array(storage._digest(text, data))} if digest else {}
+    np.savez(target, __manifest__=np.array(text), **arrays, **extra)
+
+
+def _tampered(source, target, change):
+    """The file with its manifest changed and re-signed, as a deliberate forger would."""
+    manifest, arrays = _contents(source)
     change(manifest)
-    arrays["__manifest__"] = np.array(json.dumps(manifest))
-    np.savez(target, **arrays)
+    _write(target, manifest, arrays)
 
 
 @pytest.mark.parametrize(("change", "message"), [
@@ -181,9 +196,148 @@ def test_load_builds_only_registered_classes_with_their_fields(designs, tmp_path
     real_import = importlib.import_module
     monkeypatch.setattr(importlib, "import_module",
                         lambda name, *a: imported.append(name) or real_import(name, *a))
-    with pytest.raises(cltr.ParameterError, match=message):
+    with pytest.raises(cltr.DesignFileError, match=message):
         cltr.load_design(tmp_path / "tampered.npz")
     assert "cltr.bench.__main__" not in imported and "os" not in imported
+
+
+def _first_array_key(manifest, name):
+    return manifest["fields"][name]["__array__"]
+
+
+def _nan_array(manifest, arrays):
+    arrays[_first_array_key(manifest, "Kc")] = np.full_like(
+        arrays[_first_array_key(manifest, "Kc")], np.nan)
+
+
+def _reshaped(manifest, arrays):
+    key = _first_array_key(manifest, "Kc")
+    arrays[key] = np.zeros((7, 7))
+
+
+def _deleted(manifest, arrays):
+    del arrays[_first_array_key(manifest, "Kc")]
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    (lambda m, a: m["fields"].update({"gamma": "0.5"}), "a str where HinfStateFeedback holds"),
+    (lambda m, a: m["fields"].update({"gamma": [1.0]}), "a list where HinfStateFeedback holds"),
+    (lambda m, a: m["fields"].update({"trials": 3}), r"\.trials: a int"),
+    (lambda m, a: m["fields"].update({"Kc": 1.0}), r"\.Kc: a float"),
+    (lambda m, a: m.update({"__dataclass__": "cltr.hinf.HinfDesign"}), "does not have that class"),
+    (_nan_array, "NaN or infinite"),
+    (_reshaped, "shape"),
+    (_deleted, "missing"),
+    (lambda m, a: m["fields"]["closed_loop"]["__statespace__"].pop("A"), "exactly"),
+])
+def test_damaged_or_forged_files_raise_a_named_error(designs, tmp_path, change, message):
+    """Issue 25, item 3: each tampering a named refusal, even when the digest is recomputed."""
+    design = designs["HinfStateFeedback"]
+    design.save(tmp_path / "design.npz")
+    manifest, arrays = _contents(tmp_path / "design.npz")
+    change(manifest, arrays)
+    _write(tmp_path / "forged.npz", manifest, arrays)
+    with pytest.raises(cltr.DesignFileError, match=message):
+        cltr.load_design(tmp_path / "forged.npz")
+    _write(tmp_path / "edited.npz", manifest, arrays, digest=False)   # the old digest kept
+    with pytest.raises(cltr.DesignFileError):
+        cltr.load_design(tmp_path / "edited.npz")
+
+
+def test_an_edited_file_fails_its_digest(designs, tmp_path):
+    designs["HinfStateFeedback"].save(tmp_path / "design.npz")
+    manifest, arrays = _contents(tmp_path / "design.npz")
+    manifest["fields"]["gamma"] = manifest["fields"]["gamma"] * 0.5      # a plausible lie
+    np.savez(tmp_path / "edited.npz", __manifest__=np.array(json.dumps(manifest)), **arrays)
+    with pytest.raises(cltr.DesignFileError, match="digest does not match"):
+        cltr.load_design(tmp_path / "edited.npz")
+
+
+def test_truncated_and_unknown_version_files_are_refused(designs, tmp_path):
+    designs["HinfStateFeedback"].save(tmp_path / "design.npz")
+    data = (tmp_path / "design.npz").read_bytes()
+    (tmp_path / "short.npz").write_bytes(data[: len(data) // 2])
+    with pytest.raises(cltr.DesignFileError, match="damaged or truncated"):
+        cltr.load_design(tmp_path / "short.npz")
+    manifest, arrays = _contents(tmp_path / "design.npz")
+    arrays["__format__"] = np.array("cltr-design 9")
+    _write(tmp_path / "future.npz", manifest, arrays)
+    with pytest.raises(cltr.DesignFileError, match="'cltr-design 9' file; this cltr reads"):
+        cltr.load_design(tmp_path / "future.npz")
+
+
+def test_a_design_with_nan_matrices_is_not_saved(designs, tmp_path):
+    design = dataclasses.replace(designs["HinfStateFeedback"],
+                                 Kc=np.full_like(designs["HinfStateFeedback"].Kc, np.nan))
+    with pytest.raises(cltr.NonFiniteError):
+        design.save(tmp_path / "nan.npz")
+
+
+_JSON = st.recursive(
+    st.none() | st.booleans() | st.floats(allow_nan=False) | st.integers() | st.text(max_size=8)
+    | st.sampled_from(["os.system", "cltr.bench.__main__.X", "cltr.hinf.HinfDesign",
+                       "cltr.gamma_search.GammaTrial", "builtins.eval"]),
+    lambda inner: st.lists(inner, max_size=3) | st.dictionaries(
+        st.sampled_from(["__dataclass__", "fields", "__array__", "__tuple__", "__complex__",
+                         "__statespace__", "shape", "dtype", "gamma", "x"]), inner, max_size=3),
+    max_leaves=8)
+
+
+def _paths(tree, path=()):
+    yield path
+    if isinstance(tree, dict):
+        for key, value in tree.items():
+            yield from _paths(value, (*path, key))
+    elif isinstance(tree, list):
+        for k, value in enumerate(tree):
+            yield from _paths(value, (*path, k))
+
+
+@given(data=st.data())
+def test_no_forged_manifest_imports_or_returns_another_design(saved_design, data):
+    """Issue 25: fuzzed manifests (types, shapes, names), re-signed: refused or unchanged."""
+    import sys
+
+    path, manifest, arrays, original = saved_design
+    places = list(_paths(manifest))
+    where = data.draw(st.sampled_from(places))
+    forged = json.loads(json.dumps(manifest))
+    if where:
+        parent = forged
+        for step in where[:-1]:
+            parent = parent[step]
+        parent[where[-1]] = data.draw(_JSON)
+    else:
+        forged = data.draw(_JSON)
+    before = set(sys.modules)
+    # Kept with the digest it was saved with: refused, or exactly what was saved.
+    target = path.with_name("fuzzed.npz")
+    _write(target, forged, {**arrays, "__digest__": arrays["__digest__"]}, digest=False)
+    try:
+        assert_same(original, cltr.load_design(target))
+        assert forged == manifest
+    except cltr.DesignFileError:
+        assert forged != manifest
+    # Re-signed, as a forger would: refused, or a registered class with fields of its types.
+    _write(target, forged, arrays)
+    try:
+        loaded = cltr.load_design(target)
+    except cltr.DesignFileError:
+        loaded = None
+    assert set(sys.modules) == before                    # nothing imported
+    if loaded is not None:
+        assert storage._registry()[f"{type(loaded).__module__}.{type(loaded).__qualname__}"]
+        hints = typing.get_type_hints(type(loaded))
+        assert all(storage._conforms(getattr(loaded, f.name), hints[f.name])
+                   for f in dataclasses.fields(loaded))
+
+
+@pytest.fixture(scope="module")
+def saved_design(designs, tmp_path_factory):
+    path = tmp_path_factory.mktemp("fuzz") / "design.npz"
+    designs["HinfStateFeedback"].save(path)
+    manifest, arrays = _contents(path)
+    return path, manifest, arrays, designs["HinfStateFeedback"]
 
 
 @pytest.mark.parametrize("name", sorted(SHARED))
