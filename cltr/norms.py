@@ -18,7 +18,14 @@ from cltr.bilinear import z_to_w
 from cltr.errors import ConvergenceError, UnstableSystemError
 from cltr.lti import is_stable
 from cltr.realization import balance_states
-from cltr.validation import SystemLike, as_statespace, domain_of, sample_period, unstable_region
+from cltr.validation import (
+    SystemLike,
+    as_statespace,
+    as_tolerance,
+    domain_of,
+    sample_period,
+    unstable_region,
+)
 
 __all__ = ["BOUNDARY_TOLERANCE", "HinfNorm", "cancelled_linf_norm", "difference_norm",
            "hinf_norm", "hinf_norm_below", "linf_norm"]
@@ -203,6 +210,7 @@ def cancelled_linf_norm(system: ct.StateSpace) -> float:
 
 def _linf_norm(G: ct.StateSpace, domain: str, poles: NDArray, tol: float) -> HinfNorm:
     """:func:`linf_norm` for a system whose poles are known."""
+    tol = as_tolerance("tol", tol)
     boundary = np.abs(poles.real) if domain == "continuous" else np.abs(np.abs(poles) - 1.0)
     on_boundary = boundary <= 1e-12 * np.maximum(1.0, np.abs(poles))
     if np.any(on_boundary):

@@ -43,9 +43,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import minimize_scalar
 
-from cltr.errors import DimensionError, ParameterError
+from cltr.errors import DimensionError, ParameterError, UnstableSystemError
 from cltr.lti import frequency_response
-from cltr.validation import SystemLike, as_positive, as_statespace, sample_period
+from cltr.riccati import certified_stable
+from cltr.validation import SystemLike, as_positive, as_statespace, sample_period, unstable_region
 
 __all__ = ["SampledDataGain", "hold_response", "prewarped_weight", "sampled_data_gain",
            "sinusoid_response"]
@@ -88,7 +89,7 @@ def prewarped_weight(W: SystemLike, T: float, frequency: float) -> ct.TransferFu
     if frequency * T >= np.pi:
         raise ParameterError(f"the prewarping frequency {frequency:g} rad/s is not below the "
                              f"Nyquist frequency π/T = {np.pi / T:g} rad/s")
-    weight = ct.tf(W) if not isinstance(W, ct.TransferFunction) else W
+    weight = ct.tf(as_statespace(W, name="W", domain="continuous"))
     if (weight.ninputs, weight.noutputs) != (1, 1):
         raise DimensionError("prewarped_weight takes a SISO weight")
     c = frequency / ((2.0 / T) * np.tan(frequency * T / 2.0))
@@ -202,6 +203,10 @@ def sampled_data_gain(G: SystemLike, Kz: SystemLike, *, ws: SystemLike,
         If the loop is not SISO.
     TimeDomainError
         If ``G`` is discrete or ``Kz`` continuous.
+    UnstableSystemError
+        If the sampled loop is not certified stable (its gains are then infinite).
+    ParameterError
+        If ``harmonics`` is not an integer ≥ 0 or ``points`` not one ≥ 2.
 
     Examples
     --------
@@ -212,6 +217,15 @@ def sampled_data_gain(G: SystemLike, Kz: SystemLike, *, ws: SystemLike,
     True
     """
     plant, K, Gz, T, weights, outputs = _loop(G, Kz, ws, wt)
+    for name, count, least in (("harmonics", harmonics, 0), ("points", points, 2)):
+        if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < least:
+            raise ParameterError(f"{name} must be an integer ≥ {least}, got {count!r}")
+    loop = ct.feedback(Gz * K, 1)
+    loop_poles = loop.poles()
+    if unstable_region(loop_poles, "discrete").any() or not certified_stable(loop.A, "discrete"):
+        raise UnstableSystemError(
+            "the sampled loop is not stable (closed-loop pole of modulus "
+            f"{np.abs(loop_poles).max():.6g}): its gains are unbounded")
     nyquist = np.pi / T
     omega = np.geomspace(GRID_START * nyquist, nyquist, points)
 

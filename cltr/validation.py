@@ -30,6 +30,7 @@ __all__ = [
     "as_positive",
     "as_real",
     "as_statespace",
+    "as_tolerance",
     "domain_of",
     "require_detectable",
     "require_square",
@@ -43,6 +44,8 @@ SystemLike = ct.StateSpace | ct.TransferFunction | Sequence[ArrayLike] | float |
 
 #: Relative threshold under which a PBH singular value counts as zero.
 PBH_RTOL = 1e-9
+#: The largest entry magnitude accepted: its square, and products of two such, are finite.
+MAX_ENTRY = 1e150
 
 
 def as_matrix(name: str, value: ArrayLike, shape: tuple[int | None, int | None] | None = None
@@ -64,12 +67,19 @@ def as_matrix(name: str, value: ArrayLike, shape: tuple[int | None, int | None] 
     >>> as_matrix("H", [1.0, 2.0]).shape
     (1, 2)
     """
+    if isinstance(value, np.ma.MaskedArray):
+        raise ArgumentTypeError(f"{name} is a masked array: cltr does not drop masked entries, "
+                                "pass the data with np.ma.filled or only the valid part")
     array = _real_array(name, value)
     if array.ndim > 2:
         raise DimensionError(f"{name} must be a matrix, got an array of {array.ndim} dimensions")
     array = np.atleast_2d(array)
     if not np.all(np.isfinite(array)):
         raise NonFiniteError(f"{name} has NaN or infinite entries")
+    if array.size and np.abs(array).max() > MAX_ENTRY:
+        raise ParameterError(
+            f"{name} has an entry of magnitude {np.abs(array).max():.3g}: above {MAX_ENTRY:.0e} "
+            "the products the equations form overflow (rescale the units)")
     if shape is not None:
         for axis, expected in enumerate(shape):
             if expected is not None and array.shape[axis] != expected:
@@ -165,6 +175,22 @@ def as_positive(name: str, value: float) -> float:
     return value
 
 
+def as_tolerance(name: str, value: object) -> float:
+    """Return a relative tolerance after checking it is real and in (0, 1).
+
+    Examples
+    --------
+    >>> as_tolerance("tol", float("nan"))
+    Traceback (most recent call last):
+    ...
+    cltr.errors.ParameterError: tol must be a relative tolerance in (0, 1), got nan
+    """
+    tolerance = as_real(name, value)
+    if not np.isfinite(tolerance) or not 0 < tolerance < 1:
+        raise ParameterError(f"{name} must be a relative tolerance in (0, 1), got {tolerance}")
+    return tolerance
+
+
 def _shape_text(shape: tuple[int | None, int | None]) -> str:
     return "(" + ", ".join("any" if s is None else str(s) for s in shape) + ")"
 
@@ -220,7 +246,12 @@ def as_statespace(sys: SystemLike, *, name: str = "G", domain: Domain | None = N
     2.0
     """
     if isinstance(sys, ct.TransferFunction):
-        sys = ct.tf2ss(sys)
+        try:
+            sys = ct.tf2ss(sys)
+        except ValueError as exc:
+            raise DimensionError(f"{name} has no state-space realization ({exc}); an "
+                                 "improper transfer function is unbounded at high "
+                                 "frequency") from exc
     elif isinstance(sys, ct.StateSpace):
         pass
     elif isinstance(sys, (int, float, np.ndarray)):
@@ -241,8 +272,7 @@ def as_statespace(sys: SystemLike, *, name: str = "G", domain: Domain | None = N
             f"{name} must be a StateSpace, a TransferFunction or a tuple (A, B, C, D); "
             f"got {type(sys).__name__}")
     for part in ("A", "B", "C", "D"):
-        if not np.all(np.isfinite(getattr(sys, part))):
-            raise NonFiniteError(f"{name}.{part} has NaN or infinite entries")
+        as_matrix(f"{name}.{part}", getattr(sys, part))      # finite, not masked, not huge
     if sys.A.shape[0] != sys.A.shape[1]:
         raise DimensionError(f"{name}.A must be square, got {sys.A.shape}")
     if domain is not None and domain_of(sys) != domain:

@@ -18,7 +18,7 @@ import scipy.signal as sig
 from numpy.typing import NDArray
 
 from cltr.errors import DimensionError, TimeDomainError
-from cltr.validation import as_matrix, as_statespace
+from cltr.validation import as_matrix, as_real, as_statespace
 
 __all__ = ["Weight", "realize_weight"]
 
@@ -89,7 +89,7 @@ def realize_weight(spec: object, size: int, name: str, dt: float = 0.0) -> Weigh
         rows, cols = spec.noutputs, spec.ninputs
         entries = [[(spec.num[i][j], spec.den[i][j]) for j in range(cols)] for i in range(rows)]
     else:
-        sys = as_statespace(spec if not np.isscalar(spec) else float(spec), name=name)
+        sys = as_statespace(spec if not np.isscalar(spec) else as_real(name, spec), name=name)
         rows, cols = sys.noutputs, sys.ninputs
         entries = None
     if (rows, cols) not in ((1, 1), (size, size)):
