@@ -39,10 +39,10 @@ levels:
     upper_when_recorded: 0.8669047
   discrete_hydraulic_cltr:
     rule: margin
-    level: 0.906
+    level: 0.905
     problem: section 4.4, w-plane H∞/CLTR with the toolbox demo's weights (the w-plane level)
     search: hinf_cltr_discrete(balance=False)
-    upper_when_recorded: 0.8960785
+    upper_when_recorded: 0.8959889
   lss_hinf:
     rule: toolbox
     level: 1.0

@@ -1,0 +1,162 @@
+"""Issue 25 (trust, third pass): bounds that bound, and certificates that stand clear of round-off.
+
+Each test is built from the issue's reproducer.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import control as ct
+import numpy as np
+import pytest
+
+import cltr
+from cltr.bench.sweep import compleib_plants
+from cltr.norms import hinf_norm
+from cltr.riccati import solve_care
+
+PLANTS = dict(compleib_plants())
+
+
+def quietly(function, *args, **kwargs):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", cltr.CLTRWarning)
+        return function(*args, **kwargs)
+
+
+def reached(P, design) -> float:
+    return hinf_norm(P.state_feedback_closed_loop(design.Kc)).norm
+
+
+def test_a_lower_bound_never_exceeds_the_level_its_own_gain_reaches():
+    """COMPleib DLR1 (D12 = I): γ_lower was 6.0e-8 while K_c reached 8.8e-16.
+
+    A − B2 D12⁻¹ C1 is stable, so K_c = D12⁻¹C1 zeroes T_cs: the optimum is 0. The
+    difference C_Hᵀ(I − E_HΞ_HE_Hᵀ)C_H left 10⁻¹⁶ of noise where 0 belongs, which a
+    Hamiltonian with a 10¹³ quadratic term put on the imaginary axis.
+    """
+    P = PLANTS["COMPleib DLR1"]
+    design = hinf_state_feedback_quiet(P)
+    assert design.regularized_gamma_lower is None              # D12 has full column rank
+    assert design.gamma_lower <= reached(P, design) <= design.gamma
+
+
+def hinf_state_feedback_quiet(P, **kwargs):
+    return quietly(cltr.hinf_state_feedback, P, tol=1e-4, **kwargs)
+
+
+@pytest.mark.parametrize("name", ["COMPleib UWV", "COMPleib AC1"])
+def test_a_singular_problem_names_its_bracket_regularized(name):
+    """UWV, AC1 (singular D12): the bracket bounds the ε-family, not the problem posed."""
+    P = PLANTS[name]
+    design = hinf_state_feedback_quiet(P)
+    assert design.regularized_gamma_lower is not None
+    assert design.gamma_lower == pytest.approx(np.linalg.norm(P.D11, 2) if P.D11.size else 0.0)
+    assert design.gamma_lower <= reached(P, design)
+    text = design.summary()
+    assert "ε-regularized family" in text and "proved bracket" not in text
+    assert "the level reached is the result" in text
+
+
+def _delay_plant():
+    s = ct.tf("s")
+    num, den = ct.pade(0.5, 3)
+    return 3 * ct.tf(num, den) / (2 * s + 1), (s / 2 + 0.5) / (s + 0.5e-4)
+
+
+def test_dgkf_gives_no_false_infeasibility_proof():
+    """Issue 25's G = 3·pade(0.5 s, 3)/(2s + 1): DGKF "proved" 0.6996 infeasible.
+
+    Its own controller reached 0.6894, and mixsyn and hinf_cltr reach 0.652. The
+    "proof" was Y (positive semidefinite by construction) with a smallest eigenvalue
+    of −3.3e-13 against an estimated forward error of 2.8e-49.
+    """
+    G, ws = _delay_plant()
+    brackets = []
+    for balance in (True, False):
+        design = quietly(cltr.mixed_sensitivity, G, ws=ws, wks=0.1, method="dgkf",
+                         balance=balance)
+        assert design.gamma_lower <= design.closed_loop_norm <= design.gamma
+        assert design.gamma_lower <= 0.65200
+        for trial in design.trials:
+            if trial.outcome == "infeasible":
+                assert trial.gamma <= design.closed_loop_norm
+        brackets.append((design.gamma_lower, design.gamma))
+    (low_a, high_a), (low_b, high_b) = brackets
+    assert low_a <= high_b and low_b <= high_a                  # the two brackets overlap
+
+
+def test_forward_error_is_never_below_round_off_of_the_data():
+    """X = 0 exactly, with data that cancel (Q − SR⁻¹Sᵀ = 0, a filter with D21 square).
+
+    The last Newton correction was 10⁻⁴⁸ here; the error estimate must reflect the
+    rounding of the data instead, and a −10⁻¹³ eigenvalue must not be a certificate.
+    """
+    rng = np.random.default_rng(7)
+    n = 4
+    A = -np.eye(n) - 0.3 * rng.standard_normal((n, n))
+    B1 = rng.standard_normal((n, 2))
+    D21 = rng.standard_normal((2, 2))
+    C2 = rng.standard_normal((2, n))
+    X = solve_care(A.T, C2.T, B1 @ B1.T,
+                   D21 @ D21.T, B1 @ D21.T, require="psd")
+    data_size = np.linalg.norm(B1 @ B1.T, 2)
+    assert X.forward_error >= np.finfo(float).eps * data_size
+    assert X.definiteness in ("positive semidefinite", "positive definite")
+
+
+def test_reconciled_demotes_contradicted_certificates():
+    from cltr.gamma_search import GammaSearch, GammaTrial, reconciled
+
+    search = GammaSearch(1.0, None, (GammaTrial(0.4, "infeasible", "a"),
+                                     GammaTrial(0.8, "infeasible", "b"),
+                                     GammaTrial(1.0, "feasible", "c")), lower=0.1,
+                         gamma_lower=0.8)
+    fixed = reconciled(search, achieved=0.6)
+    assert fixed.gamma_lower == 0.4
+    assert [t.outcome for t in fixed.trials] == ["infeasible", "undecided", "feasible"]
+    assert "contradicted" in fixed.trials[1].reason
+
+
+def test_sampled_data_functions_refuse_what_they_cannot_answer():
+    """Item 5: an unstable sampled loop had a gain of 0.19, harmonics=-1 one of 0.0."""
+    from cltr.sampled_data import prewarped_weight, sampled_data_gain
+
+    G, ws = ct.tf([1.0], [1.0, 1.0]), ct.tf([1.0], [1.0, 0.1])
+    with pytest.raises(cltr.UnstableSystemError, match="sampled loop is not stable"):
+        sampled_data_gain(G, ct.ss(ct.tf([-3.0], [1.0], 0.1)), ws=ws)
+    with pytest.raises(cltr.ParameterError, match="harmonics must be an integer"):
+        sampled_data_gain(G, ct.ss(ct.tf([2.0], [1.0], 0.1)), ws=ws, harmonics=-1)
+    with pytest.raises(cltr.TimeDomainError):
+        prewarped_weight(ct.tf([1.0], [1.0, -0.5], 0.1), 0.1, 1.0)    # a discrete weight
+
+
+_S = ct.tf("s")
+_SISO = cltr.augment(ct.tf([1.0], [1.0, 1.0]), ws=1 / (_S + 1), wks=0.1)
+
+
+@pytest.mark.parametrize(("call", "error", "message"), [
+    (lambda: hinf_norm(ct.tf([1.0], [1.0, 1.0]), tol=float("nan")), cltr.ParameterError,
+     "tol must be a relative tolerance"),
+    (lambda: hinf_norm(ct.tf([1.0, 0.0, 0.0], [1.0, 1.0])), cltr.DimensionError, "improper"),
+    (lambda: solve_care(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((0, 0)), [[1.0]]),
+     cltr.DimensionError, "no states"),
+    (lambda: solve_care([[-1.0]], [[1.0]], [[1.0]], [[0.0]]), cltr.ParameterError,
+     "nonsingular"),
+    (lambda: solve_care([[-1.0]], [[1.0]], [[1.0]], [[1.0]], require="bogus"),
+     cltr.ParameterError, "require must be"),
+    (lambda: cltr.hinf_state_feedback(_SISO, 1e-300), cltr.ParameterError, "too small"),
+    (lambda: cltr.hinf_state_feedback(cltr.GeneralizedPlant(
+        A=[[-1e308]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0], [0.0]], D12=[[0.0], [1.0]])),
+     cltr.ParameterError, "overflow"),
+    (lambda: cltr.augment(ct.tf([1.0], [1.0, 1.0]), ws=1j), cltr.ParameterError,
+     "ws must be a real number"),
+    (lambda: cltr.hinf_state_feedback(cltr.GeneralizedPlant(
+        A=np.ma.masked_array([[-1.0]], mask=[[True]]), B1=[[1.0]], B2=[[1.0]],
+        C1=[[1.0], [0.0]], D12=[[0.0], [1.0]])), cltr.ArgumentTypeError, "masked array"),
+])
+def test_bad_input_raises_a_named_cltr_error(call, error, message):
+    """Item 6: each of these raised a raw numpy, scipy or Python exception."""
+    with pytest.raises(error, match=message):
+        call()
