@@ -49,6 +49,7 @@ from cltr.diagnostics import (
     HighGainWarning,
     NonMinimumPhaseWarning,
     RecoveryErrorWarning,
+    UncertainLevelWarning,
 )
 from cltr.discrete import (
     DiscreteHinfCLTR,
@@ -170,6 +171,7 @@ __all__ = [
     "StabilizabilityError",
     "SystemComparison",
     "TimeDomainError",
+    "UncertainLevelWarning",
     "UndecidedGammaError",
     "UnstableSystemError",
     "appendix_a_observer",

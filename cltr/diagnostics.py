@@ -14,6 +14,9 @@ message names what happened and the numbers behind it.
   optimum that is not attained (no control weight, D₁₂ without full column rank).
 - :class:`NonMinimumPhaseWarning`: LQG/LTR on a plant with zeros in the right
   half-plane (outside the unit circle), where recovery cannot complete.
+- :class:`UncertainLevelWarning`: the exact norm of the loop's realization and
+  T_zw closed on the responses of P and K disagree, so the level reached is
+  known only to their difference (compensator gains of 10¹¹ and more).
 
 Silence one with the standard library, e.g.
 ``warnings.simplefilter("ignore", cltr.HighGainWarning)``; the design still
@@ -37,8 +40,10 @@ __all__ = [
     "HighGainWarning",
     "NonMinimumPhaseWarning",
     "RecoveryErrorWarning",
+    "UncertainLevelWarning",
     "caution",
     "high_gain_cautions",
+    "level_cautions",
     "recovery_cautions",
 ]
 
@@ -67,6 +72,42 @@ class HighGainWarning(CLTRWarning):
 
 class NonMinimumPhaseWarning(CLTRWarning):
     """LQG/LTR on a non-minimum-phase plant: the loop cannot be fully recovered."""
+
+
+class UncertainLevelWarning(CLTRWarning):
+    """Two evaluations of the level reached ‖T_zw‖∞ disagree: it is known only that well."""
+
+
+#: Relative disagreement between the two evaluations of the level reached above which
+#: the level is reported as uncertain.
+LEVEL_RTOL = 1e-6
+
+
+def level_cautions(gamma: float, reached: float, evaluated: float) -> tuple[str, ...]:
+    """The warning that the level reached is uncertain, issued and returned (or none).
+
+    ``reached`` is ‖T_zw‖∞ of the loop's realization (exact for that realization),
+    ``evaluated`` the peak of σ̄(T_zw(jω)) closed on the responses of P and K
+    (:meth:`cltr.generalized.GeneralizedPlant.closed_loop_peak`). With gains of
+    10¹¹–10¹⁴ neither keeps every digit; where they differ by more than
+    ``LEVEL_RTOL`` the level reached is known to that accuracy only, and γ is said
+    to bound it only if it is above both.
+
+    Examples
+    --------
+    >>> level_cautions(1.0, 0.5, 0.5)
+    ()
+    """
+    if not (np.isfinite(reached) and np.isfinite(evaluated)) or abs(evaluated - reached) <= (
+            LEVEL_RTOL * max(reached, evaluated)):
+        return ()
+    spread = abs(evaluated - reached) / max(reached, evaluated)
+    bound = (f"γ = {gamma:.6g} is above both" if gamma > max(reached, evaluated) else
+             f"γ = {gamma:.6g} is not certified to bound it")
+    return (caution(UncertainLevelWarning,
+                    f"the level reached is known to {spread:.1e} only: ‖T_zw‖∞ = {reached:.7g} "
+                    f"on the loop's realization, {evaluated:.7g} closed on the responses of P "
+                    f"and K (the gains cost digits); {bound}"),)
 
 
 def _caller_stacklevel() -> int:

@@ -110,7 +110,9 @@ FLOOR = 1e-12
 
 
 #: How many of the levels a screening rejected, from the top, the full test tries to
-#: prove infeasible before the search gives up proving its lower end.
+#: prove infeasible one after the other; after them it skips down (the 5th, 9th, 17th, …
+#: from the top), because just below an optimum a certificate may not clear round-off
+#: while one a percent lower does.
 PROOF_ATTEMPTS = 3
 
 
@@ -169,8 +171,9 @@ def _prove_below(trials: list[GammaTrial], proved: list[float],
     """Prove the bracket's lower end with the full test, walking down the screened levels.
 
     The levels at or below ``low`` that were not feasible and not proved are tried
-    from the top with ``full`` (the full test, logged), ``PROOF_ATTEMPTS`` at most,
-    until one is proved infeasible. A level the full test finds feasible after
+    from the top with ``full`` (the full test, logged): the first ``PROOF_ATTEMPTS``,
+    then every level whose place from the top is a power of two, until one is
+    proved infeasible. A level the full test finds feasible after
     all becomes the new upper end and the walk goes on below it. Returns the
     lowest such level and its design, or ``None`` if there was none.
     """
@@ -179,7 +182,8 @@ def _prove_below(trials: list[GammaTrial], proved: list[float],
     unproved = sorted({t.gamma for t in trials if not t.feasible and max(proved) < t.gamma <= low},
                       reverse=True)
     found: tuple[float, Result] | None = None
-    for level in unproved[:PROOF_ATTEMPTS]:
+    places = sorted({*range(PROOF_ATTEMPTS), *(2**k for k in range(2, 12))})
+    for level in (unproved[k] for k in places if k < len(unproved)):
         candidate = full(level)
         if trials[-1].outcome == "infeasible":
             break
@@ -302,7 +306,8 @@ def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result
     search's cheaper test accepts can fail a strict exact ‖T‖∞ < γ; the next
     levels up, by factors (1 + tol), usually pass. If ``steps`` of them fail,
     the cheaper test was wrong by more than round-off, and the search is
-    resumed above the last failure with the exact test alone. The returned
+    resumed with the exact test alone, from the proved lower end (the failed
+    levels are undecided, not proved). The returned
     search reports the confirmed γ, its design, every trial and the proved
     lower bound. ``display`` prints each check as it is made.
 
@@ -335,8 +340,9 @@ def confirm_gamma(attempt: Callable[[float], Result], search: GammaSearch[Result
         trials.append(GammaTrial(gamma, "feasible", "exact check passed"))
         return GammaSearch(gamma=gamma, result=result, trials=tuple(trials), lower=search.lower,
                            gamma_lower=proved)
-    resumed = search_gamma(attempt, lower=gamma / (1.0 + tol), tol=tol, start=gamma,
-                           display=display)
+    # Resumed from the proved lower end: the levels whose exact check failed are
+    # undecided, not proved, and a search's ``lower`` counts as proved.
+    resumed = search_gamma(attempt, lower=proved, tol=tol, start=gamma, display=display)
     proved_resumed = max([proved] + [t.gamma for t in resumed.trials if t.outcome == "infeasible"])
     return GammaSearch(gamma=resumed.gamma, result=resumed.result,
                        trials=(*trials, *resumed.trials), lower=search.lower,

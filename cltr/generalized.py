@@ -29,6 +29,7 @@ from cltr.errors import (
     StabilizabilityError,
     TimeDomainError,
 )
+from cltr.extrema import refined_extremum
 from cltr.lti import balanced_frequency_response, frequency_response
 from cltr.validation import (
     SystemLike,
@@ -69,6 +70,23 @@ def axis_zeros(A: NDArray, B: NDArray, C: NDArray, D: NDArray) -> NDArray[np.com
     p = C.shape[0]
     if p < m or n == 0:
         return np.zeros(0, dtype=complex)
+    # In the plant's own frequency units (its fastest pole at 1): the tests below are
+    # relative to the system matrix, and a plant whose time is scaled by 10⁻⁸ must
+    # have the same zeros, scaled (rows of [A − sI, B] divided by ρ: the same rank).
+    rho = _fastest_pole(A)
+    return rho * _unit_axis_zeros(A / rho, B / rho, C, D)
+
+
+def _fastest_pole(A: NDArray) -> float:
+    """The largest ∣eigenvalue∣ of A, the plant's frequency scale (1 if A is nilpotent)."""
+    rho = float(np.max(np.abs(np.linalg.eigvals(A)))) if A.size else 0.0
+    return rho if np.isfinite(rho) and rho > 0 else 1.0
+
+
+def _unit_axis_zeros(A: NDArray, B: NDArray, C: NDArray, D: NDArray) -> NDArray[np.complex128]:
+    """:func:`axis_zeros` of a system in units where its fastest pole is at 1."""
+    n, m = B.shape
+    p = C.shape[0]
     mix = np.random.default_rng(12345).standard_normal((m, p)) if p > m else np.eye(m)
     M = np.block([[A, B], [mix @ C, mix @ D]])
     N = sla.block_diag(np.eye(n), np.zeros((m, m)))
@@ -433,11 +451,17 @@ class GeneralizedPlant:
 
         Only blocks whose D (D₁₂, D₂₁) has full rank are examined; such a zero
         leaves the two-Riccati (DGKF) equations without a stabilizing solution at
-        any γ. The rank tests run on the units-free plant (:meth:`balanced`).
+        any γ. The rank tests run on the units-free plant: time in units of its
+        fastest pole, then :meth:`balanced`.
         """
         if self.domain != "continuous":
             return []
-        P = self.balanced()[0]
+        # In time units where the fastest pole is at 1, then balanced: time scaled by
+        # 10⁻⁸ is no diagonal change of units, and balancing alone left the zeros of
+        # such a plant within "round-off" of the axis (issue 25).
+        rho = _fastest_pole(self.A)
+        P = (replace(self, A=self.A / rho, B1=self.B1 / rho, B2=self.B2 / rho)
+             if rho != 1.0 else self).balanced()[0]
         blocks = [("P12 = (A, B2, C1, D12)", P.A, P.B2, P.C1, P.D12)]
         if measured:
             blocks.append(("P21 = (A, B1, C2, D21)", P.A.T, P.C2.T, P.B1.T, P.D21.T))
@@ -515,6 +539,29 @@ class GeneralizedPlant:
         y, u = slice(self.nz, None), slice(self.nw, None)
         loop = np.eye(self.ny) - P[:, y, u] @ Kw
         return P[:, z, w] + P[:, z, u] @ Kw @ np.linalg.solve(loop, P[:, y, w])
+
+    def closed_loop_peak(self, K: SystemLike, near: float) -> float:
+        """Max σ̄(T_zw(jω)) near ω = ``near``, closed on the responses of P and K.
+
+        A second evaluation of the level reached, beside the exact norm of the
+        loop's realization (:meth:`closed_loop`), whose gains can cost it digits:
+        :meth:`closed_loop_response` on 81 points over a decade each side of
+        ``near``, refined by Brent's method (:func:`cltr.extrema.refined_extremum`).
+        A peak at ``near`` = 0 is looked for from 10⁻³ times the plant's slowest
+        nonzero pole up to that pole.
+        """
+        if near > 0:
+            grid = np.geomspace(near / 10.0, near * 10.0, 81)
+        else:
+            magnitudes = np.abs(np.linalg.eigvals(self.A))
+            slowest = float(magnitudes[magnitudes > 0].min()) if np.any(magnitudes > 0) else 1.0
+            grid = np.geomspace(1e-3 * slowest, slowest, 81)
+
+        def sigma(omega: float) -> float:
+            response = self.closed_loop_response(K, [omega])[0]
+            return float(np.linalg.svd(response, compute_uv=False)[0])
+
+        return refined_extremum(sigma, grid, kind="max").value
 
     def state_feedback_closed_loop(self, Kc: ArrayLike) -> ct.StateSpace:
         """T_cs(s) = (C₁ − D₁₂K_c)(sI − A + B₂K_c)⁻¹B₁ + D₁₁ with u = −K_c x (eq. 2.6.2-3)."""

@@ -25,6 +25,7 @@ import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
+from cltr.diagnostics import level_cautions
 from cltr.errors import (
     InfeasibleGammaError,
     PlantAssumptionError,
@@ -85,8 +86,9 @@ class HinfDesign(DesignReport):
         The largest γ proved infeasible, or the a-priori feedthrough bound: the
         optimum lies in [``gamma_lower``, ``gamma``].
     warnings
-        The :mod:`cltr.diagnostics` warnings the design issued (none so far: the
-        central controller's size is not checked).
+        The :mod:`cltr.diagnostics` warnings the design issued: an
+        :class:`~cltr.diagnostics.UncertainLevelWarning` when two evaluations of the
+        level reached disagree (the central controller's size is not checked).
     """
 
     gamma: float
@@ -387,7 +389,11 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
 
     search = retried(searched, in_plant_units, tol) if balance else searched()
     search = reconciled(search, search.result.closed_loop_norm)
-    return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)
+    design = search.result
+    notes = level_cautions(design.gamma, design.closed_loop_norm, P.closed_loop_peak(
+        design.controller, hinf_norm(design.closed_loop).peak_frequency))
+    return replace(design, trials=search.trials, gamma_lower=search.gamma_lower,
+                   warnings=design.warnings + notes)
 
 
 def _feedthrough_bound(D11: NDArray, nu: int, ny: int) -> float:

@@ -212,7 +212,12 @@ def _linf_norm(G: ct.StateSpace, domain: str, poles: NDArray, tol: float) -> Hin
     """:func:`linf_norm` for a system whose poles are known."""
     tol = as_tolerance("tol", tol)
     boundary = np.abs(poles.real) if domain == "continuous" else np.abs(np.abs(poles) - 1.0)
-    on_boundary = boundary <= 1e-12 * np.maximum(1.0, np.abs(poles))
+    # Relative to the pole, and for a slow system to its own frequency scale (its fastest
+    # pole): time scaled by 10⁻⁸ leaves a weight pole at −5·10⁻¹³ as far from the axis as
+    # one at −5·10⁻⁵ in seconds.
+    fastest = float(np.max(np.abs(poles))) if poles.size and domain == "continuous" else 1.0
+    floor = min(1.0, fastest) if fastest > 0 else 1.0
+    on_boundary = boundary <= 1e-12 * np.maximum(floor, np.abs(poles))
     if np.any(on_boundary):
         raise UnstableSystemError(
             f"the norm over the boundary is infinite: poles {_format_roots(poles[on_boundary])} "

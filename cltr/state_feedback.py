@@ -484,10 +484,20 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
                     f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any "
                     f"ε ≥ {EPSILONS[index]:.0e} ({reasons[index]})")
         if found is None:
+            if not data.Phi.size:
+                # D12 has full column rank: the ε = 0 equation, the standard H∞ state
+                # feedback one, decides where every ε of the grid was undecided.
+                try:
+                    limit = limit_design(level, plant, data)
+                except UndecidedGammaError:
+                    pass
+                else:
+                    return verified(limit, level) if exact else limit
             raise UndecidedGammaError(
                 f"γ = {level:.6g}: (2.6.2-1) has no verified solution X ≥ 0 for ε = "
-                f"{', '.join(f'{EPSILONS[i]:.0e}' for i in PROBES)}, and no certificate "
-                f"that none exists (smallest ε: {reasons[PROBES[0]]})")
+                f"{', '.join(f'{EPSILONS[i]:.0e}' for i in PROBES)} (nor for ε = 0 where D12 "
+                f"has full column rank), and no certificate that none exists (smallest ε: "
+                f"{reasons[PROBES[0]]})")
         if not exact:
             return found[1]
         # Step (4): the largest ε of the grid that works. Larger ε only strengthens

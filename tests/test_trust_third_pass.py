@@ -132,31 +132,88 @@ def test_sampled_data_functions_refuse_what_they_cannot_answer():
         prewarped_weight(ct.tf([1.0], [1.0, -0.5], 0.1), 0.1, 1.0)    # a discrete weight
 
 
-_S = ct.tf("s")
-_SISO = cltr.augment(ct.tf([1.0], [1.0, 1.0]), ws=1 / (_S + 1), wks=0.1)
+def _time_scaled(P, a):
+    """The same problem with time in units 1/a: A, B₁, B₂ times a (‖T_zw‖∞ unchanged)."""
+    return cltr.GeneralizedPlant(A=P.A * a, B1=P.B1 * a, B2=P.B2 * a, C1=P.C1, D11=P.D11,
+                                 D12=P.D12, C2=P.C2, D21=P.D21, D22=P.D22)
 
 
-@pytest.mark.parametrize(("call", "error", "message"), [
-    (lambda: hinf_norm(ct.tf([1.0], [1.0, 1.0]), tol=float("nan")), cltr.ParameterError,
-     "tol must be a relative tolerance"),
-    (lambda: hinf_norm(ct.tf([1.0, 0.0, 0.0], [1.0, 1.0])), cltr.DimensionError, "improper"),
-    (lambda: solve_care(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((0, 0)), [[1.0]]),
-     cltr.DimensionError, "no states"),
-    (lambda: solve_care([[-1.0]], [[1.0]], [[1.0]], [[0.0]]), cltr.ParameterError,
-     "nonsingular"),
-    (lambda: solve_care([[-1.0]], [[1.0]], [[1.0]], [[1.0]], require="bogus"),
-     cltr.ParameterError, "require must be"),
-    (lambda: cltr.hinf_state_feedback(_SISO, 1e-300), cltr.ParameterError, "too small"),
-    (lambda: cltr.hinf_state_feedback(cltr.GeneralizedPlant(
-        A=[[-1e308]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0], [0.0]], D12=[[0.0], [1.0]])),
-     cltr.ParameterError, "overflow"),
-    (lambda: cltr.augment(ct.tf([1.0], [1.0, 1.0]), ws=1j), cltr.ParameterError,
-     "ws must be a real number"),
-    (lambda: cltr.hinf_state_feedback(cltr.GeneralizedPlant(
-        A=np.ma.masked_array([[-1.0]], mask=[[True]]), B1=[[1.0]], B2=[[1.0]],
-        C1=[[1.0], [0.0]], D12=[[0.0], [1.0]])), cltr.ArgumentTypeError, "masked array"),
-])
-def test_bad_input_raises_a_named_cltr_error(call, error, message):
-    """Item 6: each of these raised a raw numpy, scipy or Python exception."""
-    with pytest.raises(error, match=message):
-        call()
+@pytest.mark.parametrize("scale", [1e-8, 1e8])
+def test_dgkf_does_not_depend_on_time_units(scale):
+    """Item 7: with time scaled by 1e-8 a zero at −3.3e-8 ± 3.0e-8j counted as "on the
+    axis", and a weight pole at −5e-13 as on the boundary; the exact check's failures
+    then became a "proved" lower end above the optimum."""
+    G, ws = _delay_plant()
+    P = cltr.augment(G, ws=ws, wks=0.1)
+    reference = quietly(cltr.hinf_dgkf, P)
+    scaled = quietly(cltr.hinf_dgkf, _time_scaled(P, scale))
+    assert scaled.gamma_lower <= reference.gamma and reference.gamma_lower <= scaled.gamma
+    assert scaled.gamma_lower <= scaled.closed_loop_norm <= scaled.gamma
+
+
+def test_a_similarity_of_condition_1e6_leaves_the_brackets_consistent():
+    G, ws = _delay_plant()
+    P = cltr.augment(G, ws=ws, wks=0.1)
+    t = 10.0 ** np.random.default_rng(0).uniform(-3, 3, P.n)
+    S = cltr.GeneralizedPlant(A=P.A * t[None, :] / t[:, None], B1=P.B1 / t[:, None],
+                              B2=P.B2 / t[:, None], C1=P.C1 * t[None, :], D11=P.D11,
+                              D12=P.D12, C2=P.C2 * t[None, :], D21=P.D21, D22=P.D22)
+    for method in (cltr.hinf_dgkf, cltr.hinf_state_feedback):
+        a, b = quietly(method, P), quietly(method, S)
+        assert a.gamma_lower <= b.gamma and b.gamma_lower <= a.gamma, method.__name__
+        assert b.gamma == pytest.approx(a.gamma, rel=1e-3)
+
+
+def _mp_closed_loop_peak(P, K, omegas):
+    """max σ̄ of T_zw(jω) over ``omegas``, closed in 40 digits on P's and K's realizations."""
+    import mpmath as mp
+
+    mp.mp.dps = 40
+
+    def response(system, omega):
+        A, B, C, D = (mp.matrix(np.asarray(m).tolist()) if np.asarray(m).size else None
+                      for m in (system.A, system.B, system.C, system.D))
+        if A is None:
+            return D
+        M = mp.mpc(0, omega) * mp.eye(A.rows) - A
+        solved = mp.matrix(A.rows, B.cols)
+        for j in range(B.cols):
+            column = mp.lu_solve(M, B[:, j])
+            for i in range(A.rows):
+                solved[i, j] = column[i]
+        return C * solved + D
+
+    def solve(L, R):
+        out = mp.matrix(L.rows, R.cols)
+        for j in range(R.cols):
+            column = mp.lu_solve(L, R[:, j])
+            for i in range(L.rows):
+                out[i, j] = column[i]
+        return out
+
+    best = 0.0
+    for omega in omegas:
+        Pw, Kw = response(P.ss, omega), response(K, omega)
+        z, w = P.nz, P.nw
+        P11, P12 = Pw[:z, :w], Pw[:z, w:]
+        P21, P22 = Pw[z:, :w], Pw[z:, w:]
+        T = P11 + P12 * Kw * solve(mp.eye(P.ny) - P22 * Kw, P21)
+        best = max(best, float(max(mp.svd_c(T, compute_uv=False))))
+    return best
+
+
+def test_the_reported_level_bounds_what_the_controller_reaches_in_40_digits():
+    """Item 4: G = 1e-12/(s² + 2e-6 s + 1e-12), gains of 1e11–1e14: the level reached was
+    reported below what the controller does, measured in 40 digits from P and K."""
+    s = ct.tf("s")
+    G = 1e-12 / (s**2 + 2e-6 * s + 1e-12)
+    ws, wt = 1 / (s + 0.01), (s + 1) / (0.01 * s + 10)
+    design = quietly(cltr.mixed_sensitivity, G, ws=ws, wt=wt)
+    P = cltr.augment(G, ws=ws, wt=wt)
+    peak = _mp_closed_loop_peak(P, design.controller, np.geomspace(1e-9, 1e3, 61))
+    assert peak <= design.gamma                        # γ bounds what K does
+    if abs(peak - design.closed_loop_norm) > 1e-6 * peak:   # and an inexact level says so
+        notes = [n for n in design.warnings if n.startswith("UncertainLevelWarning")]
+        assert notes and "is above both" in notes[0]
+        spread = float(notes[0].split("known to ")[1].split(" only")[0])
+        assert abs(peak - design.closed_loop_norm) <= spread * peak

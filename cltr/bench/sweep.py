@@ -140,9 +140,13 @@ def solve(call: Callable[[], object], achieved: Callable[[object], float]) -> di
         return {"outcome": "error", "reason": f"{type(exc).__name__}: {exc}"[:300],
                 "seconds": time.perf_counter() - start}
     seconds = time.perf_counter() - start
-    return {"outcome": "solved", "gamma": float(design.gamma),
-            "gamma_lower": float(design.gamma_lower), "achieved": achieved(design),
-            "seconds": seconds}
+    entry = {"outcome": "solved", "gamma": float(design.gamma),
+             "gamma_lower": float(design.gamma_lower), "achieved": achieved(design),
+             "seconds": seconds}
+    regularized = getattr(design, "regularized_gamma_lower", None)
+    if regularized is not None:
+        entry["regularized_gamma_lower"] = float(regularized)
+    return entry
 
 
 def _achieved_norm(closed: ct.StateSpace) -> float:
@@ -185,8 +189,28 @@ def run_problem(P: GeneralizedPlant) -> dict:
     return row
 
 
+#: Relative margin by which a lower bound must exceed a level reached (or a level reached
+#: the reported γ) to count as a contradiction: the exact norms are computed to 1e-10.
+CONTRADICTION_RTOL = 1e-9
+
+
+def _reached(row: dict) -> float:
+    """The smallest level any method's controller reached on this problem (inf if none)."""
+    levels = [row[k]["achieved"] for k in ("state_feedback", "dgkf", "peer")
+              if k in row and row[k]["outcome"] == "solved" and np.isfinite(row[k]["achieved"])]
+    return min(levels, default=float("inf"))
+
+
 def summary(rows: Sequence[dict]) -> dict:
-    """Counts of each outcome per method, and the worst gaps and brackets."""
+    """Counts of each outcome per method, the worst gaps and brackets, and the contradictions.
+
+    ``lower_bound_above_reached`` counts the problems whose proved lower bound
+    ``gamma_lower`` (of a solved or an undecided run) lies above a level that the
+    method's own controller, or for the output-feedback methods any
+    output-feedback controller of the run, reached; ``reached_above_reported`` those
+    whose controller reaches more than the γ reported. Both must be 0: either is
+    a false statement.
+    """
     result: dict[str, object] = {}
     for method in ("state_feedback", "dgkf", "peer"):
         entries = [r[method] for r in rows if method in r]
@@ -202,9 +226,25 @@ def summary(rows: Sequence[dict]) -> dict:
                     if e.get("gamma_lower", 0) > 0]
         if brackets:
             stats["widest_proved_bracket"] = max(brackets)
-        below = [e for e in solved if np.isfinite(e["achieved"])
-                 and e["gamma"] < e["achieved"] * (1 - 1e-6)]
-        stats["gamma_below_achieved"] = len(below)
+        regularized = [e["gamma"] / e["regularized_gamma_lower"] - 1.0 for e in solved
+                       if e.get("regularized_gamma_lower", 0) > 0]
+        if regularized:
+            stats["widest_regularized_bracket"] = max(regularized)
+        stats["regularized_problems"] = sum("regularized_gamma_lower" in e for e in solved)
+        above = 0
+        for row in rows:
+            entry = row.get(method)
+            if entry is None or "gamma_lower" not in entry:
+                continue
+            own = entry["achieved"] if entry["outcome"] == "solved" else float("inf")
+            # DGKF's bound is about output feedback: any output-feedback level refutes it.
+            reached = min(own, _reached({k: v for k, v in row.items() if k != "state_feedback"})
+                          if method == "dgkf" else own)
+            above += bool(entry["gamma_lower"] > reached * (1 + CONTRADICTION_RTOL))
+        stats["lower_bound_above_reached"] = above
+        stats["reached_above_reported"] = sum(
+            1 for e in solved if np.isfinite(e["achieved"])
+            and e["achieved"] > e["gamma"] * (1 + CONTRADICTION_RTOL))
         result[method] = stats
     return result
 
