@@ -329,11 +329,11 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our w-plane H∞/CLTR design at the recorded level 0.906 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+  design_note: our w-plane H∞/CLTR design at the recorded level 0.905 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
     T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
     K_c row)
   measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 4e-11 (round-off of the w → z map; exactly 0 in the w-plane)
-    at the recorded w-plane level 0.906, 1 % above the optimum''s proved bracket [0.89591, 0.89608]'
+    at the recorded w-plane level 0.905, 1 % above the optimum''s proved bracket [0.89251, 0.89599]'
   reason: the stated property (identical curves) holds
   check: fig_4_23
 - id: Fig. 4.24
@@ -344,10 +344,10 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our w-plane H∞/CLTR design at the recorded level 0.906 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+  design_note: our w-plane H∞/CLTR design at the recorded level 0.905 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
     T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
     K_c row)
-  measured: ‖W₁S‖∞ = 0.847 ≤ level 0.906 (W₁ discretized by Tustin, as the w-plane design implies)
+  measured: ‖W₁S‖∞ = 0.846 ≤ level 0.905 (W₁ discretized by Tustin, as the w-plane design implies)
   reason: S lies below W₁⁻¹, pushed towards it
   check: fig_4_24
 - id: Fig. 4.25
@@ -358,10 +358,10 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our w-plane H∞/CLTR design at the recorded level 0.906 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+  design_note: our w-plane H∞/CLTR design at the recorded level 0.905 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
     T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
     K_c row)
-  measured: '‖W₃T‖∞ = 0.876 ≤ level 0.906: T pushed against W₃⁻¹'
+  measured: '‖W₃T‖∞ = 0.877 ≤ level 0.905: T pushed against W₃⁻¹'
   reason: the stated property holds
   check: fig_4_25
 - id: Fig. 4.26
