@@ -248,9 +248,10 @@
   status: properties hold
   design: substitute
   design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one), drawn at the recorded level
-    0.622, 1 % above the optimum's proved bracket [0.61570, 0.61575] (data/design_levels.yaml); the
+    {fig_4_17.level:.3f}, 1 % above the optimum's proved bracket [{fig_4_17.optimum_bracket[0]:.5f},
+    {fig_4_17.optimum_bracket[1]:.5f}] (data/design_levels.yaml); the
     thesis's toolbox controller is not printed
-  measured: '|T(jω)| between 0.892 and 1.000 for ω ≤ 10 rad/s (DGKF at level 0.622 with W_KS = 10⁻³)'
+  measured: '|T(jω)| between 0.892 and 1.000 for ω ≤ 10 rad/s (DGKF at level {fig_4_17.level:.3f} with W_KS = 10⁻³)'
   reason: the stated property (closed loop almost one at the frequencies of interest) holds; DGKF needs
     the added control weight because D₁₂ = 0
   check: fig_4_17
@@ -263,9 +264,10 @@
   status: properties hold
   design: substitute
   design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one), drawn at the recorded level
-    0.622, 1 % above the optimum's proved bracket [0.61570, 0.61575]; the thesis's toolbox controller is
+    {fig_4_17.level:.3f}, 1 % above the optimum's proved bracket [{fig_4_17.optimum_bracket[0]:.5f},
+    {fig_4_17.optimum_bracket[1]:.5f}]; the thesis's toolbox controller is
     not printed
-  measured: ‖W₁S‖∞ = 0.535 at level 0.622
+  measured: ‖W₁S‖∞ = {fig_4_18.weighted_peak:.3f} at level {fig_4_17.level:.3f}
   reason: S lies below W₁⁻¹ as stated
   check: fig_4_18
 - id: Fig. 4.19
@@ -277,9 +279,10 @@
   status: properties hold
   design: substitute
   design_note: DGKF at γ = 2 with a control weight 10⁻³ added (DGKF needs one), drawn at the recorded level
-    0.622, 1 % above the optimum's proved bracket [0.61570, 0.61575]; the thesis's toolbox controller is
+    {fig_4_17.level:.3f}, 1 % above the optimum's proved bracket [{fig_4_17.optimum_bracket[0]:.5f},
+    {fig_4_17.optimum_bracket[1]:.5f}]; the thesis's toolbox controller is
     not printed
-  measured: ‖W₂T‖∞ = 0.609 at level 0.622 (T close to W₂⁻¹ near 30 rad/s)
+  measured: ‖W₂T‖∞ = {fig_4_19.weighted_peak:.3f} at level {fig_4_17.level:.3f} (T close to W₂⁻¹ near 30 rad/s)
   reason: T lies below W₂⁻¹ as stated
   check: fig_4_19
 - id: Fig. 4.20
@@ -291,8 +294,9 @@
   status: properties hold
   design: thesis
   design_note: the reproduced H∞/CLTR gain of section 4.3.4 on Table 4.2's plant (W₁ at γ = 4.8, level
-    0.999894, ε = 10⁻⁴), K_f = B₁; the inverse weights drawn are that run's
-  measured: ‖T_c − T_cs‖∞ / ‖T_cs‖∞ = 3.0e-6 at the optimal level 0.5949
+    {fig_4_20.level:.6f}, ε = 10⁻⁴), K_f = B₁; the inverse weights drawn are that run's
+  measured: 'T_c and T_cs drawn at the thesis''s level {fig_4_20.level:.6f} are the same curve (their difference,
+    ‖T_c − T_cs‖∞ / ‖T_cs‖∞ of order 10⁻⁶, is round-off of the 2n-state loop: a diagnostic, not stored)'
   reason: the stated property (designed and recovered closed loops identical) holds
   check: fig_4_20
 - id: Fig. 4.21
@@ -304,8 +308,8 @@
   status: properties hold
   design: thesis
   design_note: the reproduced H∞/CLTR gain of section 4.3.4 on Table 4.2's plant (W₁ at γ = 4.8, level
-    0.999894, ε = 10⁻⁴), K_f = B₁; the inverse weights drawn are that run's
-  measured: ‖W₁S‖∞ = 0.504 at level 0.595
+    {fig_4_20.level:.6f}, ε = 10⁻⁴), K_f = B₁; the inverse weights drawn are that run's
+  measured: ‖W₁S‖∞ = {fig_4_21.weighted_peak:.4f} at the level {fig_4_20.level:.6f}
   reason: S lies below W₁⁻¹ as stated
   check: fig_4_21
 - id: Fig. 4.22
@@ -317,8 +321,9 @@
   status: properties hold
   design: thesis
   design_note: the reproduced H∞/CLTR gain of section 4.3.4 on Table 4.2's plant (W₁ at γ = 4.8, level
-    0.999894, ε = 10⁻⁴), K_f = B₁; the inverse weights drawn are that run's
-  measured: '‖W₂T‖∞ = 0.595 = the level: T pushed against W₂⁻¹'
+    {fig_4_20.level:.6f}, ε = 10⁻⁴), K_f = B₁; the inverse weights drawn are that run's
+  measured: '‖W₂T‖∞ = {fig_4_22.weighted_peak:.4f} below the level {fig_4_20.level:.6f} (‖[W₁S; W₂T]‖∞ reaches it):
+    T close to W₂⁻¹ around its bandwidth {fig_4_22.bandwidth:.1f} rad/s'
   reason: the stated property holds
   check: fig_4_22
 - id: Fig. 4.23
@@ -329,11 +334,13 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our w-plane H∞/CLTR design at the recorded level 0.905 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+  design_note: our w-plane H∞/CLTR design at the recorded level {fig_4_23.level:.3f} on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
     T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
     K_c row)
-  measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 4e-11 (round-off of the w → z map; exactly 0 in the w-plane)
-    at the recorded w-plane level 0.905, 1 % above the optimum''s proved bracket [0.89251, 0.89599]'
+  measured: 'perfect recovery: ‖T_c − T_cs‖∞ is round-off of the w → z map (a diagnostic, not stored; exactly 0 in
+    the w-plane)
+    at the recorded w-plane level {fig_4_23.level:.3f}, 1 % above the optimum''s proved bracket
+    [{fig_4_23.optimum_bracket[0]:.5f}, {fig_4_23.optimum_bracket[1]:.5f}]'
   reason: the stated property (identical curves) holds
   check: fig_4_23
 - id: Fig. 4.24
@@ -344,10 +351,10 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our w-plane H∞/CLTR design at the recorded level 0.905 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+  design_note: our w-plane H∞/CLTR design at the recorded level {fig_4_23.level:.3f} on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
     T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
     K_c row)
-  measured: ‖W₁S‖∞ = 0.846 ≤ level 0.905 (W₁ discretized by Tustin, as the w-plane design implies)
+  measured: ‖W₁S‖∞ = {fig_4_24.weighted_peak:.3f} ≤ level {fig_4_23.level:.3f} (W₁ discretized by Tustin, as the w-plane design implies)
   reason: S lies below W₁⁻¹, pushed towards it
   check: fig_4_24
 - id: Fig. 4.25
@@ -358,10 +365,10 @@
   issue: 6
   status: properties hold
   design: substitute
-  design_note: our w-plane H∞/CLTR design at the recorded level 0.905 on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
+  design_note: our w-plane H∞/CLTR design at the recorded level {fig_4_23.level:.3f} on Table 4.4's plant (the toolbox demo's weights, Gam = 1.5,
     T = 0.01 s), K_f = B₁; the printed K_c is not drawn because it destabilizes that plant (see the 4.4
     K_c row)
-  measured: '‖W₃T‖∞ = 0.877 ≤ level 0.905: T pushed against W₃⁻¹'
+  measured: '‖W₃T‖∞ = {fig_4_25.weighted_peak:.3f} ≤ level {fig_4_23.level:.3f}: T pushed against W₃⁻¹'
   reason: the stated property holds
   check: fig_4_25
 - id: Fig. 4.26
@@ -444,7 +451,7 @@
   design_note: ours at the toolbox's level 1 with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
   measured: '‖[W₁S; W₂T]‖∞ = 0.996 at the toolbox''s level 1 (the optimum at γ = 1.5 lies in the proved
-    bracket [0.9243, 0.9276]): the closed loop is below one'
+    bracket [{fig_4_31.optimum_bracket[0]:.4f}, {fig_4_31.optimum_bracket[1]:.4f}]): the closed loop is below one'
   reason: The OCR copy has no plot images; the stated property (closed-loop singular values almost one)
     holds
   check: fig_4_31
@@ -458,7 +465,7 @@
   design: substitute
   design_note: ours at the toolbox's level 1 with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: '‖W₁S‖∞ = 0.992 at level 1: S pushed against W₁⁻¹'
+  measured: '‖W₁S‖∞ = {fig_4_32.weighted_peak:.3f} at level 1: S pushed against W₁⁻¹'
   reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_32
 - id: Fig. 4.33
@@ -484,7 +491,7 @@
   design_note: ours at the toolbox's level 1 with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
   measured: 'perfect recovery: ‖T_c − T_cs‖∞ = 0 (exact, the 2n-state error system) at the toolbox''s level
-    1 (‖T_c‖∞ = 0.993; the state-feedback optimum lies in [0.9243, 0.9268])'
+    1 (‖T_c‖∞ = 0.993; the state-feedback optimum lies in [{fig_4_34.optimum_bracket[0]:.4f}, {fig_4_34.optimum_bracket[1]:.4f}])'
   reason: The OCR copy has no plot images; the stated property (identical curves) holds
   check: fig_4_34
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
@@ -497,7 +504,7 @@
   design: substitute
   design_note: ours at the toolbox's level 1 with W₁ at γ = 1.5 on the toolbox's model; the printed gains are in the toolbox's
     augmented realization, which Appendix B has mostly lost
-  measured: ‖W₁S‖∞ = 0.993 at level 1
+  measured: ‖W₁S‖∞ = {fig_4_35.weighted_peak:.3f} at level 1
   reason: The OCR copy has no plot images; the stated property holds
   check: fig_4_35
   note: the OCR copy lists pages 142–145 for Figs 4.33–4.36 in scrambled order
@@ -560,6 +567,12 @@
   check: table_4_3
   compares:
   - section_4_3_hydraulic:table_4_3_CK
+  fit: γ = 0.999994 is read from C_K(5), the entry of K_c = C_K's largest magnitude; the factor 1 is
+    the one chosen on the 4.3 H∞/CLTR K_c row. The four other C_K entries pass only on the
+    rounding-spread clause (within the spread that Table 4.2's rounding causes), not at printed
+    precision
+  fit_parameters: 1
+  remaining: 4
 - id: 4.2 K_c
   kind: number
   title: LQR gain K_c = [.2659 .1018 .4077 .0530]
@@ -574,6 +587,9 @@
   check: ch4_mass_spring_puzzle
   printed: section_4_2_double_mass_spring:Kc
   computed: Kc
+  fit: ρ = 800 is read from this gain (a continuous fit gives 800.19); the discrete example's K_c, another printed number, is reproduced with the same ρ
+  fit_parameters: 1
+  remaining: 3
 - id: 4.2 K_f
   kind: number
   title: KBF gain K_f = [9.9920e8 3.1735e6 5.0386e3 4.000]ᵀ
@@ -695,6 +711,10 @@
   check: ch4_hydraulic_cltr_puzzle
   printed: section_4_3_hydraulic:cltr_Kc
   computed: printed_gain
+  fit: γ = 0.999894 is read from this gain's largest entry (4.5005·10⁸), and the factor 1 of K_c = (1/ε)B_HᵀX
+    (the printed (2.6.2-2) has ½) is chosen by the direction of the other four entries
+  fit_parameters: 2
+  remaining: 4
 - id: 4.3 H∞/CLTR K_f
   kind: number
   title: K_f = B₁ = [0 0 1 0 0]ᵀ

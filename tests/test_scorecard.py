@@ -16,6 +16,7 @@ from cltr.thesis.scorecard import (
     STATUSES,
     circular_corrections,
     counts,
+    fits,
     load_scorecard,
     markdown_table,
     overview_html,
@@ -60,7 +61,13 @@ def test_malformed_entries_are_refused(tmp_path, monkeypatch):
             (figure, dict(status="reproduced"), "a figure is"),
             (figure, dict(design=None), "thesis's design or a substitute"),
             (number, dict(printed="section_4_3_hydraulic:lqg_Kf", computed=None), "together"),
-            (number, dict(check="no such figure"), "not a known figure")):
+            (number, dict(check="no such figure"), "not a known figure"),
+            # Issue 26: Figs 4.20–4.22 quoted an older design's numbers, typed in.
+            (next(item for item in raw if item["id"] == "Fig. 4.21"),
+             dict(measured="‖W₁S‖∞ = 0.504 at level 0.595"), r"types in \['0.504', '0.595'\]"),
+            (number, dict(measured="{fig_4_20.no_such_array:.3f}"), "names no stored value"),
+            (number, dict(fit="γ read off the gain", fit_parameters=1, remaining=None),
+             "printed entries that remain as the test")):
         broken = [dict(base, **change), *[item for item in raw if item is not base]]
         (tmp_path / "scorecard.yaml").write_text(yaml.safe_dump(broken, allow_unicode=True))
         monkeypatch.setenv("CLTR_DATA", str(tmp_path))
@@ -126,5 +133,23 @@ def test_the_intro_states_the_current_counts():
     for words in (f"Of its {len(entries)} entries", f"{tally['reproduced']} printed results",
                   f"{tally['input']} are **inputs**", f"{tally['by construction']} hold",
                   f"{tally['properties hold']} figures", f"{thesis_designs} of them",
-                  f"{tally['deviates']} **deviate**"):
+                  f"{tally['deviates']} **deviate**", f"{len(fits(entries))} of them are fits"):
         assert re.search(re.escape(words), text), words
+    remaining = sorted({e.remaining for e in fits(entries)})
+    assert f"leave {' or '.join(map(str, remaining))} printed entries as the test" in text
+
+
+def test_quoted_numbers_are_the_stored_reference_values():
+    """Issue 26: a scorecard text's numbers about our designs come from the reference data."""
+    from cltr.thesis.reference import load_reference
+    from cltr.thesis.scorecard import QUOTE, QUOTING
+
+    raw = {item["id"]: item for item in yaml.safe_load((data_dir() / "scorecard.yaml").read_text())}
+    entries = {entry.id: entry for entry in load_scorecard()}
+    for name in QUOTING:
+        quotes = QUOTE.findall(raw[name]["measured"])
+        assert quotes, name                               # every such entry quotes its data
+        assert "{" not in entries[name].measured          # and every quote is filled
+    level = float(load_reference("fig_4_20")["level"][0])
+    for name in ("Fig. 4.20", "Fig. 4.21", "Fig. 4.22"):  # the thesis's own design's level
+        assert f"{level:.6f}" in entries[name].measured + entries[name].design_note

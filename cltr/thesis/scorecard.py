@@ -10,14 +10,22 @@ array of that figure that must round to it. :func:`verify` runs both checks,
 so a number that stops reproducing fails the tests. :func:`circular_corrections`
 finds transcription corrections whose only evidence is the number a
 reproduced entry is then compared with.
+
+A number a text states about our own computation is not typed in: it is quoted
+from the reference data as ``{fig_4_21.weighted_peak:.4f}`` (figure, array, an
+optional ``[index]`` and a format), filled in when the scorecard is loaded
+(:func:`quoted`), so that a text cannot go on quoting an older design. The
+figure entries whose designs come from a search (:data:`QUOTING`) must quote
+every such number.
 """
 
 from __future__ import annotations
 
 import argparse
 import html
+import re
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import yaml
 
@@ -25,10 +33,10 @@ from cltr.errors import CLTRError
 from cltr.thesis.data_paths import data_dir
 from cltr.thesis.figure_data import FigureData
 from cltr.thesis.printed import PrintedAgreement, compare_printed, printed, printed_file
-from cltr.thesis.reference import FIGURES, check_reference
+from cltr.thesis.reference import FIGURES, check_reference, load_reference
 
 __all__ = ["CAUSES", "EVIDENCE_KINDS", "STATUSES", "ScorecardEntry", "circular_corrections",
-           "counts", "details_html", "load_scorecard", "markdown_table", "overview_html",
+           "counts", "details_html", "fits", "load_scorecard", "markdown_table", "overview_html",
            "verify"]
 
 #: The status words and what each says was checked.
@@ -54,6 +62,47 @@ CAUSES = ("damaged beyond recovery", "inconsistent with another printed number",
 EVIDENCE_KINDS = ("external source", "another printed number", "structural identity",
                   "dimensions", "fitted to")
 DESIGNS = ("thesis", "substitute")
+#: A number quoted from the reference data: {figure.array}, {figure.array[k]}, with an
+#: optional format of the form :.4f (digits and one of e, f, g).
+QUOTE = re.compile(r"\{(?P<figure>[a-z0-9_]+)\.(?P<array>[A-Za-z0-9_]+)"
+                   r"(?:\[(?P<index>\d+)\])?(?::(?P<spec>\.\d+[efg]))?\}")
+#: A bare decimal number in a text; one of three or more significant digits is a
+#: measurement (parameters such as T = 0.01 s or γ = 1.5 have fewer).
+BARE_NUMBER = re.compile(r"(?<![\w.])\d+\.\d+(?![\w.])")
+#: Figure entries whose texts must quote every number they state with two or more
+#: decimals (their designs sit at searched levels, which move when the search does).
+QUOTING = ("Fig. 4.18", "Fig. 4.19", "Fig. 4.20", "Fig. 4.21", "Fig. 4.22", "Fig. 4.23",
+           "Fig. 4.24", "Fig. 4.25", "Fig. 4.32", "Fig. 4.35")
+#: The text fields of an entry in which quotes are filled in.
+_TEXTS = ("measured", "reason", "note", "design_note", "recipe", "fit")
+
+
+def quoted(text: str | None, where: str = "scorecard") -> str | None:
+    """``text`` with every quote {figure.array[k]:spec} replaced by that stored value.
+
+    Raises
+    ------
+    CLTRError
+        If a quote names a figure or an array that has no reference data.
+
+    Examples
+    --------
+    >>> quoted("level {fig_4_20.level:.4f}")
+    'level 0.9999'
+    """
+    if text is None:
+        return None
+
+    def value(match: re.Match[str]) -> str:
+        figure, array = match["figure"], match["array"]
+        try:
+            values = load_reference(figure)[array]
+            number = float(values[int(match["index"] or 0)])
+        except (KeyError, IndexError, FileNotFoundError, OSError) as exc:
+            raise CLTRError(f"{where}: the quote {match[0]} names no stored value ({exc})") from exc
+        return format(number, match["spec"] or ".6g")
+
+    return QUOTE.sub(value, text)
 
 
 @dataclass(frozen=True)
@@ -78,6 +127,21 @@ class ScorecardEntry:
     recipe: str | None = None
     cause: str | None = None
     compares: list[str] | None = None
+    #: For a reproduced entry that reads parameters off the printed numbers it then
+    #: reproduces: what was read from what, how many parameters, and how many printed
+    #: entries remain as the test.
+    fit: str | None = None
+    fit_parameters: int | None = None
+    remaining: int | None = None
+
+    @property
+    def status_text(self) -> str:
+        """The status as shown: a fitted reproduction says so, with what remains as its test."""
+        if self.fit is None:
+            return self.status
+        words = {1: "one", 2: "two", 3: "three"}.get(self.fit_parameters, str(self.fit_parameters))
+        return (f"{self.status} (a {words}-parameter fit; {self.remaining} printed entries remain "
+                "as the test)")
 
     def printed_agreement(self, data: FigureData | None = None) -> PrintedAgreement | None:
         """How the computed array compares with the printed value (None if no printed value).
@@ -112,6 +176,18 @@ def _validate(entry: ScorecardEntry) -> None:
     if entry.kind == "figure" and (entry.design not in DESIGNS or not entry.design_note):
         raise CLTRError(f"{entry.id}: a figure says whether it draws the thesis's design or a "
                         "substitute (design, design_note)")
+    if entry.fit is not None and not (entry.status == "reproduced" and entry.fit_parameters
+                                      and entry.remaining and entry.remaining > 0):
+        raise CLTRError(f"{entry.id}: a fit is a reproduced entry that gives its fit_parameters "
+                        "and the printed entries that remain as the test")
+    if entry.id in QUOTING:
+        for name in ("measured", "design_note"):
+            bare = [number for number in BARE_NUMBER.findall(QUOTE.sub("", getattr(entry, name)
+                                                                         or ""))
+                    if len(number.replace(".", "").lstrip("0")) >= 3]
+            if bare:
+                raise CLTRError(f"{entry.id}: {name} types in {bare}; quote them from the "
+                                "reference data ({figure.array:.4f})")
 
 
 def load_scorecard() -> list[ScorecardEntry]:
@@ -138,7 +214,8 @@ def load_scorecard() -> list[ScorecardEntry]:
             raise CLTRError(f"{entry.id}: listed twice in the scorecard")
         seen.add(entry.id)
         _validate(entry)
-    return entries
+    return [replace(entry, **{name: quoted(getattr(entry, name), entry.id) for name in _TEXTS})
+            for entry in entries]
 
 
 def circular_corrections(entries: list[ScorecardEntry]) -> list[str]:
@@ -180,6 +257,11 @@ def circular_corrections(entries: list[ScorecardEntry]) -> list[str]:
     return problems
 
 
+def fits(entries: list[ScorecardEntry]) -> list[ScorecardEntry]:
+    """The reproduced entries that are fits to the printed numbers they reproduce."""
+    return [entry for entry in entries if entry.fit is not None]
+
+
 def counts(entries: list[ScorecardEntry]) -> dict[str, int]:
     """Number of entries per status, in the order of ``STATUSES``."""
     tally = Counter(entry.status for entry in entries)
@@ -214,7 +296,7 @@ def markdown_table(entries: list[ScorecardEntry]) -> str:
     lines = ["| item | status | design | measured |", "|---|---|---|---|"]
     for e in entries:
         design = e.design or ""
-        lines.append(f"| {e.id} | {e.status} | {design} | {_short(e)} |")
+        lines.append(f"| {e.id} | {e.status_text} | {design} | {_short(e)} |")
     return "\n".join(lines)
 
 
@@ -279,10 +361,12 @@ def details_html(entries: list[ScorecardEntry]) -> str:
         parts.append(f"<h3>{html.escape(example)}</h3>")
         for e in (x for x in entries if _example(x) == example):
             tag = e.cause or e.design or ""
-            summary = f"<b>{html.escape(e.id)}</b> {html.escape(e.title)} — {html.escape(e.status)}"
+            summary = (f"<b>{html.escape(e.id)}</b> {html.escape(e.title)} — "
+                       f"{html.escape(e.status_text)}")
             if tag:
                 summary += f" ({html.escape(tag)})"
-            rows = [("measured", e.measured), ("recipe", e.recipe), ("design", e.design_note),
+            rows = [("measured", e.measured), ("recipe", e.recipe), ("fitted", e.fit),
+                    ("design", e.design_note),
                     ("why", e.reason), ("note", e.note),
                     ("checked by", f"reference figure <code>{e.check}</code>" if e.check else None)]
             body = "".join(f"<dt>{label}</dt><dd>{_cell(label, value)}</dd>"
