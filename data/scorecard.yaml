@@ -688,9 +688,11 @@
   example: hydraulic actuator, H∞
   issue: 5
   status: deviates
-  measured: at γ = 2 the optimum is proved to lie in [0.61570, 0.61575] for DGKF (W_KS = 10⁻³) and in
-    [0.59480, 0.59491] for H∞/CLTR (the ε ≥ 10⁻¹² family of (2.6.2-1)), both < 1; Table 4.2, from which
-    both printed H∞/CLTR gains are reproduced, is built with γ = 4.8
+  measured: at γ = 2 the optimum is proved to lie in [{ch4_hydraulic_comparison.hinf_optimum_bracket[0]:.5f},
+    {ch4_hydraulic_comparison.hinf_optimum_bracket[1]:.5f}] for DGKF (W_KS = 10⁻³) and in
+    [{ch4_hydraulic_comparison.cltr_optimum_bracket[0]:.5f}, {ch4_hydraulic_comparison.cltr_optimum_bracket[1]:.5f}]
+    for H∞/CLTR (the ε ≥ 10⁻¹² family of (2.6.2-1), in the thesis's coordinates), both < 1; Table 4.2,
+    from which both printed H∞/CLTR gains are reproduced, is built with γ = 4.8
   cause: inconsistent with another printed number
   reason: the text's γ = 2.0 and the γ of Table 4.2 disagree; the gains follow the table
 - id: 4.3 H∞/CLTR K_c
@@ -962,8 +964,11 @@
   example: large space structure, H∞
   issue: 6
   status: deviates
-  measured: the optimal level reaches one at a γ proved to lie in [1.8442, 1.8663] (DGKF) and [1.8482,
-    1.8558] (H∞/CLTR state feedback); at γ = 1.5 the DGKF optimum lies in [0.9243, 0.9276]
+  measured: the optimal level reaches one at a γ proved to lie in
+    [{ch4_lss_comparison.hinf_optimal_weight_scale_bracket[0]:.4f}, {ch4_lss_comparison.hinf_optimal_weight_scale_bracket[1]:.4f}]
+    (DGKF) and [{ch4_lss_comparison.cltr_optimal_weight_scale_bracket[0]:.4f}, {ch4_lss_comparison.cltr_optimal_weight_scale_bracket[1]:.4f}]
+    (H∞/CLTR state feedback); at γ = 1.5 the DGKF optimum lies in [{fig_4_31.optimum_bracket[0]:.4f},
+    {fig_4_31.optimum_bracket[1]:.4f}]
   cause: different run
   reason: 'the toolbox demo josedemo.m stops at the same value with the words "a new Gam of 1.5 can push
     the H-Inf cost function close to its limit": 1.5 is the demo''s choice, not the optimum'
