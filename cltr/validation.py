@@ -44,7 +44,7 @@ SystemLike = ct.StateSpace | ct.TransferFunction | Sequence[ArrayLike] | float |
 
 #: Relative threshold under which a PBH singular value counts as zero.
 PBH_RTOL = 1e-9
-#: The largest entry magnitude accepted: its square, and products of two such, are finite.
+#: The largest entry magnitude accepted (its square, and products of two such, are finite).
 MAX_ENTRY = 1e150
 
 

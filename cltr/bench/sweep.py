@@ -190,7 +190,7 @@ def run_problem(P: GeneralizedPlant) -> dict:
 
 
 #: Relative margin by which a lower bound must exceed a level reached (or a level reached
-#: the reported γ) to count as a contradiction: the exact norms are computed to 1e-10.
+#: the reported γ) to count as a contradiction, the exact norms being computed to 1e-10.
 CONTRADICTION_RTOL = 1e-9
 
 

@@ -35,9 +35,9 @@ from cltr.thesis.figure_data import FigureData
 from cltr.thesis.printed import PrintedAgreement, compare_printed, printed, printed_file
 from cltr.thesis.reference import FIGURES, check_reference, load_reference
 
-__all__ = ["CAUSES", "EVIDENCE_KINDS", "STATUSES", "ScorecardEntry", "circular_corrections",
-           "counts", "details_html", "fits", "load_scorecard", "markdown_table", "overview_html",
-           "verify"]
+__all__ = ["CAUSES", "EVIDENCE_KINDS", "QUOTE", "QUOTING", "STATUSES", "ScorecardEntry",
+           "circular_corrections", "counts", "details_html", "fits", "load_scorecard",
+           "markdown_table", "overview_html", "quoted", "verify"]
 
 #: The status words and what each says was checked.
 STATUSES: dict[str, str] = {
@@ -62,8 +62,8 @@ CAUSES = ("damaged beyond recovery", "inconsistent with another printed number",
 EVIDENCE_KINDS = ("external source", "another printed number", "structural identity",
                   "dimensions", "fitted to")
 DESIGNS = ("thesis", "substitute")
-#: A number quoted from the reference data: {figure.array}, {figure.array[k]}, with an
-#: optional format of the form :.4f (digits and one of e, f, g).
+#: The pattern of a number quoted from the reference data, ``{figure.array}`` or
+#: ``{figure.array[k]}``, with an optional format such as ``:.4f`` (digits and e, f or g).
 QUOTE = re.compile(r"\{(?P<figure>[a-z0-9_]+)\.(?P<array>[A-Za-z0-9_]+)"
                    r"(?:\[(?P<index>\d+)\])?(?::(?P<spec>\.\d+[efg]))?\}")
 #: A bare decimal number in a text; one of three or more significant digits is a
@@ -128,8 +128,8 @@ class ScorecardEntry:
     cause: str | None = None
     compares: list[str] | None = None
     #: For a reproduced entry that reads parameters off the printed numbers it then
-    #: reproduces: what was read from what, how many parameters, and how many printed
-    #: entries remain as the test.
+    #: reproduces, what was read from what (with ``fit_parameters``, how many, and
+    #: ``remaining``, how many printed entries remain as the test).
     fit: str | None = None
     fit_parameters: int | None = None
     remaining: int | None = None
