@@ -911,15 +911,31 @@
   kind: number
   title: K_c = 10⁴[2.96 −3.10 1.119 .099 −.095 .002]
   example: hydraulic actuator, discrete H∞/CLTR
-  issue: 6
-  status: deviates
-  measured: on Table 4.4's plant (corrected) the printed K_c gives an unstable A − B₂K_c (largest real
-    part +124); with the sign of its fourth entry (.099) flipped it is stabilizing but reaches ‖T_cs‖∞
-    = 4.45, not a level-1 design
-  cause: inconsistent with another printed number
-  reason: the printed gain and the printed Table 4.4 do not belong together; the lost digits cannot be
-    told
+  issue: 26
+  status: reproduced
+  measured: 'the thesis''s step 1 on the corrected Table 4.4 at the toolbox level γ = 1 gives
+    K_c = [{table_4_4.small_eps_Kc[0]:.5g} {table_4_4.small_eps_Kc[1]:.5g} {table_4_4.small_eps_Kc[2]:.5g}
+    {table_4_4.small_eps_Kc[3]:.4g} {table_4_4.small_eps_Kc[4]:.4g} {table_4_4.small_eps_Kc[5]:.4g}],
+    stabilizing (largest real part {table_4_4.small_eps_Kc_closed_loop_max_real:.2f}); each entry''s
+    excess over the print ({table_4_4.small_eps_Kc_excess[0]:.2f}, {table_4_4.small_eps_Kc_excess[1]:.2f},
+    {table_4_4.small_eps_Kc_excess[2]:.2f}, {table_4_4.small_eps_Kc_excess[3]:.2f},
+    {table_4_4.small_eps_Kc_excess[4]:.2f}, {table_4_4.small_eps_Kc_excess[5]:.2f} half units, signed) lies
+    inside the 5th–95th percentile spread that Table 4.4''s rounding causes, the standard of Table 4.3;
+    the printed gain''s instability (largest real part +{table_4_4.printed_Kc_closed_loop_max_real:.0f}) is
+    what rounding does: our stabilizing gain rounded to the printed digits gives
+    +{table_4_4.rounded_Kc_closed_loop_max_real:.1f}'
+  recipe: 'Table 4.4 as corrected (A(4,1), A(5,5); see data/thesis), (2.6.2-1) and (2.6.2-2) as printed
+    with Q = I at the toolbox level γ = 1, ε in its small-ε limit (10⁻⁸; from there to 10⁻¹⁰ no entry
+    moves by more than 1.1·10⁻⁶ of itself), solved in the plant''s own coordinates. Step (4)''s decade rule, the largest ε with X > 0,
+    picks ε = {table_4_4.step4_eps:.0e} and a gain {table_4_4.step4_gain_ratio:.2f} times larger: the
+    printed gain is the small-ε limit, not that rule''s'
+  reason: 'an earlier pass called the printed gain inconsistent with Table 4.4 because it destabilizes the
+    plant; the gain the thesis''s own formulas give is stabilizing and agrees within the table''s
+    rounding, and the closed loop is so sensitive to K_c(1) that rounding it to three digits destabilizes
+    it'
   check: table_4_4
+  compares:
+  - section_4_4_discrete_hydraulic:Kc
 - id: 4.4 K_f = B₁
   kind: number
   title: K_f = [−2.47 −.67 2.12 .127 −.095 −.002]ᵀ

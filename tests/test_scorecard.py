@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -153,3 +154,19 @@ def test_quoted_numbers_are_the_stored_reference_values():
     level = float(load_reference("fig_4_20")["level"][0])
     for name in ("Fig. 4.20", "Fig. 4.21", "Fig. 4.22"):  # the thesis's own design's level
         assert f"{level:.6f}" in entries[name].measured + entries[name].design_note
+
+
+def test_4_4_Kc_is_the_small_eps_limit_within_table_4_4s_rounding():
+    """Issue 26: the printed 4.4 K_c, called inconsistent with Table 4.4, is the thesis's own
+    step 1 in its small-ε limit, within the spread Table 4.4's rounding causes."""
+    from cltr.thesis.discrete_hydraulic import table_4_4
+
+    a = table_4_4().arrays
+    low, high = a["small_eps_Kc_excess_spread"]
+    assert np.all((low <= a["small_eps_Kc_excess"]) & (a["small_eps_Kc_excess"] <= high))
+    assert a["small_eps_Kc_closed_loop_max_real"][0] < 0         # ours stabilizes
+    assert a["rounded_Kc_closed_loop_max_real"][0] > 0           # rounded to print, it does not
+    assert a["printed_Kc_closed_loop_max_real"][0] > 0
+    assert a["step4_eps"][0] == 1e-2 and a["step4_gain_ratio"][0] > 2.5
+    entry = next(e for e in load_scorecard() if e.id == "4.4 K_c")
+    assert entry.status == "reproduced" and "small-ε limit" in entry.recipe

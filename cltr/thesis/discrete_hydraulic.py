@@ -24,6 +24,7 @@ from cltr.discrete import DiscreteHinfCLTR, hinf_cltr_discrete
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.lti import frequency_response, loop_sensitivities, singular_values
 from cltr.norms import hinf_norm
+from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
 from cltr.thesis.design_levels import design_level
 from cltr.thesis.figure_data import FigureData, floats, proved_bracket, root_arrays
 from cltr.thesis.hydraulic_actuator import GAMMA_TOL, HYDRAULIC_GAMMA
@@ -35,11 +36,24 @@ from cltr.thesis.plants import (
 )
 from cltr.thesis.printed import compare_printed, printed
 
-__all__ = ["DISCRETE_HYDRAULIC_PERIOD", "FIGURES", "discrete_hydraulic_actuator",
-           "discrete_hydraulic_design", "implied_sampling_period", "optimum_bracket", "table_4_4",
-           "table_4_5",
-           "text_weights_w_plane_plant", "thesis_table_4_4_plant", "thesis_table_4_5_controller",
-           "w_plane_plant"]
+__all__ = [
+    "DISCRETE_HYDRAULIC_PERIOD",
+    "FIGURES",
+    "ROUNDING_TRIALS",
+    "SMALL_EPS",
+    "TABLE_4_4_KEYS",
+    "discrete_hydraulic_actuator",
+    "discrete_hydraulic_design",
+    "implied_sampling_period",
+    "optimum_bracket",
+    "small_eps_gain",
+    "table_4_4",
+    "table_4_5",
+    "text_weights_w_plane_plant",
+    "thesis_table_4_4_plant",
+    "thesis_table_4_5_controller",
+    "w_plane_plant",
+]
 
 SOURCE = "section_4_4_discrete_hydraulic"
 #: The sampling period in s, 0.01 s as in the toolbox's digital actuator demo ``actdemo.m``
@@ -153,16 +167,58 @@ def thesis_table_4_4_plant(as_printed: bool = False) -> GeneralizedPlant:
     ``as_printed`` undoes the two sign corrections of A (A(4,1), A(5,5)) to show
     what the identities of :func:`table_4_4` say about the table as the OCR reads it.
     """
-    D = printed(SOURCE, "table_4_4_D").values
-    A = printed(SOURCE, "table_4_4_A").values.copy()
+    tables = {key: printed(SOURCE, f"table_4_4_{key}").values.copy() for key in TABLE_4_4_KEYS}
     if as_printed:
+        A = tables["A"]
         A[3, 0], A[4, 4] = -A[3, 0], -A[4, 4]
-    return GeneralizedPlant(A=A,
-                            B1=printed(SOURCE, "table_4_4_B1").values[:, None],
-                            B2=printed(SOURCE, "table_4_4_B2").values[:, None],
-                            C1=printed(SOURCE, "table_4_4_C1").values,
-                            C2=printed(SOURCE, "table_4_4_C2").values[None, :],
-                            D11=D[:2, :1], D12=D[:2, 1:], D21=D[2:, :1], D22=D[2:, 1:])
+    return _table_4_4_plant(tables)
+
+
+#: The blocks of Table 4.4 as ``data/thesis/`` keys ``table_4_4_<key>``.
+TABLE_4_4_KEYS = ("A", "B1", "B2", "C1", "C2", "D")
+
+
+def _table_4_4_plant(tables: dict[str, np.ndarray]) -> GeneralizedPlant:
+    """The generalized plant of Table 4.4's blocks (A, B1, B2, C1, C2 and the 3 × 2 D)."""
+    D = tables["D"]
+    return GeneralizedPlant(A=tables["A"], B1=tables["B1"].reshape(-1, 1),
+                            B2=tables["B2"].reshape(-1, 1), C1=tables["C1"],
+                            C2=tables["C2"].reshape(1, -1), D11=D[:2, :1], D12=D[:2, 1:],
+                            D21=D[2:, :1], D22=D[2:, 1:])
+
+
+#: ε of the small-ε limit of (2.6.2-1)/(2.6.2-2) on Table 4.4 at γ = 1 (from there to
+#: ε = 10⁻¹⁰ no entry of the gain moves by more than 1.1·10⁻⁶ of itself).
+SMALL_EPS = 1e-8
+#: How many plants moved within Table 4.4's rounding measure the spread of the gain.
+ROUNDING_TRIALS = 40
+
+
+def small_eps_gain(plant: GeneralizedPlant) -> np.ndarray:
+    """K_c of (2.6.2-2) as printed, at the toolbox level γ = 1, Q = I, ε = ``SMALL_EPS``."""
+    gain, _ = solve_at(plant, zhou_khargonekar_data(plant, 1.0), SMALL_EPS, np.eye(plant.n))
+    return gain.ravel()
+
+
+def _rounding_spread_of_gain(Kc: object) -> np.ndarray:
+    """The 5th and 95th percentiles of the small-ε gain's excess over Table 4.4's rounding.
+
+    The excess is signed, per entry, in half units of the printed K_c, on
+    ``ROUNDING_TRIALS`` plants whose nonzero Table 4.4 entries (as corrected) are
+    moved uniformly within their half units (seed 0).
+    """
+    rng = np.random.default_rng(0)
+    tables = {key: printed(SOURCE, f"table_4_4_{key}") for key in TABLE_4_4_KEYS}
+    excess = []
+    for _ in range(ROUNDING_TRIALS):
+        moved = {}
+        for key, table in tables.items():
+            shape = np.shape(table.text)
+            values = table.values.reshape(shape)
+            step = table.half_units.reshape(shape) * rng.uniform(-1.0, 1.0, shape)
+            moved[key] = values + step * (values != 0)
+        excess.append((small_eps_gain(_table_4_4_plant(moved)) - Kc.values) / Kc.half_units)
+    return np.percentile(np.array(excess), [5.0, 95.0], axis=0)
 
 
 def thesis_table_4_5_controller() -> ct.StateSpace:
@@ -189,7 +245,18 @@ def table_4_4() -> FigureData:
       inside its half unit — that block is ill-conditioned in the printed digits;
     - the printed K_c on the corrected plant: the largest real part of
       A − B₂K_c's eigenvalues, and the same with the sign of its fourth entry
-      (.099) flipped, with the level it then reaches.
+      (.099) flipped, with the level it then reaches;
+    - ``small_eps_Kc``: the thesis's own step 1 on the corrected table, (2.6.2-1) and
+      (2.6.2-2) as printed at the toolbox level γ = 1 with Q = I, ε in its small-ε
+      limit (:func:`small_eps_gain`); ``small_eps_Kc_excess`` its signed difference
+      from the printed K_c in half units of the printed digit, and
+      ``small_eps_Kc_excess_spread`` the 5th and 95th percentiles of that excess on
+      ``ROUNDING_TRIALS`` plants whose nonzero Table 4.4 entries are moved within
+      their half units;
+      ``small_eps_Kc_closed_loop_max_real`` and, for the gain rounded to the printed
+      digits, ``rounded_Kc_closed_loop_max_real``;
+    - ``step4_eps`` and ``step4_gain_ratio``: the ε step (4)'s decade rule picks
+      (the largest of 1, 10⁻¹, … with X > 0) and ‖K_c‖ there over the small-ε gain's.
     """
     ours = w_plane_plant()
     thesis = thesis_table_4_4_plant()
@@ -202,6 +269,13 @@ def table_4_4() -> FigureData:
     targets = np.concatenate([z_to_w(discrete_hydraulic_actuator(),
                                      DISCRETE_HYDRAULIC_PERIOD / 2.0).poles(),
                               [-1.0, -1.0, -300.0]])
+    Kc_printed = printed(SOURCE, "Kc")
+    limit = small_eps_gain(thesis)
+    rounded = np.round(limit / (2.0 * Kc_printed.half_units)) * 2.0 * Kc_printed.half_units
+    step4 = hinf_state_feedback(thesis, 1.0, balance=False)
+
+    def max_real(gain: np.ndarray) -> np.ndarray:
+        return floats(np.max(np.linalg.eigvals(thesis.A - thesis.B2 @ gain.reshape(1, -1)).real))
     arrays = {"order": floats([ours.n, thesis.n]),
               "D": ours.ss.D, "printed_D": thesis.ss.D,
               "block_errors": floats([_block_error(thesis, ours, block) for block in BLOCKS]),
@@ -220,6 +294,13 @@ def table_4_4() -> FigureData:
                   thesis.A - thesis.B2 @ flipped).real)),
               "flipped_Kc_level": floats(hinf_norm(thesis.state_feedback_closed_loop(
                   flipped)).norm),
+              "small_eps_Kc": limit,
+              "small_eps_Kc_excess": (limit - Kc_printed.values) / Kc_printed.half_units,
+              "small_eps_Kc_excess_spread": _rounding_spread_of_gain(Kc_printed),
+              "small_eps_Kc_closed_loop_max_real": max_real(limit),
+              "rounded_Kc_closed_loop_max_real": max_real(rounded),
+              "step4_eps": floats(step4.eps),
+              "step4_gain_ratio": floats(np.linalg.norm(step4.Kc) / np.linalg.norm(limit)),
               "Kf": discrete_hydraulic_design().w_plane.Kf.ravel(),
               "Kc_norm": floats(np.linalg.norm(discrete_hydraulic_design().w_plane.Kc))}
     # W₁ = Gam(1 + s/30)²/(0.01(1 + s)²) puts a double pole at w = −1: round-off splits it
