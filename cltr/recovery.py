@@ -257,10 +257,10 @@ def reached_level(closed: ct.StateSpace, target: ct.StateSpace, error: float) ->
     n-state T_cs rather than on the 2n-state loop, whose realization carries
     the compensator's gains; otherwise on the loop.
     """
-    return hinf_norm(level_system(closed, target, error)).norm
+    return hinf_norm(_level_system(closed, target, error)).norm
 
 
-def level_system(closed: ct.StateSpace, target: ct.StateSpace, error: float) -> ct.StateSpace:
+def _level_system(closed: ct.StateSpace, target: ct.StateSpace, error: float) -> ct.StateSpace:
     """The realization :func:`reached_level` takes the norm on: T_cs if the error is 0, else T_c."""
     return target if error == 0.0 else closed
 
@@ -335,7 +335,7 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
                               observer_margin=observer_margin, balance=balance, display=display)
     notes = recovery_cautions(design.recovery, design.gamma, design.closed_loop_norm,
                               design.recovery_error)
-    measured = level_system(design.closed_loop, design.state_feedback_loop, design.recovery_error)
+    measured = _level_system(design.closed_loop, design.state_feedback_loop, design.recovery_error)
     notes += level_cautions(design.gamma, design.closed_loop_norm, P.closed_loop_peak(
         design.controller, hinf_norm(measured).peak_frequency))
     return replace(design, warnings=design.warnings + notes)

@@ -800,11 +800,16 @@
   example: hydraulic actuator, discrete H∞/CLTR
   issue: 6
   status: deviates
-  measured: D_K 43.80 against the printed 18.747; the printed A_K has eigenvalues −0.73 ± 62j, 1.065,
-    1.008 (not a usable discrete controller)
+  measured: 'D_K of the recovered 4.4 design (the reproduced small-ε K_c on Table 4.4 with K_f = B₁, mapped
+    w → z) is {table_4_5.recovered_D:.3f}, and Table 4.4''s rounding moves it only within
+    [{table_4_5.recovered_D_spread[0]:.2f}, {table_4_5.recovered_D_spread[1]:.2f}], against the printed
+    {table_4_5.printed_D:.3f} (our substitute design at its own level gives {table_4_5.D:.2f}); the printed
+    A_K has eigenvalues −0.73 ± 62j, 1.065, 1.008 (not a usable discrete controller)'
   cause: damaged beyond recovery
-  reason: at least one entry of the transcribed A_K is damaged beyond recovery; our K(z) has 6 states,
-    as printed, and poles inside the unit circle except the W₁ poles at 0.990
+  reason: at least one entry of the transcribed A_K is damaged beyond recovery, and the printed D_K is
+    12 % above what the recovered design gives, far outside the rounding spread (not yet explained; the
+    OCR damage patterns have not been tried on it); our K(z) has 6 states, as printed, and poles inside the unit circle except the
+    W₁ poles at 0.990
   check: table_4_5
 - id: Appendix B, augmented plant
   kind: table

@@ -170,3 +170,16 @@ def test_4_4_Kc_is_the_small_eps_limit_within_table_4_4s_rounding():
     assert a["step4_eps"][0] == 1e-2 and a["step4_gain_ratio"][0] > 2.5
     entry = next(e for e in load_scorecard() if e.id == "4.4 K_c")
     assert entry.status == "reproduced" and "small-ε limit" in entry.recipe
+
+
+def test_table_4_5_dk_is_compared_with_the_recovered_4_4_design():
+    """Issue 26: D_K was compared with a substitute design's; the recovered 4.4 design's is the
+    comparison, and the printed 18.747 lies outside what Table 4.4's rounding moves it by."""
+    from cltr.thesis.reference import load_reference
+
+    a = load_reference("table_4_5")
+    low, high = a["recovered_D_spread"]
+    assert low <= a["recovered_D"][0] <= high
+    assert not low <= a["printed_D"][0] <= high
+    entry = next(e for e in load_scorecard() if e.id == "Table 4.5")
+    assert f"{a['recovered_D'][0]:.3f}" in entry.measured

@@ -24,6 +24,7 @@ from cltr.discrete import DiscreteHinfCLTR, hinf_cltr_discrete
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.lti import frequency_response, loop_sensitivities, singular_values
 from cltr.norms import hinf_norm
+from cltr.recovery import observer_compensator
 from cltr.state_feedback import hinf_state_feedback, solve_at, zhou_khargonekar_data
 from cltr.thesis.design_levels import design_level
 from cltr.thesis.figure_data import FigureData, floats, proved_bracket, root_arrays
@@ -46,6 +47,7 @@ __all__ = [
     "discrete_hydraulic_design",
     "implied_sampling_period",
     "optimum_bracket",
+    "recovered_controller",
     "small_eps_gain",
     "table_4_4",
     "table_4_5",
@@ -200,16 +202,15 @@ def small_eps_gain(plant: GeneralizedPlant) -> np.ndarray:
     return gain.ravel()
 
 
-def _rounding_spread_of_gain(Kc: object) -> np.ndarray:
-    """The 5th and 95th percentiles of the small-ε gain's excess over Table 4.4's rounding.
+def _rounding_spread(measure: Callable[[GeneralizedPlant], np.ndarray]) -> np.ndarray:
+    """The 5th and 95th percentiles of ``measure`` over Table 4.4's rounding.
 
-    The excess is signed, per entry, in half units of the printed K_c, on
-    ``ROUNDING_TRIALS`` plants whose nonzero Table 4.4 entries (as corrected) are
-    moved uniformly within their half units (seed 0).
+    ``measure`` is evaluated on ``ROUNDING_TRIALS`` plants whose nonzero Table 4.4
+    entries (as corrected) are moved uniformly within their half units (seed 0).
     """
     rng = np.random.default_rng(0)
     tables = {key: printed(SOURCE, f"table_4_4_{key}") for key in TABLE_4_4_KEYS}
-    excess = []
+    samples = []
     for _ in range(ROUNDING_TRIALS):
         moved = {}
         for key, table in tables.items():
@@ -217,8 +218,14 @@ def _rounding_spread_of_gain(Kc: object) -> np.ndarray:
             values = table.values.reshape(shape)
             step = table.half_units.reshape(shape) * rng.uniform(-1.0, 1.0, shape)
             moved[key] = values + step * (values != 0)
-        excess.append((small_eps_gain(_table_4_4_plant(moved)) - Kc.values) / Kc.half_units)
-    return np.percentile(np.array(excess), [5.0, 95.0], axis=0)
+        samples.append(measure(_table_4_4_plant(moved)))
+    return np.percentile(np.array(samples), [5.0, 95.0], axis=0)
+
+
+def recovered_controller(plant: GeneralizedPlant) -> ct.StateSpace:
+    """K(z) of the recovered 4.4 design: the small-ε K_c with K_f = B₁, mapped w → z (α = T/2)."""
+    compensator = observer_compensator(plant, small_eps_gain(plant)[None, :], plant.B1)
+    return w_to_z(compensator, DISCRETE_HYDRAULIC_PERIOD / 2.0)
 
 
 def thesis_table_4_5_controller() -> ct.StateSpace:
@@ -296,7 +303,9 @@ def table_4_4() -> FigureData:
                   flipped)).norm),
               "small_eps_Kc": limit,
               "small_eps_Kc_excess": (limit - Kc_printed.values) / Kc_printed.half_units,
-              "small_eps_Kc_excess_spread": _rounding_spread_of_gain(Kc_printed),
+              "small_eps_Kc_excess_spread": _rounding_spread(
+                  lambda plant: (small_eps_gain(plant) - Kc_printed.values)
+                  / Kc_printed.half_units),
               "small_eps_Kc_closed_loop_max_real": max_real(limit),
               "rounded_Kc_closed_loop_max_real": max_real(rounded),
               "step4_eps": floats(step4.eps),
@@ -341,11 +350,20 @@ def _pole_distance(A: np.ndarray, targets: np.ndarray) -> float:
 
 
 def table_4_5() -> FigureData:
-    """Table 4.5 by invariants: order, D_K, poles and DC gain of our K(z) and the printed one."""
+    """Table 4.5 by invariants: order, D_K, poles and DC gain of our K(z) and the printed one.
+
+    ``D`` is the D_K of our substitute design (:func:`discrete_hydraulic_design`),
+    ``recovered_D`` that of the recovered 4.4 design on Table 4.4 itself
+    (:func:`recovered_controller`), with ``recovered_D_spread``, its 5th and 95th
+    percentiles over Table 4.4's rounding.
+    """
     ours = discrete_hydraulic_design().controller
     thesis = thesis_table_4_5_controller()
     arrays = {"order": floats([ours.nstates, thesis.nstates]),
               "D": ours.D.ravel(), "printed_D": thesis.D.ravel(),
+              "recovered_D": recovered_controller(thesis_table_4_4_plant()).D.ravel(),
+              "recovered_D_spread": _rounding_spread(
+                  lambda plant: recovered_controller(plant).D.ravel()).ravel(),
               **root_arrays("poles", ours.poles()),
               **root_arrays("printed_poles", thesis.poles()),
               "printed_max_pole_modulus": floats(np.max(np.abs(thesis.poles())))}
