@@ -751,17 +751,32 @@
   cause: inconsistent with another printed number
   reason: the printed gains imply L ≈ 28.3/s; 10 rad/s is not consistent with them
   check: ch4_hydraulic_comparison
-- id: 4.3.5 H∞ bandwidths
+- id: 4.3.5 H∞/CLTR bandwidth
   kind: number
-  title: 'both H∞ designs: bandwidth 30 rad/s'
+  title: 'the H∞/CLTR design: bandwidth 30 rad/s'
+  example: hydraulic actuator, comparison
+  issue: 26
+  status: deviates
+  measured: 'the thesis''s own H∞/CLTR design (the reproduced gain on Table 4.2) has a −3 dB bandwidth of
+    {ch4_hydraulic_comparison.thesis_cltr_bandwidth:.1f} rad/s (|T(j30)| = {ch4_hydraulic_comparison.thesis_cltr_T_at_30:.3f}),
+    6 % above the printed 30'
+  cause: not established
+  reason: the thesis's own design comes within 6 % of the printed 30, which is also the specification of
+    section 4.3.1 (W₂⁻¹ crosses 0 dB at 30.12 rad/s); whether the text quotes the specification, reads a
+    plot, or uses another definition of bandwidth is not established
+  check: ch4_hydraulic_comparison
+- id: 4.3.5 H∞ bandwidth
+  kind: number
+  title: 'the H∞ (toolbox) design: bandwidth 30 rad/s'
   example: hydraulic actuator, comparison
   issue: 5
   status: deviates
-  measured: 'the thesis''s H∞/CLTR run (the reproduced gain on Table 4.2): −3 dB bandwidth 31.9 rad/s,
-    |T(j30)| = 0.728; our substitutes at γ = 2: 19.5 (DGKF) and 18.9 rad/s (H∞/CLTR)'
+  measured: 'the toolbox''s H∞ controller is not printed; our DGKF substitute at γ = 2 (W_KS = 10⁻³) has
+    {ch4_hydraulic_comparison.hinf_bandwidth:.1f} rad/s (|T(j30)| = {ch4_hydraulic_comparison.hinf_T_at_30:.3f}),
+    our H∞/CLTR substitute at γ = 2 {ch4_hydraulic_comparison.cltr_bandwidth:.1f} rad/s'
   cause: different run
-  reason: the thesis's own H∞/CLTR design has about the printed 30 rad/s (31.9); the toolbox's H∞ controller
-    is not printed, and our γ = 2 substitutes are slower; 30 rad/s is also where W₂⁻¹ crosses 0 dB
+  reason: the H∞ half of the statement cannot be checked on the thesis's design; our γ = 2 substitutes are
+    slower than the printed 30 rad/s
   check: ch4_hydraulic_comparison
 - id: 4.3.5 compensator order
   kind: number
