@@ -136,7 +136,7 @@ class ScorecardEntry:
 
     @property
     def status_text(self) -> str:
-        """The status as shown, which for a fitted reproduction says so and what remains as its test."""
+        """The status as shown, which for a fitted reproduction says so and names its test."""
         if self.fit is None:
             return self.status
         words = {1: "one", 2: "two", 3: "three"}.get(self.fit_parameters, str(self.fit_parameters))
