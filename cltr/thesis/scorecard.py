@@ -69,8 +69,8 @@ QUOTE = re.compile(r"\{(?P<figure>[a-z0-9_]+)\.(?P<array>[A-Za-z0-9_]+)"
 #: A bare decimal number in a text; one of three or more significant digits is a
 #: measurement (parameters such as T = 0.01 s or γ = 1.5 have fewer).
 BARE_NUMBER = re.compile(r"(?<![\w.])\d+\.\d+(?![\w.])")
-#: Figure entries whose texts must quote every number they state with two or more
-#: decimals (their designs sit at searched levels, which move when the search does).
+#: Figure entries whose texts must quote every number they state with three or more
+#: significant digits (their designs sit at searched levels, which move when the search does).
 QUOTING = ("Fig. 4.18", "Fig. 4.19", "Fig. 4.20", "Fig. 4.21", "Fig. 4.22", "Fig. 4.23",
            "Fig. 4.24", "Fig. 4.25", "Fig. 4.32", "Fig. 4.35")
 #: The text fields of an entry in which quotes are filled in.
