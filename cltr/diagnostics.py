@@ -28,11 +28,14 @@ from __future__ import annotations
 import sys
 import warnings
 from collections.abc import Callable
+from typing import Any
 
+import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
 from cltr.errors import CLTRError
+from cltr.norms import hinf_norm
 
 __all__ = [
     "ApproximateRecoveryWarning",
@@ -83,11 +86,14 @@ class UncertainLevelWarning(CLTRWarning):
 LEVEL_RTOL = 1e-6
 
 
-def level_cautions(gamma: float, reached: float, evaluated: float) -> tuple[str, ...]:
+def level_cautions(P: Any, gamma: float, reached: float, controller: ct.StateSpace,
+                   realization: ct.StateSpace) -> tuple[str, ...]:
     """The warning that the level reached is uncertain, issued and returned (or none).
 
-    ``reached`` is ‖T_zw‖∞ of the loop's realization (exact for that realization),
-    ``evaluated`` the peak of σ̄(T_zw(jω)) closed on the responses of P and K
+    ``reached`` is ‖T_zw‖∞ of ``realization``, the loop (or T_cs) it was computed on,
+    exact for that realization. It is compared with the peak of σ̄(T_zw(jω)) closed
+    on the responses of the generalized plant ``P`` and ``controller``, near the
+    realization's peak frequency
     (:meth:`cltr.generalized.GeneralizedPlant.closed_loop_peak`). With gains of
     10¹¹–10¹⁴ neither keeps every digit; where they differ by more than
     ``LEVEL_RTOL`` the level reached is known to that accuracy only, and γ is said
@@ -95,9 +101,15 @@ def level_cautions(gamma: float, reached: float, evaluated: float) -> tuple[str,
 
     Examples
     --------
-    >>> level_cautions(1.0, 0.5, 0.5)
+    >>> from cltr.generalized import GeneralizedPlant
+    >>> P = GeneralizedPlant(A=[[-1.0]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0]], D12=[[0.0]],
+    ...                      C2=[[1.0]], D21=[[0.0]])
+    >>> K = ct.ss([], [], [], [[-2.0]])
+    >>> loop = P.closed_loop(K)
+    >>> level_cautions(P, 1.0, hinf_norm(loop).norm, K, loop)      # the two agree
     ()
     """
+    evaluated = P.closed_loop_peak(controller, hinf_norm(realization).peak_frequency)
     if not (np.isfinite(reached) and np.isfinite(evaluated)) or abs(evaluated - reached) <= (
             LEVEL_RTOL * max(reached, evaluated)):
         return ()

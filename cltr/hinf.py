@@ -390,8 +390,8 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     search = retried(searched, in_plant_units, tol) if balance else searched()
     search = reconciled(search, search.result.closed_loop_norm)
     design = search.result
-    notes = level_cautions(design.gamma, design.closed_loop_norm, P.closed_loop_peak(
-        design.controller, hinf_norm(design.closed_loop).peak_frequency))
+    notes = level_cautions(P, design.gamma, design.closed_loop_norm, design.controller,
+                           design.closed_loop)
     return replace(design, trials=search.trials, gamma_lower=search.gamma_lower,
                    warnings=design.warnings + notes)
 

@@ -335,9 +335,9 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
                               observer_margin=observer_margin, balance=balance, display=display)
     notes = recovery_cautions(design.recovery, design.gamma, design.closed_loop_norm,
                               design.recovery_error)
-    measured = _level_system(design.closed_loop, design.state_feedback_loop, design.recovery_error)
-    notes += level_cautions(design.gamma, design.closed_loop_norm, P.closed_loop_peak(
-        design.controller, hinf_norm(measured).peak_frequency))
+    notes += level_cautions(P, design.gamma, design.closed_loop_norm, design.controller,
+                            _level_system(design.closed_loop, design.state_feedback_loop,
+                                          design.recovery_error))
     return replace(design, warnings=design.warnings + notes)
 
 

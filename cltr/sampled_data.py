@@ -46,7 +46,7 @@ from scipy.optimize import minimize_scalar
 from cltr.errors import DimensionError, ParameterError, UnstableSystemError
 from cltr.lti import frequency_response
 from cltr.riccati import certified_stable
-from cltr.validation import SystemLike, as_positive, as_statespace, sample_period, unstable_region
+from cltr.validation import SystemLike, as_positive, as_statespace, sample_period
 
 __all__ = ["SampledDataGain", "hold_response", "prewarped_weight", "sampled_data_gain",
            "sinusoid_response"]
@@ -221,11 +221,10 @@ def sampled_data_gain(G: SystemLike, Kz: SystemLike, *, ws: SystemLike,
         if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < least:
             raise ParameterError(f"{name} must be an integer ≥ {least}, got {count!r}")
     loop = ct.feedback(Gz * K, 1)
-    loop_poles = loop.poles()
-    if unstable_region(loop_poles, "discrete").any() or not certified_stable(loop.A, "discrete"):
+    if not certified_stable(loop.A, "discrete"):
         raise UnstableSystemError(
             "the sampled loop is not stable (closed-loop pole of modulus "
-            f"{np.abs(loop_poles).max():.6g}): its gains are unbounded")
+            f"{np.abs(loop.poles()).max():.6g}): its gains are unbounded")
     nyquist = np.pi / T
     omega = np.geomspace(GRID_START * nyquist, nyquist, points)
 

@@ -194,13 +194,6 @@ def run_problem(P: GeneralizedPlant) -> dict:
 CONTRADICTION_RTOL = 1e-9
 
 
-def _reached(row: dict) -> float:
-    """The smallest level any method's controller reached on this problem (inf if none)."""
-    levels = [row[k]["achieved"] for k in ("state_feedback", "dgkf", "peer")
-              if k in row and row[k]["outcome"] == "solved" and np.isfinite(row[k]["achieved"])]
-    return min(levels, default=float("inf"))
-
-
 def summary(rows: Sequence[dict]) -> dict:
     """Counts of each outcome per method, the worst gaps and brackets, and the contradictions.
 
@@ -238,8 +231,7 @@ def summary(rows: Sequence[dict]) -> dict:
                 continue
             own = entry["achieved"] if entry["outcome"] == "solved" else float("inf")
             # DGKF's bound is about output feedback: any output-feedback level refutes it.
-            reached = min(own, _reached({k: v for k, v in row.items() if k != "state_feedback"})
-                          if method == "dgkf" else own)
+            reached = min(own, row.get("best_known", own)) if method == "dgkf" else own
             above += bool(entry["gamma_lower"] > reached * (1 + CONTRADICTION_RTOL))
         stats["lower_bound_above_reached"] = above
         stats["reached_above_reported"] = sum(
