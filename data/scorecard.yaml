@@ -652,15 +652,18 @@
   computed: Kc
 - id: 4.3 LQG K_f
   kind: number
-  title: KBF gain K_f = [1.0e7 4.4325e4 109.0398 .1557]ᵀ
+  title: KBF gain K_f = [1.0e7 ·4325e4 109.0398 .1557]ᵀ (the second entry damaged)
   example: hydraulic actuator, LQG/LTR
-  issue: 5
+  issue: 26
   status: reproduced
-  measured: every digit with q = 10⁷ in the Table 4.1 realization (OCR '.4325e4' corrected to 4.4325e4)
+  measured: the three legible entries to every digit with q = 10⁷ in the Table 4.1 realization; the second,
+    printed ".4325 × 10⁴" with a digit lost, is compared with nothing (the design gives 4.43246e4, which
+    a lost leading 4 would match)
   recipe: Table 4.1's C in the integrator-first realization, R_w = q²BBᵀ with q = 10⁷ (not printed), R_v
     = 1
-  reason: the realization is the one the printed K_c's loop needs (another printed number); the OCR correction
-    of the second entry rests on the printed format (see the transcription)
+  reason: the realization is the one the printed K_c's loop needs (another printed number); the print's
+    format proves that the second entry lost a digit but not which, and only the fit would choose it, so
+    the earlier reading 4.4325e4 is no longer counted (issue 26's circularity rule)
   check: ch4_hydraulic_puzzle
   printed: section_4_3_hydraulic:lqg_Kf
   computed: Kf

@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from cltr import CLTRError
-from cltr.thesis.printed import printed_file
+from cltr.thesis.printed import compare_printed, printed, printed_file
 from cltr.thesis.reference import data_dir
 from cltr.thesis.scorecard import (
     STATUSES,
@@ -112,7 +112,8 @@ def test_a_correction_fitted_to_the_number_it_reproduces_is_found(tmp_path, monk
         problems = circular_corrections(load_scorecard())
     finally:
         printed_file.cache_clear()
-    assert problems == [f"{name}:Ag: its only evidence is a fit"]
+    assert problems == [f"{name}:Ag: no evidence item counts (a fit, an item without uses, or "
+                        "one that does not decide the reading)"]
     raw["values"]["Ag"]["evidence"] = [{"kind": "another printed number", "uses": ["lqg_Kc"],
                                         "detail": "the LQG/LTR gain comes out with it"}]
     (tmp_path / "thesis" / f"{name}.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True))
@@ -123,6 +124,60 @@ def test_a_correction_fitted_to_the_number_it_reproduces_is_found(tmp_path, monk
         printed_file.cache_clear()
     assert problems == [f"{name}:Ag: its only evidence is lqg_Kc, which the scorecard marks "
                         "reproduced"]
+
+
+def test_an_item_that_names_no_uses_or_decides_nothing_counts_for_nothing(tmp_path, monkeypatch):
+    """Issue 26: 4.3 K_f's "4.4325e4" passed only because its format item named no ``uses``;
+    that item proves a digit is lost, not which one."""
+    for name in ("reference", "scorecard.yaml"):
+        (tmp_path / name).symlink_to(data_dir() / name)
+    (tmp_path / "thesis").mkdir()
+    for path in (data_dir() / "thesis").glob("*.yaml"):
+        (tmp_path / "thesis" / path.name).write_text(path.read_text())
+    monkeypatch.setenv("CLTR_DATA", str(tmp_path))
+    name = "section_4_3_hydraulic"
+    raw = yaml.safe_load((data_dir() / "thesis" / f"{name}.yaml").read_text())
+    damaged = raw["values"]["lqg_Kf"]
+    withdrawn = dict(damaged, printed=["1.0e7", "4.4325e4", "109.0398", ".1557"],
+                     correction="read as 4.4325e4")
+    del withdrawn["unread"], withdrawn["damage"]
+    for evidence in (
+            [{"kind": "dimensions", "detail": "0.4325e4 would be written 4.325e3"},
+             {"kind": "fitted to", "detail": "the design gives 4.43246e4", "uses": ["lqg_Kf"]}],
+            [{"kind": "dimensions", "detail": "a digit is lost", "uses": [], "decides": False}]):
+        raw["values"]["lqg_Kf"] = dict(withdrawn, evidence=evidence)
+        (tmp_path / "thesis" / f"{name}.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True))
+        printed_file.cache_clear()
+        try:
+            problems = circular_corrections(load_scorecard())
+        finally:
+            printed_file.cache_clear()
+        assert problems == [f"{name}:lqg_Kf: no evidence item counts (a fit, an item without "
+                            "uses, or one that does not decide the reading)"]
+    # Evidence from another transcription names it as file:key and is checked against it.
+    raw["values"]["lqg_Kf"] = dict(withdrawn, evidence=[
+        {"kind": "another printed number", "detail": "x", "uses": [f"{name}:lqg_Kc"]}])
+    raw["values"]["lqg_Kc"]["correction"] = "none"
+    raw["values"]["lqg_Kc"]["evidence"] = [
+        {"kind": "another printed number", "detail": "y", "uses": [f"{name}:lqg_Kf"]}]
+    (tmp_path / "thesis" / f"{name}.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True))
+    printed_file.cache_clear()
+    try:
+        problems = circular_corrections(load_scorecard())
+    finally:
+        printed_file.cache_clear()
+    assert problems == [f"{name}:lqg_Kc: its only evidence is lqg_Kf, which the scorecard marks "
+                        "reproduced", f"{name}:lqg_Kf: its only evidence is lqg_Kc, which the "
+                        "scorecard marks reproduced"]
+
+
+def test_an_unread_entry_is_compared_with_nothing():
+    Kf = printed("section_4_3_hydraulic", "lqg_Kf")
+    assert np.isnan(Kf.values[1]) and "lost a digit" in Kf.damage
+    agreement = compare_printed([1.0e7, 12345.0, 109.0398, 0.1557], Kf)
+    assert agreement.reproduced and (agreement.compared, agreement.entries) == (3, 4)
+    assert not compare_printed([1.0e7, 12345.0, 109.04, 0.1557], Kf).reproduced
+    assert not compare_printed([1.0e7, 12345.0, np.nan, 0.1557], Kf).reproduced
 
 
 def test_the_intro_states_the_current_counts():

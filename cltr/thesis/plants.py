@@ -147,8 +147,9 @@ def hydraulic_actuator_with_integrator() -> ct.StateSpace:
     x = [x_i; x_p] with ẋ_i = u, ẋ_p = A_p x_p + B_p x_i, y = C_p x_p, and
     (A_p, B_p, C_p) the companion realization of G_o, so C = [0 0 0 9000] as
     Table 4.1 prints it. This is the realization in which the printed KBF gain
-    K_f = [1.0·10⁷ 4.4325·10⁴ 109.0398 .1557]ᵀ comes out (the companion
-    realization of G_a gives the same last three entries but 8.59·10⁶ first).
+    K_f = [1.0·10⁷ ·4325·10⁴ 109.0398 .1557]ᵀ comes out, its damaged second entry
+    aside (the companion realization of G_a gives the same last three entries
+    but 8.59·10⁶ first).
 
     Examples
     --------

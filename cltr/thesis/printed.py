@@ -4,7 +4,9 @@ Each file of ``data/thesis/`` transcribes one example section: every value is
 kept as the printed string (after any recorded OCR correction), so its printed
 precision is known. A computed number *reproduces* a printed one when it
 rounds to it — when the two differ by at most half a unit in the last printed
-digit ("within the printed precision": the scorecard's *reproduced*).
+digit ("within the printed precision": the scorecard's *reproduced*). An entry
+whose damage no independent evidence repairs is listed under ``unread``: it
+stays NaN and is compared with nothing.
 """
 
 from __future__ import annotations
@@ -39,6 +41,8 @@ class PrintedValue:
     raw: str
     correction: str | None = None
     note: str | None = None
+    #: Why the entries left NaN (the transcription's ``unread`` indices) cannot be read.
+    damage: str | None = None
 
     def part(self, index: object) -> PrintedValue:
         """The entries ``values[index]`` (raveled) with their precision, e.g. one block of a table.
@@ -57,16 +61,19 @@ class PrintedAgreement:
     """How a computed array compares with a printed one.
 
     ``excess`` is max abs(computed − printed) / (half a unit of the last
-    printed digit): at most 1 means every entry rounds to what the thesis printed.
+    printed digit) over the ``compared`` entries that can be read (of ``entries``):
+    at most 1 means every one of them rounds to what the thesis printed.
     """
 
     excess: float
     max_abs_difference: float
     max_relative_difference: float
+    compared: int
+    entries: int
 
     @property
     def reproduced(self) -> bool:
-        """Whether every entry rounds to the printed value."""
+        """Whether every entry that can be read rounds to the printed value."""
         return self.excess <= 1.0
 
 
@@ -128,9 +135,18 @@ def printed(name: str, key: str) -> PrintedValue:
         halves = np.vectorize(half_unit, otypes=[float])(strings)
     except ValueError as exc:
         raise CLTRError(f"{name}:{key} is not numeric ({text!r})") from exc
-    return PrintedValue(key=key, values=np.atleast_1d(values), half_units=np.atleast_1d(halves),
+    values = np.atleast_1d(values)
+    unread = entry.get("unread", [])
+    if unread and not entry.get("damage"):
+        raise CLTRError(f"{name}:{key} leaves entries {unread} unread without saying why (damage)")
+    if not all(isinstance(index, int) and 0 <= index < values.size for index in unread):
+        raise CLTRError(f"{name}:{key}: unread {unread!r} are not indices of its "
+                        f"{values.size} entries")
+    values.reshape(-1)[unread] = np.nan
+    return PrintedValue(key=key, values=values, half_units=np.atleast_1d(halves),
                         text=text, where=entry["where"], line=entry["line"], raw=entry["raw"],
-                        correction=entry.get("correction"), note=entry.get("note"))
+                        correction=entry.get("correction"), note=entry.get("note"),
+                        damage=entry.get("damage"))
 
 
 def compare_printed(computed: ArrayLike, value: PrintedValue) -> PrintedAgreement:
@@ -155,8 +171,10 @@ def compare_printed(computed: ArrayLike, value: PrintedValue) -> PrintedAgreemen
     if computed.shape != value.values.shape:
         raise DimensionError(f"{value.key}: computed shape {computed.shape} differs from the "
                              f"printed {value.values.shape}")
-    difference = np.abs(computed - value.values)
-    scale = np.maximum(np.abs(value.values), value.half_units)
-    return PrintedAgreement(excess=float((difference / value.half_units).max()),
+    read = np.isfinite(value.values)
+    difference = np.abs(computed - value.values)[read]
+    scale = np.maximum(np.abs(value.values), value.half_units)[read]
+    return PrintedAgreement(excess=float((difference / value.half_units[read]).max()),
                             max_abs_difference=float(difference.max()),
-                            max_relative_difference=float((difference / scale).max()))
+                            max_relative_difference=float((difference / scale).max()),
+                            compared=int(read.sum()), entries=int(read.size))

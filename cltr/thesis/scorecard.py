@@ -58,7 +58,7 @@ STATUSES: dict[str, str] = {
 CAUSES = ("damaged beyond recovery", "inconsistent with another printed number", "different run",
           "definition differs", "thesis's claim fails", "not established")
 #: The kinds of evidence a transcription correction may rest on; "fitted to" is recorded but
-#: is not evidence by itself.
+#: counts for nothing (see :func:`circular_corrections`).
 EVIDENCE_KINDS = ("external source", "another printed number", "structural identity",
                   "dimensions", "fitted to")
 DESIGNS = ("thesis", "substitute")
@@ -218,15 +218,31 @@ def load_scorecard() -> list[ScorecardEntry]:
             for entry in entries]
 
 
+def _counted(item: dict, name: str) -> set[tuple[str, str]] | None:
+    """The printed values an evidence item of transcription ``name`` rests on, as
+    ``(file, key)`` pairs, or None when the item counts for nothing: a fit, an item
+    that names no ``uses`` (an empty list says it rests on no printed number), or one
+    marked ``decides: false`` (it shows that an entry is damaged, not how to read it)."""
+    if item.get("kind") == "fitted to" or item.get("decides", True) is not True:
+        return None
+    uses = item.get("uses")
+    if not isinstance(uses, list):
+        return None
+    return {tuple(use.split(":")) if ":" in use else (name, use) for use in uses}
+
+
 def circular_corrections(entries: list[ScorecardEntry]) -> list[str]:
-    """Corrections of the transcriptions that rest only on the number they help reproduce.
+    """Corrections of the transcriptions that rest on no evidence, or only on the number
+    they help reproduce.
 
     Every recorded correction must list its ``evidence``, each item of a kind in
-    :data:`EVIDENCE_KINDS`. For every printed value a reproduced entry compares
-    (its ``printed`` and ``compares`` keys), each correction in the same
-    transcription must keep at least one item once the "fitted to" items and
-    the items that use that very value are set aside: otherwise the correction
-    was chosen by the number it is then said to reproduce. Returns
+    :data:`EVIDENCE_KINDS` with the printed values it ``uses`` (``key`` in the same
+    transcription, ``file:key`` in another). An item counts only if it names its
+    ``uses``, is not a fit and decides the reading. A correction needs one counted
+    item; and for every printed value a reproduced entry compares (its ``printed``
+    and ``compares`` keys) in the same transcription or named by an item, it must
+    keep one once the items that use that very value are set aside: otherwise the
+    correction was chosen by the number it is then said to reproduce. Returns
     ``file:key: why`` strings (empty when nothing is circular).
     """
     compared: set[tuple[str, str]] = set()
@@ -245,13 +261,16 @@ def circular_corrections(entries: list[ScorecardEntry]) -> list[str]:
             if not evidence or any(kind not in EVIDENCE_KINDS for kind in kinds):
                 problems.append(f"{name}:{key}: evidence missing or of an unknown kind {kinds}")
                 continue
-            if all(item["kind"] == "fitted to" for item in evidence):
-                problems.append(f"{name}:{key}: its only evidence is a fit")
+            counted = [uses for uses in (_counted(item, name) for item in evidence)
+                       if uses is not None]
+            if not counted:
+                problems.append(f"{name}:{key}: no evidence item counts (a fit, an item "
+                                "without uses, or one that does not decide the reading)")
                 continue
+            named = set().union(*counted)
             for file, reproduced in sorted(compared):
-                standing = [item for item in evidence if item["kind"] != "fitted to"
-                            and reproduced not in item.get("uses", [])]
-                if file == name and not standing:
+                relevant = file == name or (file, reproduced) in named
+                if relevant and all((file, reproduced) in uses for uses in counted):
                     problems.append(f"{name}:{key}: its only evidence is {reproduced}, which "
                                     "the scorecard marks reproduced")
     return problems

@@ -57,4 +57,5 @@ values:
     correction: the trailing superscript 7 is the transpose T
     evidence:
       - kind: dimensions
+        uses: [transfer_function]
         detail: "the KBF gain of a 4-state SISO plant is a 4 × 1 column: the superscript is the transpose"

@@ -27,6 +27,7 @@ values:
       quadratic factor the printed H repeats; the other coefficients are as printed
     evidence:
       - kind: structural identity
+        uses: ["section_4_2_double_mass_spring:transfer_function", sampling_period]
         detail: "the ZOH of a plant with a double integrator has the factor (z − 1)²; with +2.6093 the printed quartic has no root at z = 1"
       - kind: another printed number
         detail: "the printed discrete H repeats the quadratic factor z² − .6093z + .7788"

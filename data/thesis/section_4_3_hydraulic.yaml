@@ -25,20 +25,16 @@ values:
     raw: "K_{c} = [28.2905 .1750 -3.8196 -6.1719]"
     note: H and ρ are not printed
   lqg_Kf:
-    printed: ["1.0e7", "4.4325e4", "109.0398", ".1557"]
+    printed: ["1.0e7", ".4325e4", "109.0398", ".1557"]
     where: section 4.3.2, the KBF gain
     line: 2033
     raw: "K_{f} = [1.0 \\times 10^{7} + .4325 \\times 10^{4} + 109.0398 .1557]^{T}"
-    correction: >-
-      ".4325 × 10^4" read as 4.4325 × 10^4 (a leading digit lost, as the '+' signs
-      show the OCR misread the separators): the design that reproduces the other three
-      entries to every digit gives 4.43246e4, and 0.4325e4 would be written 4.325e3.
-    evidence:
-      - kind: dimensions
-        detail: "0.4325 × 10⁴ would be written 4.325 × 10³; the '+' signs show that the OCR misread the separators, and a lost leading digit is the common damage of this copy"
-      - kind: fitted to
-        detail: "the design that reproduces the other three entries gives 4.43246e4"
-        uses: [lqg_Kf]
+    unread: [1]
+    damage: >-
+      ".4325 × 10^4" has lost a digit: 0.4325 × 10⁴ would be written 4.325 × 10³, and the
+      '+' signs show that the OCR misread the separators here. Which digit is lost nothing
+      but a fit decides (the design that reproduces the other three entries gives
+      4.43246e4, which a lost leading 4 would match), so the entry is compared with nothing.
   table_4_1_C:
     printed: ["0", "0", "0", "9000"]
     where: Table 4.1, C of G_a(s) (A and B are lost in the OCR)
@@ -77,6 +73,7 @@ values:
       Rows 2–5 are as printed.
     evidence:
       - kind: structural identity
+        uses: [Go_denominator]
         detail: "row 1 of a companion-form s³ + 30s² + 700s + 1000 starts −30, −700"
       - kind: another printed number
         detail: "Table 4.3's A_K(1,1) = −1.2394e4 = A(1,1) − K_c(1) with K_c(1) = 1.2364e4 from its C_K; only −30 agrees"
@@ -106,6 +103,7 @@ values:
           4.2 plant with 24 and 9.478 with 240
         uses: [cltr_Kc]
       - kind: external source
+        uses: []
         detail: >-
           actdemo.m / josedemo.m (1988 Robust-Control Toolbox): "find a stabilizing
           controller F(s) such that the Hinf-norm of Ty1u1 is minimized and less than one",
@@ -134,6 +132,7 @@ values:
         detail: "every other entry is 1.10 × Table 4.3's −C_K = 10⁸[.000124 .0318 −.0121 −.138 4.08]; .350 would be 11× off"
         uses: [table_4_3_CK]
       - kind: dimensions
+        uses: [cltr_Kc]
         detail: >-
           the other entries are printed as ".dddd" with four decimals (.0001, -.0134, -.1520,
           4.5005); "0.350" has three and a leading zero, the trace of ".0350" with its point
@@ -156,6 +155,7 @@ values:
     correction: the first printed line interleaves rows 1 and 2 (OCR of a two-line cell)
     evidence:
       - kind: dimensions
+        uses: [table_4_2_A]
         detail: "A_K is 5 × 5: the first printed line holds ten numbers, two per cell"
   table_4_3_BK:
     printed: ["-6.6646e-19", "-4.3256e-19", "1.0000e0", "-2.1495e-17", "2.1037e-20"]

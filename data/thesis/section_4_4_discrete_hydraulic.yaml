@@ -44,14 +44,17 @@ values:
       read as +7.4214e-002 (a spurious minus)
     evidence:
       - kind: dimensions
+        uses: []
         detail: "A is 6 × 6 and the first block holds three columns: the second block is columns 4–6"
       - kind: structural identity
+        uses: [Go_denominator, "section_4_3_hydraulic:Go_denominator"]
         detail: >-
           the eigenvalues of an augmented plant are the plant's w-plane poles (−1.5229,
           −14.376 ± 21.277j) and the weights' poles (−1, −1, −300); as printed A has
           −0.254 ± 15.81j in place of the complex pair (largest distance 15.1), and of
           all single-entry changes only A(5,5) = −14.104 puts every eigenvalue back
       - kind: structural identity
+        uses: [table_4_4_B1, table_4_4_B2, table_4_4_C2, table_4_4_D, Go_numerator, Go_denominator]
         detail: >-
           w reaches y only through D₂₁ = 1, so C₂AᵏB₁ = 0 for every k and y ← u is −G(w);
           with A(5,5) corrected, a search over the sign and decade readings of every entry

@@ -21,12 +21,14 @@ values:
       that gain's comparison circular; it is withdrawn.
     evidence:
       - kind: external source
+        uses: []
         detail: >-
           josedemo.m (data/thesis/external/josedemo_large_space_structure.yaml), the
           toolbox demo the thesis cites as [25] for this model, prints A_g(1,2) = 4.7491e-04,
           A_g(2,1) = 9.0643e-04, A_g(2,2) = -9.8765e-01 and A_g(3,3) = -3.1170e+02; every
           other printed entry rounds from the demo's value
       - kind: structural identity
+        uses: []
         detail: >-
           the thesis calls the plant stable (section 4.5.4 takes K_f = B₁); +.9876 at (2,2)
           gives a pole at +0.98
@@ -38,6 +40,7 @@ values:
     correction: (4,2) ".7878" read as −.7878 (minus lost)
     evidence:
       - kind: external source
+        uses: []
         detail: josedemo.m prints B_g(4,2) = -7.8784e-01
   Cg:
     printed: [[".7829", ".6128", "-.7816", "-.6061"], ["-.6144", ".7820", "-.5984", ".7884"]]
@@ -47,8 +50,10 @@ values:
     correction: (1,4) printed "-6061", read as −.6061 (the decimal point lost)
     evidence:
       - kind: external source
+        uses: []
         detail: josedemo.m prints C_g(1,4) = -6.0610e-01
       - kind: dimensions
+        uses: [Bg, Cg]
         detail: every other entry of B_g and C_g has magnitude below one (unit-norm columns)
   W1_gamma_range:
     printed: ["1", "1.5"]
@@ -77,6 +82,8 @@ values:
     correction: (2,1) "0.119" read as 0.0119 (a zero after the point lost)
     evidence:
       - kind: dimensions
+        uses: [lqg_Kf]
+        decides: false
         detail: >-
           every other entry below one is printed with four decimals (0.9999, 0.0045, …);
           0.119 has three, the pattern of a dropped zero
