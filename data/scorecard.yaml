@@ -834,16 +834,34 @@
   title: State space realization of the augmented system (large space structure)
   page: 154
   example: large space structure
-  issue: 6
-  status: reproduced
-  measured: 8 states; the two legible W₂ entries of D₁₂ = C_gB_g/2000 are 4.11204e-6 and 5.28008e-6 (printed
-    4.1120e-6, 5.2801e-6)
-  recipe: the toolbox demo's model (josedemo.m), W₂ = s/2000
-  reason: D₁₂ is realization-invariant; the rest of the table (columns 5–8 of A, a row of B₁ and B₂, most
-    of D) is lost in the OCR
+  issue: 26
+  status: deviates
+  measured: the 76 legible entries of A (columns 1–4), B₁ and B₂ (rows 2–8) and C₁ (columns 1–4) against
+    a state transform of ours, each equation weighted by its printed precision - the best transform found
+    leaves {appendix_b.transform_residual[0]:.1f} half units over 80 equations, {appendix_b.redundant_equations[0]:.0f}
+    more than the unknowns (T and B's lost row)
+  cause: not established
+  recipe: the toolbox demo's model (josedemo.m), W₁ at γ = 1.5, W₂ = s/2000
+  reason: the residual bounds the distance from above only (B's lost row is found by a local search);
+    exploratory fits, not stored because their optimum moves between BLAS kernels, left 2–3 half units
+    for a transform of ours moved by its precision, fitted A, B₁, B₂ and C₁'s W₁ rows within it, and put
+    the misfit in C₁'s two W₂ rows (eight numbers of order 10⁻⁵, one visibly damaged); the feedthrough
+    D is compared in the next entry
   check: appendix_b
-  printed: section_4_5_large_space_structure:appendix_b_D12_W2_block
-  computed: D12_W2_row_1
+- id: Appendix B, augmented plant D
+  kind: table
+  title: The legible entries of the augmented system's D (large space structure)
+  page: 154
+  example: large space structure
+  issue: 26
+  status: reproduced
+  measured: 'every digit of the five legible entries: D₁₁(2,2) = W₁(∞) = 0.04γ = 0.06, D₁₂''s W₂ row C_gB_g/2000
+    = 4.11204e-6, 5.28008e-6 (printed 4.1120e-6, 5.2801e-6), D₂₁ = I'
+  recipe: the toolbox demo's model (josedemo.m), W₁ at γ = 1.5, W₂ = s/2000
+  reason: D is realization-invariant; 8 states as printed; the rest of D is scrambled in the OCR
+  check: appendix_b
+  printed: section_4_5_large_space_structure:appendix_b_D_legible
+  computed: D_legible
 - id: Appendix B, H∞ compensator
   kind: table
   title: State space realization of the H∞ compensator (large space structure)

@@ -94,51 +94,46 @@ def test_no_correction_is_circular():
     assert circular_corrections(load_scorecard()) == []
 
 
-def test_a_correction_fitted_to_the_number_it_reproduces_is_found(tmp_path, monkeypatch):
-    """The withdrawn A_g(3,3) = −511.7 reading, whose only evidence was a fit to K_c."""
-    for name in ("reference", "scorecard.yaml"):
-        (tmp_path / name).symlink_to(data_dir() / name)
-    (tmp_path / "thesis").mkdir()
-    for path in (data_dir() / "thesis").glob("*.yaml"):
-        (tmp_path / "thesis" / path.name).write_text(path.read_text())
-    name = "section_4_5_large_space_structure"
-    raw = yaml.safe_load((data_dir() / "thesis" / f"{name}.yaml").read_text())
-    raw["values"]["Ag"]["evidence"] = [{"kind": "fitted to", "uses": ["lqg_Kc"],
-                                        "detail": "fits the printed LQG/LTR gain best"}]
+def _problems_with(tmp_path, monkeypatch, name: str, raw: dict) -> list[str]:
+    """What circular_corrections finds with transcription ``name`` replaced by ``raw``."""
+    if not (tmp_path / "thesis").exists():
+        for entry in ("reference", "scorecard.yaml"):
+            (tmp_path / entry).symlink_to(data_dir() / entry)
+        (tmp_path / "thesis").mkdir()
+        for path in (data_dir() / "thesis").glob("*.yaml"):
+            (tmp_path / "thesis" / path.name).write_text(path.read_text())
     (tmp_path / "thesis" / f"{name}.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True))
     monkeypatch.setenv("CLTR_DATA", str(tmp_path))
     printed_file.cache_clear()
     try:
-        problems = circular_corrections(load_scorecard())
+        return circular_corrections(load_scorecard())
     finally:
         printed_file.cache_clear()
-    assert problems == [f"{name}:Ag: no evidence item counts (a fit, an item without uses, or "
-                        "one that does not decide the reading)"]
+
+
+NOTHING_COUNTS = ("no evidence item counts (a fit, an item without uses, or one that does not "
+                  "decide the reading)")
+
+
+def test_a_correction_fitted_to_the_number_it_reproduces_is_found(tmp_path, monkeypatch):
+    """The withdrawn A_g(3,3) = −511.7 reading, whose only evidence was a fit to K_c."""
+    name = "section_4_5_large_space_structure"
+    raw = yaml.safe_load((data_dir() / "thesis" / f"{name}.yaml").read_text())
+    raw["values"]["Ag"]["evidence"] = [{"kind": "fitted to", "uses": ["lqg_Kc"],
+                                        "detail": "fits the printed LQG/LTR gain best"}]
+    assert _problems_with(tmp_path, monkeypatch, name, raw) == [f"{name}:Ag: {NOTHING_COUNTS}"]
     raw["values"]["Ag"]["evidence"] = [{"kind": "another printed number", "uses": ["lqg_Kc"],
                                         "detail": "the LQG/LTR gain comes out with it"}]
-    (tmp_path / "thesis" / f"{name}.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True))
-    printed_file.cache_clear()
-    try:
-        problems = circular_corrections(load_scorecard())
-    finally:
-        printed_file.cache_clear()
-    assert problems == [f"{name}:Ag: its only evidence is lqg_Kc, which the scorecard marks "
-                        "reproduced"]
+    assert _problems_with(tmp_path, monkeypatch, name, raw) == [
+        f"{name}:Ag: its only evidence is lqg_Kc, which the scorecard marks reproduced"]
 
 
 def test_an_item_that_names_no_uses_or_decides_nothing_counts_for_nothing(tmp_path, monkeypatch):
     """Issue 26: 4.3 K_f's "4.4325e4" passed only because its format item named no ``uses``;
     that item proves a digit is lost, not which one."""
-    for name in ("reference", "scorecard.yaml"):
-        (tmp_path / name).symlink_to(data_dir() / name)
-    (tmp_path / "thesis").mkdir()
-    for path in (data_dir() / "thesis").glob("*.yaml"):
-        (tmp_path / "thesis" / path.name).write_text(path.read_text())
-    monkeypatch.setenv("CLTR_DATA", str(tmp_path))
     name = "section_4_3_hydraulic"
     raw = yaml.safe_load((data_dir() / "thesis" / f"{name}.yaml").read_text())
-    damaged = raw["values"]["lqg_Kf"]
-    withdrawn = dict(damaged, printed=["1.0e7", "4.4325e4", "109.0398", ".1557"],
+    withdrawn = dict(raw["values"]["lqg_Kf"], printed=["1.0e7", "4.4325e4", "109.0398", ".1557"],
                      correction="read as 4.4325e4")
     del withdrawn["unread"], withdrawn["damage"]
     for evidence in (
@@ -146,29 +141,17 @@ def test_an_item_that_names_no_uses_or_decides_nothing_counts_for_nothing(tmp_pa
              {"kind": "fitted to", "detail": "the design gives 4.43246e4", "uses": ["lqg_Kf"]}],
             [{"kind": "dimensions", "detail": "a digit is lost", "uses": [], "decides": False}]):
         raw["values"]["lqg_Kf"] = dict(withdrawn, evidence=evidence)
-        (tmp_path / "thesis" / f"{name}.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True))
-        printed_file.cache_clear()
-        try:
-            problems = circular_corrections(load_scorecard())
-        finally:
-            printed_file.cache_clear()
-        assert problems == [f"{name}:lqg_Kf: no evidence item counts (a fit, an item without "
-                            "uses, or one that does not decide the reading)"]
+        assert _problems_with(tmp_path, monkeypatch, name, raw) == [
+            f"{name}:lqg_Kf: {NOTHING_COUNTS}"]
     # Evidence from another transcription names it as file:key and is checked against it.
     raw["values"]["lqg_Kf"] = dict(withdrawn, evidence=[
         {"kind": "another printed number", "detail": "x", "uses": [f"{name}:lqg_Kc"]}])
     raw["values"]["lqg_Kc"]["correction"] = "none"
     raw["values"]["lqg_Kc"]["evidence"] = [
         {"kind": "another printed number", "detail": "y", "uses": [f"{name}:lqg_Kf"]}]
-    (tmp_path / "thesis" / f"{name}.yaml").write_text(yaml.safe_dump(raw, allow_unicode=True))
-    printed_file.cache_clear()
-    try:
-        problems = circular_corrections(load_scorecard())
-    finally:
-        printed_file.cache_clear()
-    assert problems == [f"{name}:lqg_Kc: its only evidence is lqg_Kf, which the scorecard marks "
-                        "reproduced", f"{name}:lqg_Kf: its only evidence is lqg_Kc, which the "
-                        "scorecard marks reproduced"]
+    assert _problems_with(tmp_path, monkeypatch, name, raw) == [
+        f"{name}:lqg_Kc: its only evidence is lqg_Kf, which the scorecard marks reproduced",
+        f"{name}:lqg_Kf: its only evidence is lqg_Kc, which the scorecard marks reproduced"]
 
 
 def test_an_unread_entry_is_compared_with_nothing():

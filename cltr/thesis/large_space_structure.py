@@ -55,6 +55,7 @@ from cltr.thesis.plants import (
     lss_with_integrators,
 )
 from cltr.thesis.printed import printed
+from cltr.thesis.state_transform import PrintedRealization, fit_state_transform
 
 __all__ = ["FIGURES", "LSS_GAMMA", "LSS_Q", "LSS_RHO", "LSS_XI", "LSSDesigns",
            "balancing_weight", "conditioning_report", "evaluation_agreement", "lss_designs",
@@ -321,14 +322,39 @@ def lss_puzzle() -> FigureData:
         tolerances={"Kc": 1e-6, "Kf": 1e-6})
 
 
+def _appendix_b_realization() -> PrintedRealization:
+    """Appendix B's legible A, B = [B₁ B₂] and C₁, NaN where the print is lost.
+
+    The legible parts are A's columns 1–4, B's rows 2–8 and C₁'s columns 1–4.
+    """
+    def block(key: str, shape: tuple[int, int], rows: slice, columns: slice
+              ) -> tuple[np.ndarray, np.ndarray]:
+        value = printed(LSS_SOURCE, key)
+        full, half = np.full(shape, np.nan), np.full(shape, np.nan)
+        full[rows, columns] = value.values
+        half[rows, columns] = value.half_units
+        return full, half
+
+    A, half_A = block("appendix_b_A_columns_1_4", (8, 8), slice(None), slice(0, 4))
+    B1, half_B1 = block("appendix_b_B1_rows_2_8", (8, 2), slice(1, None), slice(None))
+    B2, half_B2 = block("appendix_b_B2_rows_2_8", (8, 2), slice(1, None), slice(None))
+    C1, half_C1 = block("appendix_b_C1_columns_1_4", (4, 8), slice(None), slice(0, 4))
+    return PrintedRealization(A=A, B=np.hstack([B1, B2]), C=C1, half_A=half_A,
+                              half_B=np.hstack([half_B1, half_B2]), half_C=half_C1)
+
+
 def appendix_b() -> FigureData:
-    """Appendix B by invariants: orders, D₁₂'s W₂ block, K_f = B₁, the gains' scales.
+    """Appendix B by invariants: orders, D's legible entries, a state-transform fit, K_f = B₁.
 
-    Most of Appendix B is lost in the OCR (columns 5–8 of A, one row of B₁
-    and B₂, a scrambled D), so what is compared is what survives:
+    Much of Appendix B is lost in the OCR (columns 5–8 of A and C₁, a row of
+    B₁ and B₂, a scrambled D), so what is compared is what survives:
 
-    - the W₂ rows of D₁₂ = C_gB_g/2000 (realization-invariant) against the two
-      printed entries;
+    - the legible entries of D — D₁₁'s W₁(∞) = 0.04γ, D₁₂'s W₂ row C_gB_g/2000
+      and D₂₁ = I — which every realization shares;
+    - the legible A, B₁, B₂ and C₁ against a state transform of ours
+      (:func:`cltr.thesis.state_transform.fit_state_transform`): the residual
+      of the best transform found, in half units of the printed digits, and how
+      many equations the 80 legible numbers give beyond the unknowns;
     - the thesis's own consistency: its H∞/CLTR K_f equals its B₁ (rows 2–8)
       and its H∞ compensator's B_K equals the same B₁;
     - the largest entry of our H∞ compensator's A_K against the printed 2.48e10
@@ -341,15 +367,21 @@ def appendix_b() -> FigureData:
     Kf = printed(LSS_SOURCE, "cltr_Kf").values
     B1 = printed(LSS_SOURCE, "appendix_b_B1_rows_2_8").values
     Bk = printed(LSS_SOURCE, "appendix_b_compensator_Bk").values
+    fit = fit_state_transform(P.A, np.hstack([P.B1, P.B2]), P.C1, _appendix_b_realization())
     return FigureData(
         name="appendix_b", title="Appendix B: the augmented plant and the H∞ compensator",
         arrays={"order": floats([P.n, designs.hinf.controller.nstates]),
                 "D12_W2_block": P.D12[2:],
-                "D12_W2_row_1": P.D12[2],
+                "D_legible": floats([P.D11[1, 1], *P.D12[2], P.D21[0, 0], P.D21[1, 1]]),
+                "transform_residual": floats(fit.residual),
+                "redundant_equations": floats(fit.equations - fit.unknowns),
                 "thesis_Kf_minus_B1": floats(np.abs(Kf[1:] - B1).max()),
                 "thesis_Bk_minus_B1": floats(np.abs(Bk[1:] - B1).max()),
                 "Ak_largest": floats(np.abs(designs.hinf.controller.A).max()),
-                "cltr_Kc_norm_at_level_1": floats(np.linalg.norm(designs.cltr.Kc, 2))})
+                "cltr_Kc_norm_at_level_1": floats(np.linalg.norm(designs.cltr.Kc, 2))},
+        # The residual is a least-squares optimum over B′'s lost row, which the
+        # local search converges to about 1e-7 relative on every BLAS kernel.
+        tolerances={"transform_residual": 1e-5})
 
 
 def _riccati_rows(name: str, solution: RiccatiSolution) -> dict[str, float]:

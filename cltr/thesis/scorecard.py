@@ -219,10 +219,13 @@ def load_scorecard() -> list[ScorecardEntry]:
 
 
 def _counted(item: dict, name: str) -> set[tuple[str, str]] | None:
-    """The printed values an evidence item of transcription ``name`` rests on, as
-    ``(file, key)`` pairs, or None when the item counts for nothing: a fit, an item
-    that names no ``uses`` (an empty list says it rests on no printed number), or one
-    marked ``decides: false`` (it shows that an entry is damaged, not how to read it)."""
+    """The printed values an evidence item rests on, or None when it counts for nothing.
+
+    The values are ``(file, key)`` pairs (``name`` is the item's transcription).
+    An item counts for nothing if it is a fit, names no ``uses`` (an empty list
+    says it rests on no printed number) or is marked ``decides: false`` (it
+    shows that an entry is damaged, not how to read it).
+    """
     if item.get("kind") == "fitted to" or item.get("decides", True) is not True:
         return None
     uses = item.get("uses")
@@ -232,8 +235,9 @@ def _counted(item: dict, name: str) -> set[tuple[str, str]] | None:
 
 
 def circular_corrections(entries: list[ScorecardEntry]) -> list[str]:
-    """Corrections of the transcriptions that rest on no evidence, or only on the number
-    they help reproduce.
+    """Corrections of the transcriptions that rest on no evidence or on what they reproduce.
+
+    A correction is circular when its only evidence is the number it helps reproduce.
 
     Every recorded correction must list its ``evidence``, each item of a kind in
     :data:`EVIDENCE_KINDS` with the printed values it ``uses`` (``key`` in the same

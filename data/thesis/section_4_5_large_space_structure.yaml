@@ -174,11 +174,32 @@ values:
     where: Appendix B, B₂ of the augmented plant (one row is lost)
     line: 2477
     raw: "$$B_{1} = \\begin{bmatrix} 5.4497e+001 & 4.0586e+001"
-  appendix_b_D12_W2_block:
-    printed: ["4.1120e-6", "5.2801e-6"]
-    where: Appendix B, two entries of the W₂ rows of D₁₂ (the rest of D is scrambled)
+  appendix_b_C1_columns_1_4:
+    printed:
+      - ["-4.0688e1", "5.4639e1", "-2.4384e1", "-1.8020e1"]
+      - ["5.4635e1", "4.0691e1", "-1.8012e1", "2.4394e1"]
+      - ["5.7500e-6", "-7.2030e-6", "-3.2723e-5", "-2.5258e-5"]
+      - ["-7.4254e-6", "-5.3128e-6", "-2.3847e-5", "3.3487e-5"]
+    where: Appendix B, C₁ of the augmented plant, columns 1–4 (rows 1–2 are W₁'s, rows 3–4 W₂'s)
+    line: 2479
+    raw: "C_{1} = \\begin{bmatrix} -4.0688e + 001 & 5.4639e + 001 & -2.4384e + 001 & -1.8020e + 001"
+    correction: (3,1) "5.7500e + 006" read as 5.7500e-006 (the exponent's sign misread)
+    evidence:
+      - kind: dimensions
+        uses: [appendix_b_C1_columns_1_4]
+        detail: >-
+          every other entry of the W₂ rows is of order 10⁻⁶ to 10⁻⁵; 5.75 × 10⁶ would be
+          eleven decades out of its row
+      - kind: another printed number
+        uses: [appendix_b_D_legible]
+        detail: D₁₂'s W₂ entries are of the same order (s/2000 on a plant of unit gain)
+  appendix_b_D_legible:
+    printed: ["6.0000e-2", "4.1120e-6", "5.2801e-6", "1.0000e0", "1.0000e0"]
+    where: >-
+      Appendix B, the legible entries of D (the rest is scrambled): D₁₁(2,2), D₁₂'s first W₂
+      row, and D₂₁'s two diagonal ones (printed on one line as "1 1 0 0")
     line: 2481
-    raw: "-4.6115e + 001 & 5.2621e + 001 & 2.1224e + 000"
+    raw: "0 & 6.0000e - 002 & 0 & 0 & 0 \\\\ 0 & 0 & 0 & 4.1120e - 006 & 5.2801e - 006 \\\\ 1.0000e + 000 & 1.0000e + 000 & 0 & 0"
   appendix_b_compensator_Bk:
     printed:
       - ["4.0581e1", "5.4490e1"]
