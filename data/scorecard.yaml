@@ -867,13 +867,23 @@
   title: State space realization of the H∞ compensator (large space structure)
   page: 155
   example: large space structure
-  issue: 6
+  issue: 26
   status: deviates
-  measured: 8 states (reproduced); B_K equals the printed B₁ except one digit (5.1621 against 5.2621);
-    largest A_K entry 2.5e10 printed, 1.9e9 ours (the DGKF compensator at level 1)
-  cause: damaged beyond recovery
-  reason: A_K and C_K are missing two half-rows each, so no invariant survives; the gain scale grows without
-    bound as γ approaches the optimum, so it says only how close to it each design is
+  measured: 'the eigenvalues of the first Markov parameter C_KB_K, which every realization shares, are
+    {appendix_b.printed_CkBk_eigenvalues[0]:.4g} and {appendix_b.printed_CkBk_eigenvalues[1]:.4g} from the
+    printed B_K and C_K, {appendix_b.thesis_minus_KcKf_eigenvalues[0]:.4g} and {appendix_b.thesis_minus_KcKf_eigenvalues[1]:.4g}
+    from section 4.5.4''s printed K_c and K_f (−K_cK_f), and {appendix_b.cltr_CkBk_eigenvalues[0]:.4g} and
+    {appendix_b.cltr_CkBk_eigenvalues[1]:.4g} for our H∞/CLTR compensator at the toolbox''s level 1; our DGKF
+    compensator at level 1 gives {appendix_b.hinf_CkBk_eigenvalues[0]:.4g} and {appendix_b.hinf_CkBk_eigenvalues[1]:.4g};
+    8 states, as printed'
+  cause: not established
+  reason: 'the printed compensator is the thesis''s H∞/CLTR one - B_K is section 4.5.4''s K_f = B₁ (within
+    {appendix_b.thesis_Bk_minus_Kf[0]:.1g}) and C_K is −K_c (each entry within a factor
+    [{appendix_b.thesis_Ck_over_minus_Kc[0]:.3f}, {appendix_b.thesis_Ck_over_minus_Kc[1]:.3f}]) once five OCR slips
+    are corrected (two lost minus signs in C_K and one in B_K, an exponent digit, a 2 read as 1; see the
+    transcription); our H∞/CLTR design misses the invariant by 10 % and 14 %, and which level or ε the thesis
+    stopped at is not printed; why our DGKF compensator comes within 0.3 % of it is not established; A_K
+    misses two of its sixteen half-rows'
   check: appendix_b
 - id: 4.2 discrete G_o(z) denominator
   kind: number
@@ -1013,7 +1023,11 @@
     Ξ miss by 67–463 half units'
   cause: not established
   reason: (1,1) is printed with a lost digit (three decimals) and differs from (2,2) = 0.9999, which the
-    block repeats; the (1,2) difference of 1 % is not explained
+    block repeats; of the OCR patterns tried on the two entries (a lost digit, swapped digits, one digit
+    misread), the readings the block's rotation structure suggests, (1,1) 1.000 (a 0 read as 1) and (1,2)
+    −0.0119 (a 9 read as 8), put them within {ch4_lss_puzzle.Kf_excess_rotation_readings[0]:.2f} and
+    {ch4_lss_puzzle.Kf_excess_rotation_readings[1]:.2f} half units (1.0001, a lost 0, is 3.3 off); they
+    are not adopted, because their only evidence is the same gain's other entries
   check: ch4_lss_puzzle
 - id: 4.5.3 optimal γ
   kind: number
@@ -1045,13 +1059,16 @@
   kind: number
   title: K_c = 10⁹[1.8666 −1.3926; …]
   example: large space structure, H∞/CLTR
-  issue: 6
+  issue: 26
   status: deviates
-  measured: ‖K_c‖ = 5.5e13 at the toolbox's level 1 (towards the optimum it grows without bound, so there
-    it is not defined); the printed gain has norm 3.2e9
-  cause: damaged beyond recovery
-  reason: K_c depends on the realization (the toolbox's, mostly lost) and grows without bound as the level
-    approaches the optimum
+  measured: 'K_cB₁ does not depend on the realization: with the printed K_f = B₁ the eigenvalues of −K_cB₁
+    are {appendix_b.thesis_minus_KcKf_eigenvalues[0]:.4g} and {appendix_b.thesis_minus_KcKf_eigenvalues[1]:.4g},
+    ours at the toolbox''s level 1 {appendix_b.cltr_CkBk_eigenvalues[0]:.4g} and {appendix_b.cltr_CkBk_eigenvalues[1]:.4g};
+    ‖K_c‖ itself does: ours is {appendix_b.cltr_Kc_norm_at_level_1[0]:.2g} at level 1, the printed 3.2e9'
+  cause: not established
+  reason: the entries of K_c depend on the realization, the toolbox's, which Appendix B has mostly lost, and
+    K_c grows without bound as the level approaches the optimum; the product with B₁ is the comparison that
+    survives, and the level and ε at which the thesis stopped are not printed
   check: appendix_b
 - id: 4.5.4 K_f = B₁
   kind: number

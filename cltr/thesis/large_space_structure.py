@@ -25,6 +25,7 @@ import control as ct
 import numpy as np
 from scipy.optimize import brentq
 
+from cltr.errors import CLTRError
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
 from cltr.lti import bandwidth, singular_values
@@ -54,7 +55,7 @@ from cltr.thesis.plants import (
     lss_weights,
     lss_with_integrators,
 )
-from cltr.thesis.printed import printed
+from cltr.thesis.printed import half_unit, printed
 from cltr.thesis.state_transform import PrintedRealization, fit_state_transform
 
 __all__ = ["FIGURES", "LSS_GAMMA", "LSS_Q", "LSS_RHO", "LSS_XI", "LSSDesigns",
@@ -281,6 +282,11 @@ def comparison_4_5_5() -> FigureData:
                       tolerances=CURVE_TOLERANCES["ch4_lss_comparison"])
 
 
+#: Readings of the printed K_f/10¹⁰ entries (1,1) "1.001" and (1,2) "−0.0118" that the
+#: block's rotation structure suggests (tried in issue 26, not adopted).
+ROTATION_READINGS = {(0, 0): "1.000", (0, 1): "-0.0119"}
+
+
 def lss_puzzle() -> FigureData:
     """The printed LQG/LTR gains of section 4.5.2 recomputed: K_c, K_f and the evidence for ρ, Ξ.
 
@@ -303,6 +309,13 @@ def lss_puzzle() -> FigureData:
     def excess(computed: np.ndarray, value: object) -> np.ndarray:
         return np.abs(computed - value.values) / value.half_units
 
+    # The readings of K_f's (1,1) and (1,2) that the top block's rotation structure
+    # suggests ((1,1) = (2,2) = 0.9999, (1,2) = −(2,1) = −0.0119): a 0 read as 1 and a
+    # 9 read as 8. They rest only on the same gain's other entries, so they are not adopted.
+    values, halves = Kf_printed.values.copy(), Kf_printed.half_units.copy()
+    for (row, column), text in ROTATION_READINGS.items():
+        values[row, column], halves[row, column] = float(text) * 1e10, half_unit(text) * 1e10
+
     by_xi = [float(np.max(excess(lqg_ltr(Ga, H, LSS_RHO, q=LSS_Q, process_noise=xi * np.eye(
         Ga.nstates)).Kf, Kf_printed))) for xi in (1e13, 1e14, 1e15, 1e16, 1e17)]
     return FigureData(
@@ -310,6 +323,7 @@ def lss_puzzle() -> FigureData:
         title="Section 4.5.2: the model and weights behind the printed gains",
         arrays={"rho": floats(designs.rho), "q": floats(designs.q), "Kc": Kc, "Kf": Kf,
                 "Kc_excess": excess(Kc, Kc_printed), "Kf_excess": excess(Kf, Kf_printed),
+                "Kf_excess_rotation_readings": np.abs(Kf - values) / halves,
                 "rho_fitted": floats(fit_rho(Ga, H, Kc_printed.values,
                                              log10_bounds=(-8.0, -6.0))),
                 "Kf_excess_by_xi": floats(by_xi),
@@ -320,6 +334,17 @@ def lss_puzzle() -> FigureData:
                 "transcription_excess": floats(lss_transcription_excess()),
                 "plant_poles": np.sort(designs.plant.poles().real)},
         tolerances={"Kc": 1e-6, "Kf": 1e-6})
+
+
+def _markov_eigenvalues(C: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """The eigenvalues of a first Markov parameter C·B, which every realization shares.
+
+    Sorted by real part; the imaginary parts are dropped only when they vanish.
+    """
+    eigenvalues = np.linalg.eigvals(C @ B)
+    if np.abs(eigenvalues.imag).max() > 1e-9 * np.abs(eigenvalues).max():
+        raise CLTRError(f"C·B has complex eigenvalues {eigenvalues}")
+    return np.sort(eigenvalues.real)
 
 
 def _appendix_b_realization() -> PrintedRealization:
@@ -355,8 +380,14 @@ def appendix_b() -> FigureData:
       (:func:`cltr.thesis.state_transform.fit_state_transform`): the residual
       of the best transform found, in half units of the printed digits, and how
       many equations the 80 legible numbers give beyond the unknowns;
-    - the thesis's own consistency: its H∞/CLTR K_f equals its B₁ (rows 2–8)
-      and its H∞ compensator's B_K equals the same B₁;
+    - the thesis's own consistency: its H∞/CLTR K_f (section 4.5.4) equals its
+      B₁ (rows 2–8) and its compensator's B_K, and the compensator's C_K is
+      −K_c within a few per cent (``thesis_Ck_over_minus_Kc``): Appendix B's
+      compensator is the H∞/CLTR one;
+    - the first Markov parameter C_KB_K = −K_cB₁, whose eigenvalues every
+      realization shares: from Appendix B's B_K and C_K, from section 4.5.4's
+      K_c and K_f, and from our H∞/CLTR and DGKF compensators at the toolbox's
+      level 1;
     - the largest entry of our H∞ compensator's A_K against the printed 2.48e10
       (not invariant, but the scale shows how close to the optimum each is), and
       ‖K_c‖ of our H∞/CLTR design, both at the toolbox's level 1: towards the
@@ -364,20 +395,28 @@ def appendix_b() -> FigureData:
     """
     designs = lss_designs()
     P = lss_plant()
-    Kf = printed(LSS_SOURCE, "cltr_Kf").values
+    Kc, Kf = (printed(LSS_SOURCE, key).values for key in ("cltr_Kc", "cltr_Kf"))
     B1 = printed(LSS_SOURCE, "appendix_b_B1_rows_2_8").values
     Bk = printed(LSS_SOURCE, "appendix_b_compensator_Bk").values
+    lines = printed(LSS_SOURCE, "appendix_b_compensator_Ck").values
+    Ck = np.hstack([lines[:2], lines[2:]])
     fit = fit_state_transform(P.A, np.hstack([P.B1, P.B2]), P.C1, _appendix_b_realization())
+    cltr, hinf = designs.cltr.controller, designs.hinf.controller
     return FigureData(
         name="appendix_b", title="Appendix B: the augmented plant and the H∞ compensator",
-        arrays={"order": floats([P.n, designs.hinf.controller.nstates]),
+        arrays={"order": floats([P.n, hinf.nstates]),
                 "D12_W2_block": P.D12[2:],
                 "D_legible": floats([P.D11[1, 1], *P.D12[2], P.D21[0, 0], P.D21[1, 1]]),
                 "transform_residual": floats(fit.residual),
                 "redundant_equations": floats(fit.equations - fit.unknowns),
                 "thesis_Kf_minus_B1": floats(np.abs(Kf[1:] - B1).max()),
-                "thesis_Bk_minus_B1": floats(np.abs(Bk[1:] - B1).max()),
-                "Ak_largest": floats(np.abs(designs.hinf.controller.A).max()),
+                "thesis_Bk_minus_Kf": floats(np.abs(Bk - Kf).max()),
+                "thesis_Ck_over_minus_Kc": floats([(Ck / -Kc).min(), (Ck / -Kc).max()]),
+                "printed_CkBk_eigenvalues": _markov_eigenvalues(Ck, Bk),
+                "thesis_minus_KcKf_eigenvalues": _markov_eigenvalues(-Kc, Kf),
+                "cltr_CkBk_eigenvalues": _markov_eigenvalues(cltr.C, cltr.B),
+                "hinf_CkBk_eigenvalues": _markov_eigenvalues(hinf.C, hinf.B),
+                "Ak_largest": floats(np.abs(hinf.A).max()),
                 "cltr_Kc_norm_at_level_1": floats(np.linalg.norm(designs.cltr.Kc, 2))},
         # The residual is a least-squares optimum over B′'s lost row, which the
         # local search converges to about 1e-7 relative on every BLAS kernel.

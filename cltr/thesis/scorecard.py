@@ -27,6 +27,7 @@ import re
 from collections import Counter
 from dataclasses import dataclass, replace
 
+import numpy as np
 import yaml
 
 from cltr.errors import CLTRError
@@ -80,6 +81,8 @@ _TEXTS = ("measured", "reason", "note", "design_note", "recipe", "fit")
 def quoted(text: str | None, where: str = "scorecard") -> str | None:
     """``text`` with every quote {figure.array[k]:spec} replaced by that stored value.
 
+    ``k`` indexes the array raveled (row by row), so it reaches every entry of a matrix.
+
     Raises
     ------
     CLTRError
@@ -96,7 +99,7 @@ def quoted(text: str | None, where: str = "scorecard") -> str | None:
     def value(match: re.Match[str]) -> str:
         figure, array = match["figure"], match["array"]
         try:
-            values = load_reference(figure)[array]
+            values = np.ravel(load_reference(figure)[array])
             number = float(values[int(match["index"] or 0)])
         except (KeyError, IndexError, FileNotFoundError, OSError) as exc:
             raise CLTRError(f"{where}: the quote {match[0]} names no stored value ({exc})") from exc

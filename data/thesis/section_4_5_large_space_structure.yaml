@@ -202,17 +202,51 @@ values:
     raw: "0 & 6.0000e - 002 & 0 & 0 & 0 \\\\ 0 & 0 & 0 & 4.1120e - 006 & 5.2801e - 006 \\\\ 1.0000e + 000 & 1.0000e + 000 & 0 & 0"
   appendix_b_compensator_Bk:
     printed:
-      - ["4.0581e1", "5.4490e1"]
+      - ["-4.0581e1", "5.4490e1"]
       - ["5.4497e1", "4.0586e1"]
       - ["-2.2671e1", "-1.6746e1"]
       - ["-1.6756e1", "2.2684e1"]
       - ["4.6115e1", "-5.2621e1"]
-      - ["-5.1621e1", "-4.6114e1"]
+      - ["-5.2621e1", "-4.6114e1"]
       - ["-3.4803e-3", "-3.0010e-3"]
       - ["-1.4600e-3", "1.6267e-3"]
     where: Appendix B, B_K of the H∞ compensator
     line: 2487
     raw: "$$B_{t} = \\begin{bmatrix} 4.0581e+001 & 5.4490e+001"
+    correction: >-
+      (1,1) "4.0581e+001" read as −4.0581e+001 (minus lost) and (6,1) "-5.1621e+001" read as
+      −5.2621e+001 (a 2 read as 1)
+    evidence:
+      - kind: another printed number
+        uses: [cltr_Kf]
+        detail: >-
+          section 4.5.4 prints K_f = B₁ with (1,1) = −40.5808 and (6,1) = −52.6213, and the
+          compensator's B_K is K_f (H∞/CLTR); every other entry of B_K rounds from that K_f
+      - kind: another printed number
+        uses: [appendix_b_B1_rows_2_8]
+        detail: the augmented plant's printed B₁ has −5.2621e+001 in the same place (its row 5)
+  appendix_b_compensator_Ck:
+    printed:
+      - ["-1.8645e9", "3.4857e8", "-1.5909e8", "-8.3341e8"]
+      - ["1.3911e9", "-1.8960e8", "8.7195e7", "6.2192e8"]
+      - ["-1.5008e9", "1.5868e8", "4.6626e6", "2.4941e7"]
+      - ["1.1153e9", "-6.2504e7", "-2.2131e6", "-1.8565e7"]
+    where: >-
+      Appendix B, C_K of the H∞ compensator as printed, four lines of four; C_K is 2 × 8, read
+      as rows 1–2 of columns 1–4 and then of columns 5–8 (the layout of A's printed columns)
+    line: 2489
+    raw: "$$C_{t} = \\begin{bmatrix} 1.8645e+009 & 3.4857e+008 & -1.5909e+008 & -8.3341e+008"
+    correction: >-
+      three entries: line 1 "1.8645e+009" read as −1.8645e+009 and line 4 "2.2131e+006" as
+      −2.2131e+006 (minus signs lost), line 4 "1.1153e+008" as 1.1153e+009 (an exponent digit)
+    evidence:
+      - kind: another printed number
+        uses: [cltr_Kc]
+        detail: >-
+          C_K of an H∞/CLTR compensator is −K_c, and section 4.5.4 prints K_c with (1,1) =
+          1.8666e9, (2,5) = −1.1166e9 and (2,7) = 0.0022e9; with the three readings every entry
+          of C_K is within 2.2 % of −K_c with the same sign and decade, as printed only 13 of
+          the 16 are
   appendix_b_compensator_Ak_largest:
     printed: "2.4841e10"
     where: Appendix B, the largest printed entry of A_K (14 of its 16 half-rows survive)
