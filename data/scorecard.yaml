@@ -825,9 +825,10 @@
     A_K has eigenvalues −0.73 ± 62j, 1.065, 1.008 (not a usable discrete controller)'
   cause: damaged beyond recovery
   reason: at least one entry of the transcribed A_K is damaged beyond recovery, and the printed D_K is
-    12 % above what the recovered design gives, far outside the rounding spread (not yet explained; the
-    OCR damage patterns have not been tried on it); our K(z) has 6 states, as printed, and poles inside the unit circle except the
-    W₁ poles at 0.990
+    12 % above what the recovered design gives, far outside the rounding spread; of the printed D_K's
+    one-digit misreadings only {table_4_5.printed_D_misreadings_in_spread[0]:.3f} (a 6 read as 8) falls
+    inside that spread, and as nothing but this comparison supports it, it is not adopted; our K(z) has
+    6 states, as printed, and poles inside the unit circle except the W₁ poles at 0.990
   check: table_4_5
 - id: Appendix B, augmented plant
   kind: table
@@ -907,7 +908,10 @@
   measured: the ZOH numerator is 0.09307z³ + 0.6365z² + 0.4234z + 0.01664 (zeros −6.097, −0.699, −0.042)
   cause: damaged beyond recovery
   reason: the printed numerator is garbled in the OCR; the ZOH's zero at −6.10 is the non-minimum-phase
-    zero the thesis mentions
+    zero the thesis mentions; tried in issue 26 - the ZOH numerator factored, or normalized by any one of
+    its coefficients, has no term like .5z or 2; ".5z + 2" is the continuous numerator bs + k at the
+    printed ranges' corner b = .5, k = 2 with z for s, which points to a slip in the text rather than the
+    OCR (not established)
   check: ch4_discrete_mass_spring_puzzle
 - id: 4.2 discrete K_c
   kind: number
@@ -931,8 +935,11 @@
     −.2338), within 0.2 %; the denominator z⁴ + .1557z³ + .2245z² − .0581z + .0108 is not the printed
     one
   cause: not established
-  reason: the thesis's estimator (its noise model) is not stated; no q of R_w = q²BBᵀ, predictor or current,
-    gives the printed cubic denominator
+  reason: the thesis's estimator (its noise model) is not stated; tried in issue 26 with R_w = q²BBᵀ, R_v = 1
+    - the perfect-recovery form (3.4.1-5), whose denominator is the filter's alone, over q from 1 to 10⁶,
+    and the predictor and current-estimator LQG compensators with q and ρ both free - and none gives the
+    printed cubic denominator (its near-zero root 0.0021 suggests a cancelled z, which the current
+    estimator's z·N(z)/D(z) has, but D(z) does not follow)
   check: ch4_discrete_mass_spring_puzzle
 - id: 4.4 G_o(z) denominator
   kind: number

@@ -221,3 +221,27 @@ def test_table_4_5_dk_is_compared_with_the_recovered_4_4_design():
     assert not low <= a["printed_D"][0] <= high
     entry = next(e for e in load_scorecard() if e.id == "Table 4.5")
     assert f"{a['recovered_D'][0]:.3f}" in entry.measured
+
+
+def test_appendix_b_compensator_is_the_printed_h_infinity_cltr_design():
+    """Issue 26: with its OCR slips corrected, Appendix B's B_K is section 4.5.4's K_f and its
+    C_K is −K_c, so C_KB_K (realization-invariant) agrees with −K_cK_f."""
+    source = "section_4_5_large_space_structure"
+    Kc, Kf, Bk = (printed(source, key).values for key in ("cltr_Kc", "cltr_Kf",
+                                                           "appendix_b_compensator_Bk"))
+    lines = printed(source, "appendix_b_compensator_Ck").values
+    Ck = np.hstack([lines[:2], lines[2:]])
+    assert np.abs(Bk - Kf).max() <= 5e-4 + 1e-12
+    assert np.all(np.abs(Ck / -Kc - 1.0) < 0.025)
+    ours, thesis = (np.sort(np.linalg.eigvals(M).real) for M in (Ck @ Bk, -Kc @ Kf))
+    assert np.allclose(ours, thesis, rtol=3e-3)
+
+
+@pytest.mark.parametrize("entry_id, words", [
+    ("4.2 discrete K(z)", "tried in issue 26"),
+    ("4.2 discrete G_o(z) numerator", "tried in issue 26"),
+    ("Appendix B, H∞ compensator", "first Markov parameter"), ("4.5.4 K_c", "K_cB₁"),
+    ("4.5.2 K_f", "OCR patterns tried"), ("Table 4.5", "one-digit misreadings")])
+def test_the_entries_not_yet_tried_hard_say_what_was_tried(entry_id, words):
+    entry = next(e for e in load_scorecard() if e.id == entry_id)
+    assert words in f"{entry.measured} {entry.reason}", entry_id

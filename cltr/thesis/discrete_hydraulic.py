@@ -35,7 +35,7 @@ from cltr.thesis.plants import (
     toolbox_actuator_weights,
     zoh_companion,
 )
-from cltr.thesis.printed import compare_printed, printed
+from cltr.thesis.printed import compare_printed, one_digit_misreadings, printed
 
 __all__ = [
     "DISCRETE_HYDRAULIC_PERIOD",
@@ -355,15 +355,19 @@ def table_4_5() -> FigureData:
     ``D`` is the D_K of our substitute design (:func:`discrete_hydraulic_design`),
     ``recovered_D`` that of the recovered 4.4 design on Table 4.4 itself
     (:func:`recovered_controller`), with ``recovered_D_spread``, its 5th and 95th
-    percentiles over Table 4.4's rounding.
+    percentiles over Table 4.4's rounding, and the one-digit misreadings of the
+    printed D_K that fall inside that spread.
     """
     ours = discrete_hydraulic_design().controller
     thesis = thesis_table_4_5_controller()
+    spread = _rounding_spread(lambda plant: recovered_controller(plant).D.ravel()).ravel()
+    readings = one_digit_misreadings(printed(SOURCE, "table_4_5_D").text)
     arrays = {"order": floats([ours.nstates, thesis.nstates]),
               "D": ours.D.ravel(), "printed_D": thesis.D.ravel(),
               "recovered_D": recovered_controller(thesis_table_4_4_plant()).D.ravel(),
-              "recovered_D_spread": _rounding_spread(
-                  lambda plant: recovered_controller(plant).D.ravel()).ravel(),
+              "recovered_D_spread": spread,
+              "printed_D_misreadings_in_spread": readings[(readings >= spread[0])
+                                                          & (readings <= spread[1])],
               **root_arrays("poles", ours.poles()),
               **root_arrays("printed_poles", thesis.poles()),
               "printed_max_pole_modulus": floats(np.max(np.abs(thesis.poles())))}

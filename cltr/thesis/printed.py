@@ -22,8 +22,8 @@ from numpy.typing import ArrayLike, NDArray
 from cltr.errors import CLTRError, DimensionError
 from cltr.thesis.data_paths import data_dir
 
-__all__ = ["PrintedAgreement", "PrintedValue", "compare_printed", "half_unit", "printed",
-           "printed_file", "reference_data"]
+__all__ = ["PrintedAgreement", "PrintedValue", "compare_printed", "half_unit",
+           "one_digit_misreadings", "printed", "printed_file", "reference_data"]
 
 _NUMBER = re.compile(r"^[+-]?(\d*)\.?(\d*)(?:[eE]([+-]?\d+))?$")
 
@@ -91,6 +91,26 @@ def half_unit(text: str) -> float:
     decimals = len(match.group(2))
     exponent = int(match.group(3) or 0)
     return 0.5 * 10.0 ** (exponent - decimals)
+
+
+def one_digit_misreadings(text: str) -> NDArray[np.float64]:
+    """Every number that ``text`` becomes when one digit of its mantissa is read as another.
+
+    The OCR damage pattern "a digit misread" (a 6 for an 8, a 1 for a 7);
+    the exponent is kept. Sorted.
+
+    Examples
+    --------
+    >>> one_digit_misreadings("1.5")[:3]
+    array([0.5, 1. , 1.1])
+    """
+    half_unit(text)     # refuses what is not a printed number
+    mantissa, _, exponent = text.strip().lower().partition("e")
+    readings = {float(mantissa[:k] + digit + mantissa[k + 1:] + ("e" + exponent if exponent
+                                                                  else ""))
+                for k, character in enumerate(mantissa) if character.isdigit()
+                for digit in "0123456789" if digit != character}
+    return np.array(sorted(readings))
 
 
 @cache
