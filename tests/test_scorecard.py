@@ -35,6 +35,8 @@ def test_every_chapter_4_figure_table_and_appendix_b_is_listed():
 
 
 def test_reproduced_entries_still_reproduce():
+    """Each reproduced entry's reference check passes and, for a printed number, the
+    computed array rounds to the printed value (``verify`` checks both)."""
     results = verify(load_scorecard())
     assert results and all(results.values()), [k for k, ok in results.items() if not ok]
 
@@ -81,13 +83,6 @@ def test_no_reproduced_entry_is_an_input_or_a_count():
         if entry.status == "reproduced":
             assert (entry.printed or entry.compares) and entry.recipe, entry.id
             assert "order" not in entry.id and "= B₁" not in entry.id, entry.id
-
-
-def test_printed_numbers_marked_reproduced_round_to_the_printed_value():
-    for entry in load_scorecard():
-        agreement = entry.printed_agreement()
-        if agreement is not None and entry.status == "reproduced":
-            assert agreement.reproduced, (entry.id, agreement)
 
 
 def test_no_correction_is_circular():

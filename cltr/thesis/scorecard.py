@@ -298,12 +298,16 @@ def verify(entries: list[ScorecardEntry]) -> dict[str, bool]:
     """Run the checks of every reproduced entry; True where it still passes.
 
     The reference check of the named figure must pass and, for a printed
-    number, the computed array must round to the printed value.
+    number, the computed array must round to the printed value. Entries that
+    share a check share one computation of it.
     """
     results = {}
+    computed: dict[str, FigureData] = {}
     for entry in entries:
         if entry.status == "reproduced":
-            data = FIGURES[entry.check]()
+            if entry.check not in computed:
+                computed[entry.check] = FIGURES[entry.check]()
+            data = computed[entry.check]
             agreement = entry.printed_agreement(data)
             results[entry.id] = (check_reference(data).passed
                                  and (agreement is None or agreement.reproduced))
