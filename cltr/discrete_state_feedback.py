@@ -39,7 +39,7 @@ from cltr.errors import (
     RiccatiNoSolutionError,
     UndecidedGammaError,
 )
-from cltr.gamma_search import GammaTrial, check_gamma, confirm_gamma, search_gamma
+from cltr.gamma_search import GammaTrial, LevelTests, synthesize
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm
@@ -212,12 +212,8 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
             design.Kc, design.gamma, P.D12, lambda level: attempt(level, exact=True).Kc,
             scaling.scaled_state_gain))
 
-    lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
-    if gamma is not None:
-        design = attempt(check_gamma(gamma), exact=True)
-        return cautions(replace(design, trials=(GammaTrial(design.gamma, "feasible", "feasible"),),
-                                gamma_lower=lower))
-    search = confirm_gamma(lambda level: attempt(level, exact=True),
-                           search_gamma(attempt, lower=lower, tol=tol, start=scaling.search_start,
-                                        display=display), tol, display=display)
+    search = synthesize(LevelTests(
+        screen=attempt, prove=None, design=lambda level: attempt(level, exact=True),
+        lower=float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0,
+        start=lambda: scaling.search_start), gamma, tol, display)
     return cautions(replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower))

@@ -21,6 +21,8 @@ syntheses test the levels of the search cheaply — one Hamiltonian Schur form
 per Riccati equation (:func:`cltr.riccati.screen_care`) and the theorem's
 conditions — then run the full, verified test once at the bracket's lower end
 (``prove``) and verify the returned level exactly (:func:`confirm_gamma`).
+:func:`synthesize` is that sequence, with the retry in another formulation
+(:func:`retried`), for any synthesis that gives its :class:`LevelTests`.
 """
 
 from __future__ import annotations
@@ -40,8 +42,8 @@ from cltr.errors import (
 )
 from cltr.validation import as_real, as_tolerance
 
-__all__ = ["GammaSearch", "GammaTrial", "Outcome", "TrialLog", "check_gamma", "confirm_gamma",
-           "reconciled", "retried", "search_gamma"]
+__all__ = ["GammaSearch", "GammaTrial", "LevelTests", "Outcome", "TrialLog", "check_gamma",
+           "confirm_gamma", "reconciled", "retried", "search_gamma", "synthesize"]
 
 Result = TypeVar("Result")
 Outcome = Literal["feasible", "infeasible", "undecided"]
@@ -414,3 +416,64 @@ def retried(search: Callable[[], GammaSearch[Result]], switch: Callable[[], None
     proved = max(found.gamma_lower for found in runs if found.gamma_lower <= best.gamma)
     marked = tuple(replace(t, reason=f"plant units: {t.reason}") for t in second.trials)
     return replace(best, trials=first.trials + marked, gamma_lower=proved)
+
+
+@dataclass(frozen=True)
+class LevelTests(Generic[Result]):
+    """What one H∞ synthesis gives the γ engine (:func:`synthesize`).
+
+    ``screen`` tests a level cheaply (a failed screening is undecided, not a
+    proof); ``prove`` is the full test that certifies infeasibility (None when
+    ``screen`` already is the full test); ``design`` returns the design exactly at
+    a level, its closed-loop norm computed. ``lower`` is the a-priori lower bound,
+    ``start`` gives the first level to try in the current formulation (it is asked
+    again after a reformulation), ``describe`` the reason recorded for a
+    feasible level, and ``reformulate`` switches the synthesis to another
+    formulation of the same problem (the plant's own units) for a retry, or is
+    None. ``shared_proofs`` says whether the two formulations' certificates are
+    about the same problem (see :func:`retried`).
+    """
+
+    screen: Callable[[float], Result]
+    prove: Callable[[float], Result] | None
+    design: Callable[[float], Result]
+    lower: float
+    start: Callable[[], float | None]
+    describe: Callable[[Result], str] | None = None
+    reformulate: Callable[[], None] | None = None
+    shared_proofs: bool = True
+
+
+def synthesize(tests: LevelTests[Result], gamma: float | None, tol: float,
+               display: bool = False) -> GammaSearch[Result]:
+    """The one γ engine of the H∞ syntheses: a design at ``gamma``, or the searched optimum.
+
+    With ``gamma`` given, the design exactly at that level (retried once in the
+    other formulation if undecided). Otherwise the screened search
+    (:func:`search_gamma`) with its proofs, the returned level confirmed by the
+    exact design (:func:`confirm_gamma`), and, where a reformulation exists, a
+    second run in it when the first stays undecided or open (:func:`retried`).
+    Returns the search: its level, design, every trial and the proved lower end.
+    """
+    describe = tests.describe or (lambda design: "feasible")
+    if gamma is not None:
+        level = check_gamma(gamma)
+        try:
+            design = tests.design(level)
+        except UndecidedGammaError:
+            if tests.reformulate is None:
+                raise
+            tests.reformulate()              # undecided in these units: retry in the other
+            design = tests.design(level)
+        return GammaSearch(gamma=level, result=design,
+                           trials=(GammaTrial(level, "feasible", describe(design)),),
+                           lower=tests.lower, gamma_lower=tests.lower)
+
+    def searched() -> GammaSearch[Result]:
+        return confirm_gamma(tests.design, search_gamma(
+            tests.screen, lower=tests.lower, tol=tol, start=tests.start(), prove=tests.prove,
+            describe=tests.describe, display=display), tol, display=display)
+
+    if tests.reformulate is None:
+        return searched()
+    return retried(searched, tests.reformulate, tol, shared_proofs=tests.shared_proofs)

@@ -33,15 +33,7 @@ from cltr.errors import (
     RiccatiNoSolutionError,
     UndecidedGammaError,
 )
-from cltr.gamma_search import (
-    GammaSearch,
-    GammaTrial,
-    check_gamma,
-    confirm_gamma,
-    reconciled,
-    retried,
-    search_gamma,
-)
+from cltr.gamma_search import GammaTrial, LevelTests, reconciled, synthesize
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable, named_controller
 from cltr.norms import hinf_norm, hinf_norm_below
@@ -303,7 +295,8 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         If an explicitly given γ provably fails an existence condition (the
         message says which, with its certificate).
     UndecidedGammaError
-        If an explicitly given γ could neither be verified nor refuted.
+        If an explicitly given γ could neither be verified nor refuted (with
+        ``balance``, in balanced units nor in the plant's own).
 
     Examples
     --------
@@ -370,24 +363,19 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
                           closed_loop=closed, closed_loop_norm=norm, trials=())
 
-    lower = form[1].gamma(_feedthrough_bound(normalized.D11, P.nu, P.ny))
-    if gamma is not None:
-        level = check_gamma(gamma)
-        design = attempt(level, exact=True)
-        return replace(design, trials=(GammaTrial(level, "feasible", "feasible"),),
-                       gamma_lower=lower)
-
-    def searched() -> GammaSearch[HinfDesign]:
-        return confirm_gamma(lambda level: attempt(level, exact=True), search_gamma(
-            lambda level: attempt(level, screen=True), lower=lower, tol=tol,
-            start=form[1].search_start, prove=attempt, display=display), tol, display=display)
-
     def in_plant_units() -> None:
         # Another formulation of the same problem: the plant's own coordinates.
         form[:] = P.solving_form(False)
         neighbour.clear()
 
-    search = retried(searched, in_plant_units, tol) if balance else searched()
+    search = synthesize(LevelTests(
+        screen=lambda level: attempt(level, screen=True), prove=attempt,
+        design=lambda level: attempt(level, exact=True),
+        lower=form[1].gamma(_feedthrough_bound(normalized.D11, P.nu, P.ny)),
+        start=lambda: form[1].search_start, reformulate=in_plant_units if balance else None),
+        gamma, tol, display)
+    if gamma is not None:
+        return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)
     search = reconciled(search, search.result.closed_loop_norm)
     design = search.result
     notes = level_cautions(P, design.gamma, design.closed_loop_norm, design.controller,

@@ -44,15 +44,7 @@ from cltr.errors import (
     RiccatiNoSolutionError,
     UndecidedGammaError,
 )
-from cltr.gamma_search import (
-    GammaSearch,
-    GammaTrial,
-    check_gamma,
-    confirm_gamma,
-    reconciled,
-    retried,
-    search_gamma,
-)
+from cltr.gamma_search import GammaTrial, LevelTests, reconciled, synthesize
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.norms import hinf_norm, hinf_norm_below
 from cltr.report import DesignReport
@@ -549,30 +541,15 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         neighbours.clear()
 
     lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
-    if gamma is not None:
-        level = check_gamma(gamma)
-        try:
-            design = attempt(level, exact=True)
-        except UndecidedGammaError:
-            if not balance:
-                raise
-            in_plant_units()                 # undecided in balanced units: retry
-            design = attempt(level, exact=True)
-        return cautions(replace(design, gamma_lower=lower,
-                                trials=(GammaTrial(design.gamma, "feasible", describe(design)),)))
-
-    def searched() -> GammaSearch[HinfStateFeedback]:
-        return confirm_gamma(lambda level: attempt(level, exact=True),
-                             search_gamma(lambda level: attempt(level, screen=True),
-                                          lower=lower, tol=tol, describe=describe,
-                                          prove=attempt, start=form[1].search_start,
-                                          display=display), tol, display=display)
-
     # A singular D12's certificates are about the ε-family of the coordinates solved in.
     singular = _rank(np.linalg.svd(P.D12, compute_uv=False)) < P.nu
+    tests = LevelTests(screen=lambda level: attempt(level, screen=True), prove=attempt,
+                       design=lambda level: attempt(level, exact=True), lower=lower,
+                       start=lambda: form[1].search_start, describe=describe,
+                       reformulate=in_plant_units if balance else None,
+                       shared_proofs=not singular)
     try:
-        search = (retried(searched, in_plant_units, tol, shared_proofs=not singular) if balance
-                  else searched())
+        search = synthesize(tests, gamma, tol, display)
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
         findings = P.axis_zero_findings(measured=False)
         if not findings:
@@ -581,6 +558,8 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         if isinstance(exc, UndecidedGammaError):
             raise UndecidedGammaError(str(exc) + note, exc.gamma_lower, exc.gamma_upper) from exc
         raise InfeasibleGammaError(str(exc) + note) from exc
+    if gamma is not None:
+        return cautions(replace(search.result, gamma_lower=lower, trials=search.trials))
     if singular:
         # The certificates are about the ε-regularized equation (ε ≥ 10⁻¹² of the grid),
         # whose infimum need not be the problem's, and which a design of the problem
