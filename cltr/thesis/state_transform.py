@@ -7,10 +7,9 @@ column of A′ gives n linear equations in T, each legible column of B′ gives 
 (a lost entry of B′ is an unknown too), each legible entry of C′ gives one.
 The equations are weighted by the printed precision (half a unit of the last
 printed digit), and the least-squares residual says how far the printed
-numbers are from any transform of the known realization. A transform of the
-known realization, moved by the printed precision and fitted the same way,
-calibrates what the precision alone
-leaves (:func:`perturbed_transform_residual`).
+numbers are from the best transform found. It bounds the distance to every
+transform from above only: the lost entries of B′ enter nonlinearly and are
+found by a local search.
 """
 
 from __future__ import annotations
