@@ -4,6 +4,7 @@ reproduced entries stay reproduced, and no transcription correction is circular.
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -156,6 +157,9 @@ def test_an_unread_entry_is_compared_with_nothing():
     assert agreement.reproduced and (agreement.compared, agreement.entries) == (3, 4)
     assert not compare_printed([1.0e7, 12345.0, 109.04, 0.1557], Kf).reproduced
     assert not compare_printed([1.0e7, 12345.0, np.nan, 0.1557], Kf).reproduced
+    nothing = replace(Kf, values=np.full(4, np.nan))
+    with pytest.raises(CLTRError, match="every printed entry is unread"):
+        compare_printed(np.zeros(4), nothing)
 
 
 def test_the_intro_states_the_current_counts():

@@ -180,6 +180,8 @@ def compare_printed(computed: ArrayLike, value: PrintedValue) -> PrintedAgreemen
     ------
     DimensionError
         If the shapes differ.
+    CLTRError
+        If every printed entry is unread.
 
     Examples
     --------
@@ -192,6 +194,8 @@ def compare_printed(computed: ArrayLike, value: PrintedValue) -> PrintedAgreemen
         raise DimensionError(f"{value.key}: computed shape {computed.shape} differs from the "
                              f"printed {value.values.shape}")
     read = np.isfinite(value.values)
+    if not read.any():
+        raise CLTRError(f"{value.key}: every printed entry is unread, so nothing can be compared")
     difference = np.abs(computed - value.values)[read]
     scale = np.maximum(np.abs(value.values), value.half_units)[read]
     return PrintedAgreement(excess=float((difference / value.half_units[read]).max()),
