@@ -453,7 +453,20 @@ def synthesize(tests: LevelTests[Result], gamma: float | None, tol: float,
     (:func:`search_gamma`) with its proofs, the returned level confirmed by the
     exact design (:func:`confirm_gamma`), and, where a reformulation exists, a
     second run in it when the first stays undecided or open (:func:`retried`).
-    Returns the search: its level, design, every trial and the proved lower end.
+
+    Returns
+    -------
+    GammaSearch
+        The level, its design, every trial and the proved lower end (at a given
+        ``gamma``, one feasible trial and ``tests.lower``).
+
+    Raises
+    ------
+    UndecidedGammaError
+        If a given ``gamma`` is undecided in every formulation, or no search
+        level could be verified.
+    InfeasibleGammaError
+        If a given ``gamma`` is proved infeasible.
     """
     describe = tests.describe or (lambda design: "feasible")
     if gamma is not None:

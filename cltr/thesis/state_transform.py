@@ -55,8 +55,8 @@ class TransformFit:
 
 
 def _equations(A: NDArray, B: NDArray, C: NDArray, printed: PrintedRealization,
-               B_printed: NDArray) -> tuple[NDArray, NDArray, NDArray]:
-    """The weighted linear equations in vec(T) (row-major) for a given B′."""
+               B_printed: NDArray) -> tuple[NDArray, NDArray]:
+    """The weighted linear equations M·vec(T) = b (T row-major) for a given B′."""
     n = A.shape[0]
     identity = np.eye(n)
     blocks, rhs, scale = [], [], []
@@ -75,7 +75,7 @@ def _equations(A: NDArray, B: NDArray, C: NDArray, printed: PrintedRealization,
         rhs.append([printed.C[i, k]])
         scale.append([printed.half_C[i, k]])
     s = np.concatenate(scale)
-    return np.vstack(blocks) / s[:, None], np.concatenate(rhs) / s, s
+    return np.vstack(blocks) / s[:, None], np.concatenate(rhs) / s
 
 
 def fit_state_transform(A: NDArray, B: NDArray, C: NDArray,
@@ -83,8 +83,14 @@ def fit_state_transform(A: NDArray, B: NDArray, C: NDArray,
     """Fit the state transform that takes the printed realization to the known one.
 
     The lost entries of B′ are found by variable projection (for each guess,
-    T is the linear least-squares solution), from zero and from the guess the
-    equations without B′ imply.
+    T is the linear least-squares solution), started from zero and from the
+    largest legible abs(B′) entry; the better of the two is kept.
+
+    Returns
+    -------
+    TransformFit
+        T, the fitted lost entries of B′, the weighted residual in half units
+        and the counts of equations and unknowns.
 
     Raises
     ------
@@ -99,7 +105,7 @@ def fit_state_transform(A: NDArray, B: NDArray, C: NDArray,
     def solve(values: NDArray) -> tuple[NDArray, NDArray]:
         B_printed = printed.B.copy()
         B_printed[lost] = values
-        M, b, _ = _equations(A, B, C, printed, B_printed)
+        M, b = _equations(A, B, C, printed, B_printed)
         t = np.linalg.lstsq(M, b, rcond=None)[0]
         return M @ t - b, t
 
