@@ -13,7 +13,7 @@ import yaml
 
 from cltr import CLTRError
 from cltr.thesis.printed import compare_printed, printed, printed_file
-from cltr.thesis.reference import data_dir
+from cltr.thesis.reference import data_dir, load_reference
 from cltr.thesis.scorecard import (
     STATUSES,
     circular_corrections,
@@ -22,7 +22,6 @@ from cltr.thesis.scorecard import (
     load_scorecard,
     markdown_table,
     overview_html,
-    verify,
 )
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
@@ -35,11 +34,27 @@ def test_every_chapter_4_figure_table_and_appendix_b_is_listed():
     assert {"Appendix B, augmented plant", "Appendix B, H∞ compensator"} <= ids
 
 
-def test_reproduced_entries_still_reproduce():
-    """Each reproduced entry's reference check passes and, for a printed number, the
-    computed array rounds to the printed value (``verify`` checks both)."""
-    results = verify(load_scorecard())
-    assert results and all(results.values()), [k for k, ok in results.items() if not ok]
+def test_reproduced_entries_round_to_the_printed_values_in_their_references():
+    """Each reproduced printed number's stored reference array rounds to the printed value.
+
+    That the designs still compute those arrays is ``verify``'s part, which the
+    scorecard page runs under nbval in the same test command (and CI under two
+    more BLAS kernels); recomputing every check here as well took a quarter of
+    all worker time (issue 27).
+    """
+    reproduced = [e for e in load_scorecard() if e.status == "reproduced"]
+    assert reproduced and all(e.check for e in reproduced)
+    for entry in reproduced:
+        if entry.printed:
+            name, key = entry.printed.split(":")
+            stored = load_reference(entry.check)[entry.computed]
+            assert compare_printed(stored, printed(name, key)).reproduced, entry.id
+
+
+def test_the_scorecard_page_runs_verify():
+    """The page's assertions are where the reproduced entries are recomputed in pytest."""
+    source = (BOOK / "scorecard.ipynb").read_text()
+    assert "results = verify(entries)" in source and "all(results.values())" in source
 
 
 def test_counts_table_and_overview_have_one_item_per_entry():
