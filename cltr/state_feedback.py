@@ -559,7 +559,8 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
             raise UndecidedGammaError(str(exc) + note, exc.gamma_lower, exc.gamma_upper) from exc
         raise InfeasibleGammaError(str(exc) + note) from exc
     if gamma is not None:
-        return cautions(replace(search.result, gamma_lower=lower, trials=search.trials))
+        return cautions(replace(search.result, gamma_lower=search.gamma_lower,
+                                trials=search.trials))
     if singular:
         # The certificates are about the ε-regularized equation (ε ≥ 10⁻¹² of the grid),
         # whose infimum need not be the problem's, and which a design of the problem
