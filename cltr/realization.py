@@ -42,6 +42,10 @@ def balancing_factors(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60) -> N
         exponent[~worthwhile] = 0.0
         if not np.any(exponent):
             break
+        # Steps of two or more powers are halved: the full simultaneous steps of coupled
+        # states can overshoot each other forever (the hydraulic H∞/CLTR loop cycled
+        # between two scalings for all 60 sweeps); halved, they settle in a few sweeps.
+        exponent = np.where(np.abs(exponent) >= 2.0, np.trunc(exponent / 2.0), exponent)
         factor = 2.0 ** exponent
         A *= factor[None, :] / factor[:, None]
         C *= factor[None, :]
