@@ -7,6 +7,7 @@ and the one-shot test ‖G‖∞ < γ that the γ searches use.
 
 from __future__ import annotations
 
+import warnings
 from typing import NamedTuple
 
 import control as ct
@@ -27,8 +28,8 @@ from cltr.validation import (
     unstable_region,
 )
 
-__all__ = ["BOUNDARY_TOLERANCE", "HinfNorm", "cancelled_linf_norm", "difference_norm",
-           "hinf_norm", "hinf_norm_below", "linf_norm"]
+__all__ = ["BOUNDARY_TOLERANCE", "HinfNorm", "cancelled_linf_norm", "compiled_peak_frequency",
+           "difference_norm", "hinf_norm", "hinf_norm_below", "linf_norm"]
 
 
 class HinfNorm(NamedTuple):
@@ -56,7 +57,12 @@ def hinf_norm(sys: SystemLike, tol: float = 1e-10) -> HinfNorm:
     power-of-two balancing of the states (:func:`cltr.realization.balance_states`).
     A discrete system is mapped to continuous time by the bilinear
     transformation z = (1 + w)/(1 − w) (:func:`cltr.bilinear.z_to_w` with
-    α = 1), which preserves the norm.
+    α = 1), which preserves the norm. Where slycot is installed, the peak
+    frequency of SLICOT's AB13DD (:func:`compiled_peak_frequency`) starts the
+    iteration; its value is certified by the same Hamiltonian test just above it,
+    and a candidate that fails (AB13DD can be high or low on badly conditioned
+    loops) costs iterations, not accuracy: the answer is the same without slycot,
+    to the tolerance.
 
     Parameters
     ----------
@@ -382,6 +388,27 @@ def hinf_norm_below(sys: SystemLike, level: float) -> bool:
 START_POLES = 12
 
 
+def compiled_peak_frequency(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: float
+                            ) -> NDArray[np.float64]:
+    """The peak frequency that SLICOT's AB13DD finds (through ``control.linfnorm``), if any.
+
+    A candidate only, never a result: AB13DD can be high by up to a quarter on badly
+    conditioned loops, so :func:`hinf_norm` evaluates σ̄ there itself and certifies the
+    value with a Hamiltonian test just above it. Empty where slycot is not installed
+    or AB13DD fails; cltr's own iteration then finds the peak, to the same tolerance.
+    """
+    if A.shape[0] == 0:
+        return np.zeros(0)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            _, frequency = ct.linfnorm(ct.ss(A, B, C, D), tol=tol)
+    except (ImportError, RuntimeError):      # no slycot (ControlSlycot), or AB13DD failed
+        return np.zeros(0)
+    frequency = float(frequency)
+    return np.array([frequency]) if np.isfinite(frequency) and frequency >= 0 else np.zeros(0)
+
+
 def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: float,
                         poles: NDArray | None = None, max_iterations: int = 200
                         ) -> tuple[float, float]:
@@ -395,9 +422,13 @@ def _bruinsma_steinbuch(A: NDArray, B: NDArray, C: NDArray, D: NDArray, tol: flo
         poles = np.linalg.eigvals(A) if A.size else np.array([], dtype=complex)
     # The starting lower bound only sets how many iterations follow, not the result:
     # σ̄ at 0, ∞ and the natural frequencies of the least damped poles.
+    # AB13DD's peak frequency, where slycot is installed, is one more candidate: its σ̄
+    # is evaluated here, and the first step of the iteration below certifies it (no
+    # crossing just above it) or goes on from it.
     damping = np.abs(poles.real) / np.maximum(np.abs(poles), np.finfo(float).tiny)
     light = poles[np.argsort(damping)[:START_POLES]]
-    candidates = np.unique(np.concatenate([[0.0, np.inf], np.abs(light), np.abs(light.imag)]))
+    candidates = np.unique(np.concatenate([[0.0, np.inf], np.abs(light), np.abs(light.imag),
+                                           compiled_peak_frequency(A, B, C, D, tol)]))
     values = _sigma_max_many(A, B, C, D, candidates)
     lower = float(np.max(values))
     peak = float(candidates[int(np.argmax(values))])

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cltr import UnstableSystemError, hinf_norm, singular_values
+from cltr import UnstableSystemError, hinf_norm, norms, singular_values
 from tests.conftest import lightly_damped_system
 
 
@@ -77,3 +77,33 @@ def test_discrete_agrees_with_slycot_and_is_attained(seed):
     assert 0.0 <= peak <= np.pi / 0.1 + 1e-12
     assert np.linalg.norm(np.atleast_2d(G(np.exp(1j * peak * 0.1))), 2) == pytest.approx(
         norm, rel=1e-8)
+
+
+@given(seed=st.integers(0, 10_000), n=st.integers(2, 12), p=st.integers(1, 3),
+       m=st.integers(1, 3), with_d=st.booleans())
+def test_same_norm_with_and_without_the_compiled_candidate(seed, n, p, m, with_d):
+    # AB13DD's peak (where slycot is installed) is only a candidate: with it, without it,
+    # or with a wrong one in its place, the certified result is the same to the
+    # certified tolerance (both are attained values within a factor 1 + 2·tol of the norm).
+    G = lightly_damped_system(seed, n, p, m, with_d=with_d)
+    with_candidate = hinf_norm(G).norm
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(norms, "compiled_peak_frequency", lambda *args: np.zeros(0))
+        without = hinf_norm(G).norm
+        patch.setattr(norms, "compiled_peak_frequency", lambda *args: np.array([1e-3]))
+        wrong = hinf_norm(G).norm
+    assert with_candidate == pytest.approx(without, rel=1e-9)
+    assert wrong == pytest.approx(without, rel=1e-9)
+
+
+def test_a_compiled_peak_that_is_not_the_peak_is_not_returned():
+    # Two resonances; the candidate points at the lower one (as AB13DD's peak on the
+    # hydraulic H∞/CLTR loop does: 9.39 rad/s against the true 10⁻³ rad/s, 4e-7 low).
+    G = ct.ss(ct.tf([1.0], [1.0, 2e-2, 1.0]) + ct.tf([100.0], [1.0, 2.0, 100.0]))
+    low = float(np.linalg.norm(np.atleast_2d(G(10j)), 2))
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(norms, "compiled_peak_frequency", lambda *args: np.array([10.0]))
+        norm, peak = hinf_norm(G)
+    assert norm > 5 * low
+    assert norm == pytest.approx(hinf_norm(G).norm, rel=1e-9)
+    assert peak == pytest.approx(1.0, rel=1e-3)
