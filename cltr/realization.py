@@ -21,7 +21,7 @@ def balancing_factors(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60) -> N
     Examples
     --------
     >>> balancing_factors(np.array([[-1.0]]), np.array([[1e8]]), np.array([[1e-8]]))
-    array([1.34217728e+08])
+    array([67108864.])
     """
     A, B, C = A.copy(), B.copy(), C.copy()
     total = np.zeros(A.shape[0])
@@ -67,8 +67,8 @@ def balance_states(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60
     Examples
     --------
     >>> A, B, C = balance_states(np.array([[-1.0]]), np.array([[1e8]]), np.array([[1e-8]]))
-    >>> round(float(B[0, 0]), 3), round(float(C[0, 0]), 3)      # scaled by 2⁻²⁷ and 2²⁷
-    (0.745, 1.342)
+    >>> round(float(B[0, 0]), 3), round(float(C[0, 0]), 3)      # scaled by 2⁻²⁶ and 2²⁶
+    (1.49, 0.671)
     """
     t = balancing_factors(A, B, C, sweeps)
     return A * t[None, :] / t[:, None], B / t[:, None], C * t[None, :]
@@ -86,7 +86,7 @@ def balanced(sys: SystemLike) -> ct.StateSpace:
     --------
     >>> K = balanced(ct.ss([[-1.0]], [[1e8]], [[1e-8]], [[0.0]]))
     >>> round(float(K.B[0, 0]), 3), float(K.dcgain())
-    (0.745, 1.0)
+    (1.49, 1.0)
     """
     G = as_statespace(sys, name="sys")
     if not G.nstates:

@@ -267,6 +267,241 @@ def state_feedback_controller(Kc: NDArray) -> ct.StateSpace:
                  outputs=[f"u[{i}]" for i in range(Kc.shape[0])])
 
 
+class _AtLevel:
+    """(2.6.2-1) at one γ: the ε probes that decide it, and the ε scan of step (4)."""
+
+    def __init__(self, levels: _StateFeedbackLevels, level: float, screen: bool) -> None:
+        self.levels, self.level, self.screen = levels, level, screen
+        self.plant, unit = levels.scaling.level_problem(levels.plant, level)
+        self.data = zhou_khargonekar_data(self.plant, unit)
+        self.reasons: dict[int, str] = {}
+        self.proved: set[int] = set()
+
+    def feasible_at(self, index: int, screened: bool | None = None) -> HinfStateFeedback | None:
+        """The design at ε = EPSILONS[index], or None with the reason (and proof) recorded."""
+        try:
+            return self.levels.at_eps(self.level, self.plant, self.data, EPSILONS[index],
+                                      self.screen if screened is None else screened)
+        except _NoSolutionAtEpsError as exc:
+            if not exc.proved:
+                raise
+            self.reasons[index] = f"ε={EPSILONS[index]:.0e}: proved: {exc}"
+            self.proved.add(index)
+            return None
+        except CLTRError as exc:
+            self.reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
+            return None
+
+    def screened_at(self, index: int) -> HinfStateFeedback | None:
+        try:
+            return self.feasible_at(index, screened=True)
+        except _NoSolutionAtEpsError:
+            return None
+
+    def probe(self, exact: bool) -> tuple[int | None, HinfStateFeedback]:
+        """The first ε of ``PROBES`` with a design, or (None, the ε = 0 design) where it decides.
+
+        Raises the level's verdict: infeasible on a certificate at the smallest ε,
+        undecided where a screening fails there or every probe fails unproved.
+        """
+        level, data = self.level, self.data
+        for index in PROBES:
+            try:
+                design = self.feasible_at(index)
+            except _NoSolutionAtEpsError as exc:       # a screening only
+                if index == PROBES[0]:
+                    # Larger ε only strengthens both ε-terms: a screening that fails at
+                    # the smallest ε stops here (undecided; the
+                    # search's full test decides at the level it ends on).
+                    raise UndecidedGammaError(
+                        f"γ = {level:.6g}: ε={EPSILONS[index]:.0e}: {exc}") from exc
+                self.reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
+                design = None
+            if design is not None:
+                return index, design
+            if index in self.proved and index == PROBES[0]:
+                if not data.Phi.size:
+                    # D12 has full column rank: ε = 0 is admissible and its equation
+                    # decides γ in any units. A certificate at ε = 1e-12 alone is none:
+                    # εQ need not be small where Ξ_H is large (a tiny D12 in the
+                    # units solved in), and was seen to refuse a feasible γ.
+                    limit = self.levels.limit_design(level, self.plant, data)
+                    return None, self.levels.verified(limit, level) if exact else limit
+                # A certificate at the smallest ε holds for every ε of the grid.
+                raise InfeasibleGammaError(
+                    f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any "
+                    f"ε ≥ {EPSILONS[index]:.0e} ({self.reasons[index]})")
+        if not data.Phi.size:
+            # D12 has full column rank: the ε = 0 equation, the standard H∞ state
+            # feedback one, decides where every ε of the grid was undecided.
+            try:
+                limit = self.levels.limit_design(level, self.plant, data)
+            except UndecidedGammaError:
+                pass
+            else:
+                return None, self.levels.verified(limit, level) if exact else limit
+        raise UndecidedGammaError(
+            f"γ = {level:.6g}: (2.6.2-1) has no verified solution X ≥ 0 for ε = "
+            f"{', '.join(f'{EPSILONS[i]:.0e}' for i in PROBES)} (nor for ε = 0 where D12 "
+            f"has full column rank), and no certificate that none exists (smallest ε: "
+            f"{self.reasons[PROBES[0]]})")
+
+    def largest_eps(self, index: int, design: HinfStateFeedback) -> HinfStateFeedback:
+        """Step (4): the design at the largest ε of the grid that works, verified in full.
+
+        Larger ε only strengthens both ε-terms of (2.6.2-1), so a galloping search
+        goes up the grid from the ε found (steps 1, 2, 4, … grid places) and bisects
+        the last gap, with screened solutions; near the optimum only the smallest ε
+        work and it ends after one more screening. The ε it picks is then solved and
+        verified in full (largest ε first, the verified ε of the probes last).
+        """
+        found, works = index, {index: design}
+        failed, step = -1, 1
+        while index > 0:
+            trial = max(index - step, 0)
+            candidate = self.screened_at(trial)
+            if candidate is None:
+                failed = trial
+                break
+            works[trial], index, step = candidate, trial, 2 * step
+        while failed + 1 < index:
+            middle = (failed + 1 + index) // 2
+            candidate = self.screened_at(middle)
+            if candidate is None:
+                failed = middle
+            else:
+                works[middle], index = candidate, middle
+        failure: CLTRError | None = None
+        for trial in sorted(works):
+            candidate = works[trial] if trial == found else self.feasible_at(trial)
+            if candidate is None:
+                continue
+            try:
+                return self.levels.verified(candidate, self.level)
+            except UndecidedGammaError as exc:
+                failure = exc
+        raise failure or UndecidedGammaError(f"γ = {self.level:.6g}: no ε of the scan verified")
+
+
+class _StateFeedbackLevels:
+    """The level tests of (2.6.2-1) that :func:`cltr.gamma_search.synthesize` runs.
+
+    One Riccati equation per γ of the search, solved cheaply. A search trial
+    screens (2.6.2-1) by one ordered Schur form of its Hamiltonian
+    (:func:`cltr.riccati.screen_care`; the verified solver where the screening
+    is unusable) and checks the theorem's conditions: X > 0 and stabilizing,
+    A − B₂K_c stable; where X is only ≥ 0 the theorem says nothing and
+    ‖T_cs‖∞ < γ is tested by one Hamiltonian eigenvalue problem
+    (:func:`cltr.norms.hinf_norm_below`). A screening that rejects a level is not
+    a proof: the level is undecided, and the verified test is run once at the
+    lower end of the final bracket, so that ``gamma_lower`` is proved. The
+    returned design is solved and verified in full and its ‖T_cs‖∞ computed
+    exactly (:func:`cltr.gamma_search.confirm_gamma`). At that γ the ε of step (4)
+    is found by a galloping scan up the grid from the ε the search used, with
+    screened solutions, stopping at the first failure (usually one more
+    screening, because near the optimum only the smallest ε work); the ε it
+    picks is then verified in full.
+
+    (2.6.2-1) is solved for ``plant`` (the balanced plant, or the plant itself in
+    its own units after :meth:`in_plant_units`), and K_c mapped back to P's units.
+    """
+
+    def __init__(self, P: GeneralizedPlant, weight: NDArray, balance: bool) -> None:
+        self.P, self.weight = P, weight
+        self.plant, self.scaling = P.solving_form(balance)
+        self.neighbours: dict[float, NDArray] = {}   # X at each ε, from the last γ with one
+
+    def in_plant_units(self) -> None:
+        """Another formulation of the same problem, for a retry: the plant's own units."""
+        self.plant, self.scaling = self.P.solving_form(False)
+        self.neighbours.clear()
+
+    def at_eps(self, level: float, plant: GeneralizedPlant, data: ZhouKhargonekarData,
+               eps: float, screen: bool = False) -> HinfStateFeedback:
+        """The design at one ε, its X screened or verified, or the reason there is none."""
+        X: RiccatiSolution | Screening | None = None
+        if screen:                         # a level the search only tests
+            X = screen_care(*riccati_matrices(plant, data, eps, self.weight))
+            if X is not None and not X.stable:
+                X = None
+            if X is not None and X.definiteness not in ("positive definite",
+                                                        "positive semidefinite"):
+                raise _NoSolutionAtEpsError(f"screening: X is {X.definiteness} (not certified)",
+                                            proved=False)
+        if X is None:
+            try:
+                X = solve_care(*riccati_matrices(plant, data, eps, self.weight), require="psd",
+                               certify_stability=False, initial=self.neighbours.get(eps))
+            except RiccatiNoSolutionError as exc:
+                raise _NoSolutionAtEpsError(str(exc), proved=True) from exc
+        self.neighbours[eps] = X.X
+        Kc = self.scaling.state_gain(state_feedback_gain(data, eps, X.X))
+        P = self.P
+        # The theorem makes A − B2 Kc stable and ‖T_cs‖∞ < γ when X > 0; a failure of
+        # either with a verified X is round-off, not a proof.
+        if unstable_region(np.linalg.eigvals(P.A - P.B2 @ Kc), "continuous").any():
+            raise UndecidedGammaError("A − B2 Kc is not stable (round-off at a verified X)")
+        # X > 0 and stabilizing: the theorem gives ‖T_cs‖∞ < γ. X only ≥ 0 (near the
+        # optimum, or where X is singular over a range of γ) proves nothing: the norm
+        # is tested directly, by one Hamiltonian eigenvalue problem.
+        theorem = X.definiteness == "positive definite" and (
+            X.stable if isinstance(X, Screening) else X.stabilizing)
+        if not theorem and not hinf_norm_below(P.state_feedback_closed_loop(Kc), level):
+            raise UndecidedGammaError("‖T_cs‖∞ is not below γ although X ≥ 0 (X is singular "
+                                      "or its stability uncertified)")
+        # The returned design's norm is computed exactly (confirm_gamma).
+        return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=None,
+                                 closed_loop_norm=float("nan"), data=data, trials=())
+
+    def limit_design(self, level: float, plant: GeneralizedPlant, data: ZhouKhargonekarData
+                     ) -> HinfStateFeedback:
+        """The design at ε = 0 (D₁₂ of full column rank), or a verdict valid for every ε."""
+        try:
+            return self.at_eps(level, plant, data, 0.0)
+        except _NoSolutionAtEpsError as exc:
+            if not exc.proved:
+                raise UndecidedGammaError(f"γ = {level:.6g}: ε = 0: {exc}") from exc
+            raise InfeasibleGammaError(
+                f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any ε ≥ 0 "
+                f"(D12 has full column rank, so its ε = 0 form decides): {exc}") from exc
+        except CLTRError as exc:
+            raise UndecidedGammaError(f"γ = {level:.6g}: ε = 0: {exc}") from exc
+
+    def verified(self, candidate: HinfStateFeedback, level: float) -> HinfStateFeedback:
+        """``candidate`` with its closed loop T_cs and its exact norm, which must be below γ."""
+        closed = self.P.state_feedback_closed_loop(candidate.Kc)
+        norm = hinf_norm(closed).norm
+        if not norm < level:
+            raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_cs‖∞ = {norm:.6g} is not below γ "
+                                      "although X ≥ 0 (round-off)")
+        return replace(candidate, closed_loop=closed, closed_loop_norm=norm)
+
+    def attempt(self, level: float, exact: bool = False, screen: bool = False
+                ) -> HinfStateFeedback:
+        """The level's test: screened (``screen``), full, or the exact design (``exact``)."""
+        at = _AtLevel(self, level, screen)
+        index, design = at.probe(exact)
+        if index is None or not exact:
+            return design
+        return at.largest_eps(index, design)
+
+    def level_tests(self, lower: float, balance: bool, singular: bool
+                    ) -> LevelTests[HinfStateFeedback]:
+        """What :func:`cltr.gamma_search.synthesize` needs: screen, prove, design at a level."""
+        return LevelTests(screen=lambda level: self.attempt(level, screen=True),
+                          prove=self.attempt, design=lambda level: self.attempt(level, exact=True),
+                          lower=lower, start=lambda: self.scaling.search_start,
+                          describe=lambda design: f"feasible with ε = {design.eps:.0e}",
+                          reformulate=self.in_plant_units if balance else None,
+                          shared_proofs=not singular)
+
+    def cautions(self, design: HinfStateFeedback) -> HinfStateFeedback:
+        """``design`` with the high-gain warnings of :func:`cltr.diagnostics.high_gain_cautions`."""
+        return replace(design, warnings=high_gain_cautions(
+            design.Kc, design.gamma, self.P.D12,
+            lambda level: self.attempt(level, exact=True).Kc, self.scaling.scaled_state_gain))
+
+
 def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
                         Q: ArrayLike | None = None, balance: bool = True,
                         display: bool = False) -> HinfStateFeedback:
@@ -291,21 +526,11 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     the previous γ as the last resort, and if none is verified the level is
     undecided (:class:`~cltr.errors.UndecidedGammaError`).
 
-    Cost: one Riccati equation per γ of the search, solved cheaply. A search
-    trial screens (2.6.2-1) by one ordered Schur form of its Hamiltonian
-    (:func:`cltr.riccati.screen_care`; the verified solver where the screening
-    is unusable) and checks the theorem's conditions: X > 0 and stabilizing,
-    A − B₂K_c stable; where X is only ≥ 0 the theorem says nothing and
-    ‖T_cs‖∞ < γ is tested by one Hamiltonian eigenvalue problem
-    (:func:`cltr.norms.hinf_norm_below`). A screening that rejects a level is not
-    a proof: the level is undecided, and the verified test is run once at the
-    lower end of the final bracket, so that ``gamma_lower`` is proved. The
-    returned design is solved and verified in full and its ‖T_cs‖∞ computed
-    exactly (:func:`cltr.gamma_search.confirm_gamma`). At that γ the ε of step (4)
-    is found by a galloping scan up the grid from the ε the search used, with
-    screened solutions, stopping at the first failure (usually one more
-    screening, because near the optimum only the smallest ε work); the ε it
-    picks is then verified in full.
+    Cost: one Riccati equation per γ of the search, screened by one ordered Schur
+    form of its Hamiltonian (:func:`cltr.riccati.screen_care`). A failed screening
+    is undecided, not a proof; the verified test proves the bracket's lower end,
+    and the returned level is solved and verified in full, its ‖T_cs‖∞ computed
+    exactly, at the largest ε of step (4) (a galloping scan up the grid).
 
     Parameters
     ----------
@@ -357,199 +582,14 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     weight = np.eye(P.n) if Q is None else as_matrix("Q", Q, (P.n, P.n))
     if np.linalg.eigvalsh((weight + weight.T) / 2).min() <= 0:
         raise ParameterError("Q of (2.6.2-1) must be positive definite")
-    # Solve in balanced units (states, u, and one factor each for z and w) and map the
-    # gain back, so that the result does not depend on units or realization.
-    form = list(P.solving_form(balance))    # [plant solved, scaling]; see the retry below
-
-    neighbours: dict[float, NDArray] = {}    # X at each ε, from the last γ that had one
-
-    def design_at(level: float, plant: GeneralizedPlant, data: ZhouKhargonekarData,
-                  eps: float, screen: bool = False) -> HinfStateFeedback:
-        X: RiccatiSolution | Screening | None = None
-        if screen:                         # a level the search only tests
-            X = screen_care(*riccati_matrices(plant, data, eps, weight))
-            if X is not None and not X.stable:
-                X = None
-            if X is not None and X.definiteness not in ("positive definite",
-                                                        "positive semidefinite"):
-                raise _NoSolutionAtEpsError(f"screening: X is {X.definiteness} (not certified)",
-                                            proved=False)
-        if X is None:
-            try:
-                X = solve_care(*riccati_matrices(plant, data, eps, weight), require="psd",
-                               certify_stability=False, initial=neighbours.get(eps))
-            except RiccatiNoSolutionError as exc:
-                raise _NoSolutionAtEpsError(str(exc), proved=True) from exc
-        neighbours[eps] = X.X
-        Kc = form[1].state_gain(state_feedback_gain(data, eps, X.X))
-        # The theorem makes A − B2 Kc stable and ‖T_cs‖∞ < γ when X > 0; a failure of
-        # either with a verified X is round-off, not a proof.
-        if unstable_region(np.linalg.eigvals(P.A - P.B2 @ Kc), "continuous").any():
-            raise UndecidedGammaError("A − B2 Kc is not stable (round-off at a verified X)")
-        # X > 0 and stabilizing: the theorem gives ‖T_cs‖∞ < γ. X only ≥ 0 (near the
-        # optimum, or where X is singular over a range of γ) proves nothing: the norm
-        # is tested directly, by one Hamiltonian eigenvalue problem.
-        theorem = X.definiteness == "positive definite" and (
-            X.stable if isinstance(X, Screening) else X.stabilizing)
-        if not theorem and not hinf_norm_below(P.state_feedback_closed_loop(Kc), level):
-            raise UndecidedGammaError("‖T_cs‖∞ is not below γ although X ≥ 0 (X is singular "
-                                      "or its stability uncertified)")
-        # The returned design's norm is computed exactly (confirm_gamma).
-        return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=None,
-                                 closed_loop_norm=float("nan"), data=data, trials=())
-
-    def limit_design(level: float, plant: GeneralizedPlant, data: ZhouKhargonekarData
-                     ) -> HinfStateFeedback:
-        """The design at ε = 0 (D₁₂ of full column rank), or a verdict valid for every ε."""
-        try:
-            return design_at(level, plant, data, 0.0)
-        except _NoSolutionAtEpsError as exc:
-            if not exc.proved:
-                raise UndecidedGammaError(f"γ = {level:.6g}: ε = 0: {exc}") from exc
-            raise InfeasibleGammaError(
-                f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any ε ≥ 0 "
-                f"(D12 has full column rank, so its ε = 0 form decides): {exc}") from exc
-        except CLTRError as exc:
-            raise UndecidedGammaError(f"γ = {level:.6g}: ε = 0: {exc}") from exc
-
-    def verified(candidate: HinfStateFeedback, level: float) -> HinfStateFeedback:
-        closed = P.state_feedback_closed_loop(candidate.Kc)
-        norm = hinf_norm(closed).norm
-        if not norm < level:
-            raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_cs‖∞ = {norm:.6g} is not below γ "
-                                      "although X ≥ 0 (round-off)")
-        return replace(candidate, closed_loop=closed, closed_loop_norm=norm)
-
-    def attempt(level: float, exact: bool = False, screen: bool = False) -> HinfStateFeedback:
-        plant, unit = form[1].level_problem(form[0], level)
-        data = zhou_khargonekar_data(plant, unit)
-        reasons: dict[int, str] = {}
-        proved: set[int] = set()
-
-        def feasible_at(index: int, screened: bool = screen) -> HinfStateFeedback | None:
-            try:
-                return design_at(level, plant, data, EPSILONS[index], screened)
-            except _NoSolutionAtEpsError as exc:
-                if not exc.proved:
-                    raise
-                reasons[index] = f"ε={EPSILONS[index]:.0e}: proved: {exc}"
-                proved.add(index)
-                return None
-            except CLTRError as exc:
-                reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
-                return None
-
-        def screened_at(index: int) -> HinfStateFeedback | None:
-            try:
-                return feasible_at(index, screened=True)
-            except _NoSolutionAtEpsError:
-                return None
-
-        found = None
-        for index in PROBES:
-            try:
-                design = feasible_at(index)
-            except _NoSolutionAtEpsError as exc:       # a screening only
-                if index == PROBES[0]:
-                    # Larger ε only strengthens both ε-terms: a screening that fails at
-                    # the smallest ε stops here (undecided; the
-                    # search's full test decides at the level it ends on).
-                    raise UndecidedGammaError(
-                        f"γ = {level:.6g}: ε={EPSILONS[index]:.0e}: {exc}") from exc
-                reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
-                design = None
-            if design is not None:
-                found = (index, design)
-                break
-            if index in proved and index == PROBES[0]:
-                if not data.Phi.size:
-                    # D12 has full column rank: ε = 0 is admissible and its equation
-                    # decides γ in any units. A certificate at ε = 1e-12 alone is none:
-                    # εQ need not be small where Ξ_H is large (a tiny D12 in the
-                    # units solved in), and was seen to refuse a feasible γ.
-                    limit = limit_design(level, plant, data)
-                    if not exact:
-                        return limit
-                    return verified(limit, level)
-                # A certificate at the smallest ε holds for every ε of the grid.
-                raise InfeasibleGammaError(
-                    f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any "
-                    f"ε ≥ {EPSILONS[index]:.0e} ({reasons[index]})")
-        if found is None:
-            if not data.Phi.size:
-                # D12 has full column rank: the ε = 0 equation, the standard H∞ state
-                # feedback one, decides where every ε of the grid was undecided.
-                try:
-                    limit = limit_design(level, plant, data)
-                except UndecidedGammaError:
-                    pass
-                else:
-                    return verified(limit, level) if exact else limit
-            raise UndecidedGammaError(
-                f"γ = {level:.6g}: (2.6.2-1) has no verified solution X ≥ 0 for ε = "
-                f"{', '.join(f'{EPSILONS[i]:.0e}' for i in PROBES)} (nor for ε = 0 where D12 "
-                f"has full column rank), and no certificate that none exists (smallest ε: "
-                f"{reasons[PROBES[0]]})")
-        if not exact:
-            return found[1]
-        # Step (4): the largest ε of the grid that works. Larger ε only strengthens
-        # both ε-terms of (2.6.2-1), so a galloping search goes up the grid from the ε
-        # found (steps 1, 2, 4, … grid places) and bisects the last gap, with screened
-        # solutions; near the optimum only the smallest ε work and it ends after one
-        # more screening. The ε it picks is then solved and verified in full.
-        index, works = found[0], {found[0]: found[1]}
-        failed, step = -1, 1
-        while index > 0:
-            trial = max(index - step, 0)
-            candidate = screened_at(trial)
-            if candidate is None:
-                failed = trial
-                break
-            works[trial], index, step = candidate, trial, 2 * step
-        while failed + 1 < index:
-            middle = (failed + 1 + index) // 2
-            candidate = screened_at(middle)
-            if candidate is None:
-                failed = middle
-            else:
-                works[middle], index = candidate, middle
-        # The returned design is verified in full and its norm computed exactly
-        # (largest ε first, the verified ε of the probes last).
-        failure: CLTRError | None = None
-        for trial in sorted(works):
-            candidate = works[trial] if trial == found[0] else feasible_at(trial)
-            if candidate is None:
-                continue
-            try:
-                return verified(candidate, level)
-            except UndecidedGammaError as exc:
-                failure = exc
-        raise failure or UndecidedGammaError(f"γ = {level:.6g}: no ε of the scan verified")
-
-    def describe(design: HinfStateFeedback) -> str:
-        return f"feasible with ε = {design.eps:.0e}"
-
-
-    def cautions(design: HinfStateFeedback) -> HinfStateFeedback:
-        return replace(design, warnings=high_gain_cautions(
-            design.Kc, design.gamma, P.D12, lambda level: attempt(level, exact=True).Kc,
-            form[1].scaled_state_gain))
-
-    def in_plant_units() -> None:
-        # Another formulation of the same problem: the plant's own coordinates.
-        form[:] = P.solving_form(False)
-        neighbours.clear()
-
+    # Solved in balanced units (states, u, and one factor each for z and w), the gain
+    # mapped back, so that the result does not depend on units or realization.
+    levels = _StateFeedbackLevels(P, weight, balance)
     lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
     # A singular D12's certificates are about the ε-family of the coordinates solved in.
     singular = _rank(np.linalg.svd(P.D12, compute_uv=False)) < P.nu
-    tests = LevelTests(screen=lambda level: attempt(level, screen=True), prove=attempt,
-                       design=lambda level: attempt(level, exact=True), lower=lower,
-                       start=lambda: form[1].search_start, describe=describe,
-                       reformulate=in_plant_units if balance else None,
-                       shared_proofs=not singular)
     try:
-        search = synthesize(tests, gamma, tol, display)
+        search = synthesize(levels.level_tests(lower, balance, singular), gamma, tol, display)
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
         findings = P.axis_zero_findings(measured=False)
         if not findings:
@@ -559,17 +599,18 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
             raise UndecidedGammaError(str(exc) + note, exc.gamma_lower, exc.gamma_upper) from exc
         raise InfeasibleGammaError(str(exc) + note) from exc
     if gamma is not None:
-        return cautions(replace(search.result, gamma_lower=search.gamma_lower,
-                                trials=search.trials))
+        return levels.cautions(replace(search.result, gamma_lower=search.gamma_lower,
+                                       trials=search.trials))
     if singular:
         # The certificates are about the ε-regularized equation (ε ≥ 10⁻¹² of the grid),
         # whose infimum need not be the problem's, and which a design of the problem
         # reaching below them does not contradict. σ̄(D11) = ‖T_cs(∞)‖ bounds every
         # static state feedback.
         proved = lower if lower <= search.result.closed_loop_norm else 0.0
-        return cautions(replace(search.result, trials=search.trials, gamma_lower=proved,
-                                regularized_gamma_lower=search.gamma_lower))
+        return levels.cautions(replace(search.result, trials=search.trials, gamma_lower=proved,
+                                       regularized_gamma_lower=search.gamma_lower))
     # D12 has full column rank: the certificates are about the problem posed, and one
     # its own design contradicts is false.
     search = reconciled(search, search.result.closed_loop_norm)
-    return cautions(replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower))
+    return levels.cautions(replace(search.result, trials=search.trials,
+                                   gamma_lower=search.gamma_lower))
