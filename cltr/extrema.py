@@ -46,7 +46,7 @@ class Extremum:
 
 def refined_extremum(f: Callable[[float], float], grid: ArrayLike, *, kind: str = "min",
                      log: bool = True, xtol: float = 1e-10, samples: ArrayLike | None = None,
-                     within: float | None = None) -> Extremum:
+                     within: float | None = None, keep: int | None = None) -> Extremum:
     """The minimum (or maximum) of f over [grid[0], grid[-1]], grid points refined by Brent.
 
     Every interior local extremum of the sampled values, and the best end
@@ -73,6 +73,10 @@ def refined_extremum(f: Callable[[float], float], grid: ArrayLike, *, kind: str 
         Refine only the local extrema whose sample lies within this factor of
         the best sample (e.g. 1.25: minima at most 25 % above the lowest); all
         of them when omitted.
+    keep
+        Refine only this many of those extrema, the best samples first (a flat
+        peak whose round-off makes every grid point a local extremum then costs
+        ``keep`` refinements, not one per point); all of them when omitted.
 
     Raises
     ------
@@ -110,6 +114,8 @@ def refined_extremum(f: Callable[[float], float], grid: ArrayLike, *, kind: str 
         best_sample = float(values.min())
         limit = best_sample * within ** (1.0 if best_sample >= 0 else -1.0)
         candidates = {index for index in candidates if values[index] <= limit}
+    if keep is not None:
+        candidates = set(sorted(candidates, key=lambda index: values[index])[:max(keep, 1)])
     to_x = np.exp if log else (lambda u: u)
     coordinates = np.log(points) if log else points
     exact = {index: sign * f(float(points[index])) for index in candidates}

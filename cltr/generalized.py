@@ -14,6 +14,7 @@ is the same u = K(s)e convention as every other controller of :mod:`cltr`.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from functools import cached_property
 
@@ -30,7 +31,8 @@ from cltr.errors import (
     TimeDomainError,
 )
 from cltr.extrema import refined_extremum
-from cltr.lti import balanced_frequency_response, frequency_response
+from cltr.lti import frequency_response
+from cltr.realization import balanced
 from cltr.validation import (
     SystemLike,
     as_matrix,
@@ -533,12 +535,22 @@ class GeneralizedPlant:
         >>> bool(abs(P.closed_loop_response(K, [1.0])[0, 0, 0] - P.closed_loop(K)(1j)) < 1e-15)
         True
         """
-        P = frequency_response(self.ss, omega)
-        Kw = balanced_frequency_response(self._controller(K), omega)
+        return self._closed_loop_responses(K)(omega)
+
+    def _closed_loop_responses(self, K: SystemLike
+                               ) -> Callable[[ArrayLike], NDArray[np.complex128]]:
+        """:meth:`closed_loop_response` as a function of ω, K checked and balanced once."""
+        plant, controller = self.ss, balanced(self._controller(K))
         z, w = slice(0, self.nz), slice(0, self.nw)
         y, u = slice(self.nz, None), slice(self.nw, None)
-        loop = np.eye(self.ny) - P[:, y, u] @ Kw
-        return P[:, z, w] + P[:, z, u] @ Kw @ np.linalg.solve(loop, P[:, y, w])
+
+        def responses(omega: ArrayLike) -> NDArray[np.complex128]:
+            P = frequency_response(plant, omega)
+            Kw = frequency_response(controller, omega)
+            loop = np.eye(self.ny) - P[:, y, u] @ Kw
+            return P[:, z, w] + P[:, z, u] @ Kw @ np.linalg.solve(loop, P[:, y, w])
+
+        return responses
 
     def closed_loop_peak(self, K: SystemLike, near: float) -> float:
         """Max σ̄(T_zw(jω)) near ω = ``near``, closed on the responses of P and K.
@@ -546,7 +558,8 @@ class GeneralizedPlant:
         A second evaluation of the level reached, beside the exact norm of the
         loop's realization (:meth:`closed_loop`), whose gains can cost it digits:
         :meth:`closed_loop_response` on 81 points over a decade each side of
-        ``near``, refined by Brent's method (:func:`cltr.extrema.refined_extremum`).
+        ``near``, its three highest local peaks refined by Brent's method
+        (:func:`cltr.extrema.refined_extremum`).
         A peak at ``near`` = 0 is looked for from 10⁻³ times the plant's slowest
         nonzero pole up to that pole.
         """
@@ -557,11 +570,16 @@ class GeneralizedPlant:
             slowest = float(magnitudes[magnitudes > 0].min()) if np.any(magnitudes > 0) else 1.0
             grid = np.geomspace(1e-3 * slowest, slowest, 81)
 
-        def sigma(omega: float) -> float:
-            response = self.closed_loop_response(K, [omega])[0]
-            return float(np.linalg.svd(response, compute_uv=False)[0])
+        responses = self._closed_loop_responses(K)
 
-        return refined_extremum(sigma, grid, kind="max").value
+        def sigma(omega: float) -> float:
+            return float(np.linalg.svd(responses([omega])[0], compute_uv=False)[0])
+
+        # The grid in one evaluation; Brent refines its three highest local peaks (a flat
+        # peak, such as the hydraulic loop's below 10⁻³ rad/s, makes nearly every grid
+        # point one), each evaluation at one frequency.
+        samples = np.linalg.svd(responses(grid), compute_uv=False)[:, 0]
+        return refined_extremum(sigma, grid, kind="max", samples=samples, keep=3).value
 
     def state_feedback_closed_loop(self, Kc: ArrayLike) -> ct.StateSpace:
         """T_cs(s) = (C₁ − D₁₂K_c)(sI − A + B₂K_c)⁻¹B₁ + D₁₁ with u = −K_c x (eq. 2.6.2-3)."""
