@@ -379,28 +379,37 @@ def reconciled(search: GammaSearch[Result], achieved: float) -> GammaSearch[Resu
     return replace(search, trials=trials, lower=lower, gamma_lower=max([lower, *proved]))
 
 
-#: A search whose bracket [gamma_lower, gamma] is wider than this many tolerances left
-#: levels undecided at its lower end, and is retried in another formulation.
-OPEN_BRACKET = 3
+#: A search whose proved bracket [gamma_lower, gamma] is relatively wider than this failed
+#: to prove levels well below its optimum, a sign of poor conditioning in the units it
+#: used, and is retried in the other. A narrower open bracket is the certificates'
+#: round-off just below the optimum, which the other units share: on the bench's
+#: random n = 8 plant [2.20847, 2.20941] balanced, [2.20775, 2.20943] in plant units,
+#: at twice the cost.
+WIDE_BRACKET = 1e-2
 
 
 def retried(search: Callable[[], GammaSearch[Result]], switch: Callable[[], None], tol: float,
             shared_proofs: bool = True) -> GammaSearch[Result]:
-    """Run ``search``; if it stays undecided or its bracket stays open, ``switch`` and run again.
+    """Run ``search``; if it is undecided or proves too little, ``switch`` and run again.
 
     Balanced units make most problems better conditioned, not every one (a tiny D₁₂
-    at unit level makes R of (2.6.2-1) singular to working precision). Where both
-    runs' proofs are about the same problem (``shared_proofs``), the result is the
-    lower feasible level of the two with the higher proved lower end; where they are
-    not (the ε-regularized families of a singular D₁₂ differ between coordinates,
-    since εQ with Q = I does), it is the run with the lower level, with its own
+    at unit level makes R of (2.6.2-1) singular to working precision). The second
+    run is made only where the first says its units failed: no level verified, or a
+    bracket wider than ``WIDE_BRACKET`` (relative) — or where the two runs solve
+    different problems (not ``shared_proofs``: the ε-regularized families of a
+    singular D₁₂ differ between coordinates, since εQ with Q = I does, and either
+    may reach the lower level). Where both runs' proofs are about the same problem,
+    the result is the lower feasible level of the two with the higher proved lower
+    end; where they are not, it is the run with the lower level, with its own
     proofs. Every trial of both is kept (the second run's marked "plant units").
+    ``tol`` is the search's tolerance: a bracket no wider is never called wide.
     """
     try:
         first: GammaSearch[Result] | None = search()
     except UndecidedGammaError:
         first = None
-    if first is not None and first.gamma <= max(first.gamma_lower, 0.0) * (1 + tol) ** OPEN_BRACKET:
+    if (first is not None and shared_proofs
+            and first.gamma <= max(first.gamma_lower, 0.0) * (1 + max(tol, WIDE_BRACKET))):
         return first
     switch()
     try:
