@@ -255,6 +255,73 @@ def _central_controller(N: _Normalized, gamma: float, nu: int, ny: int,
     return ct.ss(A_hat, B1_hat, C1_hat, D11_hat), X, Y, radius
 
 
+class _DgkfLevels:
+    """The level tests of the two Riccati equations that :func:`hinf_dgkf` gives the γ engine.
+
+    (2.5.5.2-1) and (2.5.5.2-2) are solved for ``plant`` (the balanced plant, or
+    the plant in its own units after :meth:`in_plant_units`) and the controller
+    mapped back to P's units; X and Y of the last level tried start Newton's
+    iteration where the direct solvers give no verified answer.
+    """
+
+    def __init__(self, P: GeneralizedPlant, balance: bool) -> None:
+        self.P = P
+        self.plant, self.scaling = P.solving_form(balance)
+        self.neighbour: tuple[NDArray, NDArray] | None = None
+
+    def in_plant_units(self) -> None:
+        """Another formulation of the same problem, for a retry: the plant's own units."""
+        self.plant, self.scaling = self.P.solving_form(False)
+        self.neighbour = None
+
+    def attempt(self, level: float, exact: bool = False, screen: bool = False) -> HinfDesign:
+        """The level's test: screened (``screen``), full, or the exact design (``exact``)."""
+        P, scaling = self.P, self.scaling
+        plant, unit = scaling.level_problem(self.plant, level)
+        at_level = _normalize(plant, check=False)
+        controller, X, Y, radius = _central_controller(at_level, unit, P.nu, P.ny,
+                                                       self.neighbour, screen)
+        self.neighbour = (X.X, Y.X)
+        definite = all(S.definiteness == "positive definite" for S in (X, Y))
+        if not exact and definite:
+            # A search trial: X, Y > 0 and ρ(XY) < γ², the theorem's conditions
+            # (screened, or verified when the screening was unusable); only the
+            # returned design's loop is built and its norm computed (confirm_gamma).
+            return HinfDesign(gamma=level, controller=controller, X=X, Y=Y,
+                              spectral_radius=radius, closed_loop=None,
+                              closed_loop_norm=float("nan"), trials=())
+        if np.any(at_level.D22):
+            controller = ct.feedback(controller, ct.ss([], [], [], at_level.D22))
+        controller = named_controller(scaling.controller(ct.ss(
+            controller.A, controller.B @ at_level.y_scale, at_level.u_scale @ controller.C,
+            at_level.u_scale @ controller.D @ at_level.y_scale)), "y")
+        closed = P.closed_loop(controller)
+        # With X, Y verified and ρ(XY) < γ² the theorem makes the loop stable and
+        # ‖T_zw‖∞ < γ: a failure of either here is round-off, not a proof.
+        if not is_stable(closed):
+            raise UndecidedGammaError(f"γ = {level:.6g}: the closed loop is not stable")
+        if not exact:
+            # X or Y only ≥ 0: the theorem says nothing; test the norm directly.
+            if not hinf_norm_below(closed, level):
+                raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ is not below γ")
+            return HinfDesign(gamma=level, controller=controller, X=X, Y=Y,
+                              spectral_radius=radius, closed_loop=closed,
+                              closed_loop_norm=float("nan"), trials=())
+        norm = hinf_norm(closed).norm
+        if not norm < level:
+            raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not below γ")
+        return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
+                          closed_loop=closed, closed_loop_norm=norm, trials=())
+
+    def level_tests(self, balance: bool) -> LevelTests[HinfDesign]:
+        """What :func:`cltr.gamma_search.synthesize` needs: screen, prove, design at a level."""
+        bound = _feedthrough_bound(_normalize(self.plant).D11, self.P.nu, self.P.ny)
+        return LevelTests(screen=lambda level: self.attempt(level, screen=True),
+                          prove=self.attempt, design=lambda level: self.attempt(level, exact=True),
+                          lower=self.scaling.gamma(bound), start=lambda: self.scaling.search_start,
+                          reformulate=self.in_plant_units if balance else None)
+
+
 def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
               balance: bool = True, display: bool = False) -> HinfDesign:
     """Two-Riccati H∞ output feedback: the central controller, or the optimal γ by a search.
@@ -318,62 +385,10 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
             "axis in the plant or a weight: move it to s = −ε, or use hinf_state_feedback or "
             "hinf_cltr, whose ε term handles a zero of P12 and whose origin shift moves "
             "eigenvalues of A − B1 D21⁻¹ C2 at s = 0")
-    # Solve in balanced units (states, u, y, and one factor each for z and w) and map
-    # the controller back, so that the result does not depend on units or realization.
-    form = list(P.solving_form(balance))    # [plant solved, scaling]; see the retry below
-    normalized = _normalize(form[0])     # the rank tests, on the units-free plant
-
-    neighbour: list[tuple[NDArray, NDArray]] = []
-
-    def attempt(level: float, exact: bool = False, screen: bool = False) -> HinfDesign:
-        scaled, scaling = form
-        plant, unit = scaling.level_problem(scaled, level)
-        at_level = _normalize(plant, check=False)
-        controller, X, Y, radius = _central_controller(
-            at_level, unit, P.nu, P.ny, neighbour[-1] if neighbour else None, screen)
-        neighbour.append((X.X, Y.X))
-        definite = all(S.definiteness == "positive definite" for S in (X, Y))
-        if not exact and definite:
-            # A search trial: X, Y > 0 and ρ(XY) < γ², the theorem's conditions
-            # (screened, or verified when the screening was unusable); only the
-            # returned design's loop is built and its norm computed (confirm_gamma).
-            return HinfDesign(gamma=level, controller=controller, X=X, Y=Y,
-                              spectral_radius=radius, closed_loop=None,
-                              closed_loop_norm=float("nan"), trials=())
-        if np.any(at_level.D22):
-            controller = ct.feedback(controller, ct.ss([], [], [], at_level.D22))
-        controller = named_controller(scaling.controller(ct.ss(
-            controller.A, controller.B @ at_level.y_scale, at_level.u_scale @ controller.C,
-            at_level.u_scale @ controller.D @ at_level.y_scale)), "y")
-        closed = P.closed_loop(controller)
-        # With X, Y verified and ρ(XY) < γ² the theorem makes the loop stable and
-        # ‖T_zw‖∞ < γ: a failure of either here is round-off, not a proof.
-        if not is_stable(closed):
-            raise UndecidedGammaError(f"γ = {level:.6g}: the closed loop is not stable")
-        if not exact:
-            # X or Y only ≥ 0: the theorem says nothing; test the norm directly.
-            if not hinf_norm_below(closed, level):
-                raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ is not below γ")
-            return HinfDesign(gamma=level, controller=controller, X=X, Y=Y,
-                              spectral_radius=radius, closed_loop=closed,
-                              closed_loop_norm=float("nan"), trials=())
-        norm = hinf_norm(closed).norm
-        if not norm < level:
-            raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not below γ")
-        return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
-                          closed_loop=closed, closed_loop_norm=norm, trials=())
-
-    def in_plant_units() -> None:
-        # Another formulation of the same problem: the plant's own coordinates.
-        form[:] = P.solving_form(False)
-        neighbour.clear()
-
-    search = synthesize(LevelTests(
-        screen=lambda level: attempt(level, screen=True), prove=attempt,
-        design=lambda level: attempt(level, exact=True),
-        lower=form[1].gamma(_feedthrough_bound(normalized.D11, P.nu, P.ny)),
-        start=lambda: form[1].search_start, reformulate=in_plant_units if balance else None),
-        gamma, tol, display)
+    # Solved in balanced units (states, u, y, and one factor each for z and w), the
+    # controller mapped back, so that the result does not depend on units or realization.
+    levels = _DgkfLevels(P, balance)
+    search = synthesize(levels.level_tests(balance), gamma, tol, display)
     if gamma is not None:
         return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)
     search = reconciled(search, search.result.closed_loop_norm)
