@@ -32,10 +32,12 @@ What is timed:
 from __future__ import annotations
 
 import argparse
+import cProfile
 import json
 import multiprocessing
 import os
 import platform
+import pstats
 import shutil
 import subprocess
 import sys
@@ -69,7 +71,7 @@ __all__ = ["GAMMA_TOL", "NORM_SIZES", "SIZES", "main", "norm_sizes", "peer_contr
            "random_mixed_sensitivity_plant", "random_stable_system", "run_peer", "timed"]
 
 GAMMA_TOL = 1e-4
-SIZES = (4, 8, 16, 32, 64, 128, 256)
+SIZES = (4, 8, 16, 24, 32, 64, 128, 256)
 #: Control weights tried, none first, then smallest first, until the peer returns a controller.
 PEER_CONTROL_WEIGHTS = (0.0, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2)
 PEER_TIMEOUT = 60.0
@@ -184,6 +186,39 @@ def _ours(P_sf: GeneralizedPlant, P_dgkf: GeneralizedPlant, reference: Generaliz
             row["exact_level"] = _exact_level(reference, design.controller)
         rows[name] = row
     return rows
+
+
+#: How many functions a profile breakdown lists.
+PROFILE_ROWS = 14
+
+
+def profile_breakdown(call: Callable[[], object], repeats: int = 1) -> dict:
+    """Where ``call``'s time goes: cltr's functions (and the solvers they call) by share.
+
+    One cProfile run of ``repeats`` calls after a warm-up. The rows are the
+    ``PROFILE_ROWS`` functions with the largest cumulative time among cltr's own, scipy's
+    and slycot's, each with its share of the total (shares overlap: a function's time
+    includes its callees') and its number of calls per call of ``call``.
+    """
+    call()
+    profiler = cProfile.Profile()
+    profiler.enable()
+    for _ in range(repeats):
+        call()
+    profiler.disable()
+    stats = pstats.Stats(profiler).stats
+    total = max((entry[3] for entry in stats.values()), default=0.0)
+    rows = []
+    for (path, line, name), (_, calls, _, cumulative, _) in stats.items():
+        path = path.replace("\\", "/")
+        module = next((root for root in ("cltr", "scipy", "slycot") if f"/{root}/" in path), None)
+        if module is None or not total:
+            continue
+        short = path.split(f"/{module}/", 1)[1].removesuffix(".py")
+        rows.append({"function": f"{module}/{short}:{name}", "line": line,
+                     "share": cumulative / total, "calls": calls / repeats})
+    rows.sort(key=lambda row: -row["share"])
+    return {"seconds_per_call": total / repeats, "rows": rows[:PROFILE_ROWS]}
 
 
 def hydraulic_problem(repeats: int) -> dict:
@@ -456,6 +491,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     W1, W2 = hydraulic_weights(2.0)
     results["hydraulic"]["dgkf_independent_bisection"] = independent_bisection(
         augment(ct.ss(hydraulic_actuator()), ws=W1, wks=1e-3, wt=W2))
+    hydraulic = augment(ct.ss(hydraulic_actuator()), ws=W1, wt=W2)
+    loop = hinf_cltr(hydraulic, tol=GAMMA_TOL).closed_loop
+    results["profiles"] = {
+        "hinf_cltr, hydraulic": profile_breakdown(lambda: hinf_cltr(hydraulic, tol=GAMMA_TOL)),
+        "hinf_norm, hydraulic H∞/CLTR loop": profile_breakdown(lambda: hinf_norm(loop), 20)}
     log("large space structure")
     results["lss"] = lss_problem(repeats=3)
     results["lss"]["dgkf_independent_bisection"] = independent_bisection(
