@@ -167,25 +167,37 @@ def _tried(test: Callable[[float], Result], gamma: float, trials: list[GammaTria
     return result
 
 
+#: New levels the proof walk adds between the screened ones: 4, 16, 64 and 256
+#: tolerances below the highest (for 10⁻⁴, down to 2.6 %). Certificates clear round-off
+#: a little below an optimum, and the screened levels can be a percent apart there; a
+#: bracket left that open was retried in the other units, a whole second search.
+PROOF_STEPS_BELOW = 4
+
+
 def _prove_below(trials: list[GammaTrial], proved: list[float],
-                 full: Callable[[float], Result | None], low: float, lower: float
+                 full: Callable[[float], Result | None], low: float, lower: float, tol: float
                  ) -> tuple[float, Result] | None:
     """Prove the bracket's lower end with the full test, walking down the screened levels.
 
     The levels at or below ``low`` that were not feasible and not proved are tried
     from the top with ``full`` (the full test, logged): the first ``PROOF_ATTEMPTS``,
-    then every level whose place from the top is a power of two, until one is
-    proved infeasible. A level the full test finds feasible after
-    all becomes the new upper end and the walk goes on below it. Returns the
-    lowest such level and its design, or ``None`` if there was none.
+    then every level whose place from the top is a power of two, and the lowest,
+    among them new levels 4ᵏ tolerances below the highest (k = 1 …
+    ``PROOF_STEPS_BELOW``), until one is proved infeasible. A level the
+    full test finds feasible after all becomes the new upper end and the walk goes
+    on below it. Returns the lowest such level and its design, or ``None`` if there
+    was none.
     """
     if low <= lower or low <= max(proved):
         return None
     unproved = sorted({t.gamma for t in trials if not t.feasible and max(proved) < t.gamma <= low},
                       reverse=True)
     found: tuple[float, Result] | None = None
-    places = sorted({*range(PROOF_ATTEMPTS), *(2**k for k in range(2, 12))})
-    for level in (unproved[k] for k in places if k < len(unproved)):
+    top = unproved[0] if unproved else low
+    below = {top / (1.0 + tol) ** (4**k) for k in range(1, PROOF_STEPS_BELOW + 1)}
+    walk = sorted({*unproved, *(level for level in below if level > max(proved))}, reverse=True)
+    places = sorted({*range(PROOF_ATTEMPTS), *(2**k for k in range(2, 12)), len(walk) - 1})
+    for level in (walk[k] for k in places if k < len(walk)):
         candidate = full(level)
         if trials[-1].outcome == "infeasible":
             break
@@ -286,7 +298,7 @@ def search_gamma(attempt: Callable[[float], Result], *, lower: float, tol: float
         found = _prove_below(
             trials, proved, lambda level: _tried(prove, level, trials, proved, max_trials,
                                                  "full test: ", lambda _: "feasible after all"),
-            low, lower)
+            low, lower, tol)
         if found is None:
             break
         # The screening was wrong there: the search goes on below the lowest level the
@@ -379,13 +391,6 @@ def reconciled(search: GammaSearch[Result], achieved: float) -> GammaSearch[Resu
     return replace(search, trials=trials, lower=lower, gamma_lower=max([lower, *proved]))
 
 
-#: A search whose proved bracket [gamma_lower, gamma] is relatively wider than this failed
-#: to prove levels well below its optimum, a sign of poor conditioning in the units it
-#: used, and is retried in the other. A narrower open bracket is the certificates'
-#: round-off just below the optimum, which the other units share: on the bench's
-#: random n = 8 plant [2.20847, 2.20941] balanced, [2.20775, 2.20943] in plant units,
-#: at twice the cost.
-WIDE_BRACKET = 1e-2
 
 
 def retried(search: Callable[[], GammaSearch[Result]], switch: Callable[[], None], tol: float,
@@ -395,21 +400,25 @@ def retried(search: Callable[[], GammaSearch[Result]], switch: Callable[[], None
     Balanced units make most problems better conditioned, not every one (a tiny D₁₂
     at unit level makes R of (2.6.2-1) singular to working precision). The second
     run is made only where the first says its units failed: no level verified, or a
-    bracket wider than ``WIDE_BRACKET`` (relative) — or where the two runs solve
+    bracket open wider than twice the proof walk's reach (:func:`search_gamma` tries
+    levels down to 4^``PROOF_STEPS_BELOW`` = 256 tolerances below the optimum, 2.6 %
+    for 10⁻⁴); a narrower one is the certificates' round-off just below the optimum,
+    which the other units share
+    (the bench's random n = 8 plant: [2.20847, 2.20941] balanced, [2.20775, 2.20943]
+    in plant units, at twice the cost). It is also made where the two runs solve
     different problems (not ``shared_proofs``: the ε-regularized families of a
     singular D₁₂ differ between coordinates, since εQ with Q = I does, and either
     may reach the lower level). Where both runs' proofs are about the same problem,
     the result is the lower feasible level of the two with the higher proved lower
     end; where they are not, it is the run with the lower level, with its own
     proofs. Every trial of both is kept (the second run's marked "plant units").
-    ``tol`` is the search's tolerance: a bracket no wider is never called wide.
     """
     try:
         first: GammaSearch[Result] | None = search()
     except UndecidedGammaError:
         first = None
-    if (first is not None and shared_proofs
-            and first.gamma <= max(first.gamma_lower, 0.0) * (1 + max(tol, WIDE_BRACKET))):
+    if first is not None and shared_proofs and first.gamma <= max(first.gamma_lower, 0.0) * (
+            1.0 + tol) ** (2 * 4**PROOF_STEPS_BELOW):
         return first
     switch()
     try:
