@@ -305,6 +305,12 @@ class _AtLevel:
         undecided where a screening fails there or every probe fails unproved.
         """
         level, data = self.level, self.data
+        if not (exact or self.screen or data.Phi.size):
+            # The full test where D12 has full column rank: the ε = 0 equation decides γ
+            # in any units, and the probes' equations differ from it only by εQ, so
+            # where it is undecided they are too (each a verified solve and a Newton
+            # iteration: five times the cost of a proof walk's undecided level).
+            return None, self.levels.limit_design(level, self.plant, data)
         for index in PROBES:
             try:
                 design = self.feasible_at(index)
