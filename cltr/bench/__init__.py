@@ -193,12 +193,12 @@ PROFILE_ROWS = 14
 
 
 def profile_breakdown(call: Callable[[], object], repeats: int = 1) -> dict:
-    """Where ``call``'s time goes: cltr's functions (and the solvers they call) by share.
+    """Where ``call``'s time goes: the functions with the most time of their own.
 
     One cProfile run of ``repeats`` calls after a warm-up. The rows are the
-    ``PROFILE_ROWS`` functions with the largest cumulative time among cltr's own, scipy's
-    and slycot's, each with its share of the total (shares overlap: a function's time
-    includes its callees') and its number of calls per call of ``call``.
+    ``PROFILE_ROWS`` functions of cltr, numpy, scipy and slycot (and numpy's compiled
+    methods) with the largest own time, each with its share of the total, its share
+    with its callees, and its number of calls per call of ``call``.
     """
     call()
     profiler = cProfile.Profile()
@@ -209,15 +209,17 @@ def profile_breakdown(call: Callable[[], object], repeats: int = 1) -> dict:
     stats = pstats.Stats(profiler).stats
     total = max((entry[3] for entry in stats.values()), default=0.0)
     rows = []
-    for (path, line, name), (_, calls, _, cumulative, _) in stats.items():
+    for (path, line, name), (_, calls, own, cumulative, _) in stats.items():
         path = path.replace("\\", "/")
-        module = next((root for root in ("cltr", "scipy", "slycot") if f"/{root}/" in path), None)
+        roots = ("cltr", "numpy", "scipy", "slycot")
+        module = next((root for root in roots if f"/{root}/" in path),
+                      "numpy" if path == "~" and "numpy" in name else None)
         if module is None or not total:
             continue
-        short = path.split(f"/{module}/", 1)[1].removesuffix(".py")
-        rows.append({"function": f"{module}/{short}:{name}", "line": line,
+        where = path.split(f"/{module}/", 1)[1].removesuffix(".py") if path != "~" else "compiled"
+        rows.append({"function": f"{module}/{where}:{name}", "line": line, "own": own / total,
                      "share": cumulative / total, "calls": calls / repeats})
-    rows.sort(key=lambda row: -row["share"])
+    rows.sort(key=lambda row: -row["own"])
     return {"seconds_per_call": total / repeats, "rows": rows[:PROFILE_ROWS]}
 
 
