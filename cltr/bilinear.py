@@ -22,7 +22,13 @@ import control as ct
 import numpy as np
 
 from cltr.errors import PlantAssumptionError
-from cltr.validation import SystemLike, as_positive, as_statespace, sample_period
+from cltr.validation import (
+    SystemLike,
+    as_positive,
+    as_statespace,
+    is_numerically_singular,
+    sample_period,
+)
 
 __all__ = ["w_to_z", "z_to_w"]
 
@@ -58,7 +64,7 @@ def z_to_w(Gz: SystemLike, alpha: float | None = None) -> ct.StateSpace:
     a = _alpha(alpha, sample_period(G))
     n = G.nstates
     shifted = G.A + np.eye(n)
-    if n and np.linalg.cond(shifted) > 1e12:
+    if n and is_numerically_singular(shifted):
         raise PlantAssumptionError(
             "the bilinear transformation is singular: Gz has a pole at z = −1")
     A = np.linalg.solve(shifted, G.A - np.eye(n)) / a
@@ -94,7 +100,7 @@ def w_to_z(Gw: SystemLike, alpha: float, dt: float | None = None) -> ct.StateSpa
     dt = 2.0 * a if dt is None else as_positive("dt", dt)
     n = G.nstates
     shifted = np.eye(n) - a * G.A
-    if n and np.linalg.cond(shifted) > 1e12:
+    if n and is_numerically_singular(shifted):
         raise PlantAssumptionError(
             f"the bilinear transformation is singular: Gw has a pole at w = 1/α = {1 / a:.6g}")
     Phi = np.linalg.solve(shifted, np.eye(n) + a * G.A)

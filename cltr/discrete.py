@@ -53,6 +53,7 @@ from cltr.validation import (
     as_matrix,
     as_positive,
     as_statespace,
+    is_numerically_singular,
     require_detectable,
     require_square,
     sample_period,
@@ -135,7 +136,7 @@ def perfect_recovery_gain(Gz: SystemLike) -> NDArray[np.float64]:
     plant = discrete_plant(Gz)
     require_square(plant)
     CB = plant.C @ plant.B
-    if np.linalg.cond(CB) > 1e12:
+    if is_numerically_singular(CB):
         raise PlantAssumptionError(
             f"the perfect-recovery gain B(CB)⁻¹ needs det CB ≠ 0, and CB = "
             f"{np.array2string(CB, precision=3)} is singular: G(z) has relative degree above one "
@@ -176,7 +177,7 @@ def negligible_delay_compensator(Gz: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -
     n, m = plant.nstates, plant.ninputs
     Kc = as_matrix("Kc", Kc, (m, n))
     Kf = as_matrix("Kf", Kf, (n, plant.noutputs))
-    if np.linalg.cond(plant.A) > 1e12:
+    if is_numerically_singular(plant.A):
         raise PlantAssumptionError("K̄_c = K_c A⁻¹ needs A nonsingular (a sampled plant)")
     Kc_bar = Kc @ np.linalg.inv(plant.A)
     Kp = plant.A @ Kf

@@ -67,6 +67,7 @@ from cltr.recovery import (
     recovery_loops,
 )
 from cltr.report import RecoveredDesign
+from cltr.validation import is_numerically_singular
 
 __all__ = ["DirectDiscreteHinfCLTR", "current_estimator_compensator",
            "full_information_loop", "hinf_cltr_direct"]
@@ -154,7 +155,7 @@ def current_estimator_compensator(P: GeneralizedPlant, Kc: NDArray, L: NDArray
     array([[-0.4]])
     """
     loop = np.eye(P.nu) - Kc @ L @ P.D22
-    if np.linalg.cond(loop) > 1e12:
+    if is_numerically_singular(loop):
         raise PlantAssumptionError("the current estimator's loop through D22 is ill-posed: "
                                    "I − K_c L D22 is singular")
     M = np.linalg.inv(loop)
@@ -238,7 +239,7 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
     design_plant, recovery, Kf, gain_design = plan
     L = None
     if estimator == "current":
-        if np.linalg.cond(design_plant.A) > 1e12:
+        if is_numerically_singular(design_plant.A):
             raise PlantAssumptionError(
                 "the current estimator needs A invertible (L = A⁻¹K_f with K_f D21 = B1); "
                 "A has an eigenvalue at z = 0 (a pure delay): use estimator='predictor'")

@@ -38,6 +38,7 @@ from cltr.validation import (
     as_matrix,
     as_statespace,
     domain_of,
+    is_numerically_singular,
     require_detectable,
     require_stabilizable,
     sample_period,
@@ -514,7 +515,7 @@ class GeneralizedPlant:
             raise DimensionError(
                 f"K must map the {self.ny} measurements to the {self.nu} controls; "
                 f"it has {Ks.ninputs} inputs and {Ks.noutputs} outputs")
-        if np.linalg.cond(np.eye(self.ny) - self.D22 @ Ks.D) > 1e12:
+        if is_numerically_singular(np.eye(self.ny) - self.D22 @ Ks.D):
             raise DimensionError("the LFT is ill-posed: I − D22 D_K is singular")
         return Ks
 

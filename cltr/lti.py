@@ -23,6 +23,7 @@ from cltr.validation import (
     SystemLike,
     as_statespace,
     domain_of,
+    is_numerically_singular,
     sample_period,
     unstable_region,
 )
@@ -228,7 +229,7 @@ def _closed_loop_2x2(G: ct.StateSpace, K: ct.StateSpace) -> ct.StateSpace:
     p, m = G.noutputs, G.ninputs
     ng, nk = G.nstates, K.nstates
     loop = np.eye(p) + G.D @ K.D
-    if np.linalg.cond(loop) > 1e12:
+    if is_numerically_singular(loop):
         raise DimensionError("the feedback loop is ill-posed: I + D_G D_K is singular")
     # y = Cy x + Dy w with x = [x_G; x_K], w = [r; u'].
     Cy = np.linalg.solve(loop, np.hstack([G.C, G.D @ K.C]))

@@ -33,6 +33,7 @@ from cltr.validation import (
     as_matrix,
     as_statespace,
     domain_of,
+    is_numerically_singular,
     unstable_region,
 )
 
@@ -249,7 +250,7 @@ def minimal_order_recovery_gain(G: SystemLike) -> NDArray[np.float64]:
             f"exact minimal-order recovery needs a square plant, got {plant.noutputs} outputs "
             f"and {plant.ninputs} inputs")
     _, _, A12, _, A22, B1, B2, _, _ = _partition(plant, np.zeros((plant.ninputs, plant.nstates)))
-    if np.linalg.cond(B1) > 1e12:
+    if is_numerically_singular(B1):
         raise PlantAssumptionError("exact minimal-order recovery needs det(CB) ≠ 0; CB is singular")
     V2 = B2 @ np.linalg.inv(B1)
     zeros = np.linalg.eigvals(A22 - V2 @ A12) if A22.size else np.array([])

@@ -6,7 +6,7 @@ import control as ct
 import numpy as np
 from numpy.typing import NDArray
 
-from cltr.validation import SystemLike, as_statespace
+from cltr.validation import SystemLike, as_statespace, is_numerically_singular
 
 __all__ = ["balance_states", "balanced", "balancing_factors", "minimal_realization"]
 
@@ -184,7 +184,7 @@ def _evaluate(A: NDArray, B: NDArray, C: NDArray, D: NDArray, point: complex) ->
     if A.shape[0] == 0:
         return D.astype(complex)
     shifted = point * np.eye(A.shape[0]) - A
-    if np.linalg.cond(shifted) > 1e12:
+    if is_numerically_singular(shifted):
         return None
     return C @ np.linalg.solve(shifted, B) + D
 

@@ -41,7 +41,7 @@ from cltr.norms import hinf_norm
 from cltr.observer_design import MinimumNormGain, minimum_norm_observer_gain
 from cltr.report import RecoveredDesign
 from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
-from cltr.validation import as_positive, unstable_region
+from cltr.validation import as_positive, is_numerically_singular, unstable_region
 
 __all__ = ["HinfCLTRDesign", "ObserverPlan", "hinf_cltr", "observer_compensator",
            "observer_plan", "reached_level", "recovered_design", "recovery_error_system",
@@ -185,7 +185,7 @@ def observer_plan(P: GeneralizedPlant, method: str, origin_shift: float,
         raise ParameterError(f"origin_shift must be a finite λ < 0 (the point the origin "
                              f"eigenvalues move to), got {origin_shift}")
     observer_margin = as_positive("observer_margin", observer_margin)
-    if P.ny != P.nw or np.linalg.cond(P.D21) > 1e12:
+    if P.ny != P.nw or is_numerically_singular(P.D21):
         raise PlantAssumptionError(
             f"{method} needs D21 square and invertible (D21 = I for a mixed-sensitivity plant), "
             f"so that K_f D21 = B1 can recover T_cs; D21 is {P.D21.shape[0]}×{P.D21.shape[1]}")

@@ -37,7 +37,7 @@ from cltr.errors import (
     RiccatiNoSolutionError,
 )
 from cltr.realization import balancing_factors
-from cltr.validation import Domain, as_matrix, unstable_region
+from cltr.validation import Domain, as_matrix, is_numerically_singular, unstable_region
 
 __all__ = ["HamiltonianSpectrum", "RiccatiSolution", "Screening", "certified_stable",
            "definiteness", "hamiltonian_spectrum", "screen_care",
@@ -341,7 +341,7 @@ def screen_care(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike,
     except (np.linalg.LinAlgError, ValueError):
         return None                        # eigenvalues too close to the axis to order
     U1, U2 = Z[:n, :n], Z[n:, :n]
-    if stable_count != n or np.linalg.cond(U1) > 1e12:
+    if stable_count != n or is_numerically_singular(U1):
         return None
     X = np.linalg.solve(U1.T, U2.T).T
     X = (X + X.T) / 2

@@ -32,6 +32,7 @@ __all__ = [
     "as_statespace",
     "as_tolerance",
     "domain_of",
+    "is_numerically_singular",
     "require_detectable",
     "require_square",
     "require_stabilizable",
@@ -46,6 +47,21 @@ SystemLike = ct.StateSpace | ct.TransferFunction | Sequence[ArrayLike] | float |
 PBH_RTOL = 1e-9
 #: The largest entry magnitude accepted (its square, and products of two such, are finite).
 MAX_ENTRY = 1e150
+#: A matrix whose 2-norm condition number exceeds this is singular to working precision
+#: wherever cltr inverts or solves with it: the solution would keep fewer than four of
+#: the sixteen digits of double precision.
+SINGULAR_CONDITION = 1e12
+
+
+def is_numerically_singular(M: ArrayLike) -> bool:
+    """Whether cond₂(M) of a real or complex M exceeds ``SINGULAR_CONDITION`` (singular M too).
+
+    Examples
+    --------
+    >>> is_numerically_singular([[1.0, 0.0], [0.0, 1e-13]]), is_numerically_singular(np.eye(2))
+    (True, False)
+    """
+    return bool(np.linalg.cond(np.asarray(M)) > SINGULAR_CONDITION)
 
 
 def as_matrix(name: str, value: ArrayLike, shape: tuple[int | None, int | None] | None = None
