@@ -391,8 +391,6 @@ def reconciled(search: GammaSearch[Result], achieved: float) -> GammaSearch[Resu
     return replace(search, trials=trials, lower=lower, gamma_lower=max([lower, *proved]))
 
 
-
-
 def retried(search: Callable[[], GammaSearch[Result]], switch: Callable[[], None], tol: float,
             shared_proofs: bool = True) -> GammaSearch[Result]:
     """Run ``search``; if it is undecided or proves too little, ``switch`` and run again.
@@ -403,15 +401,15 @@ def retried(search: Callable[[], GammaSearch[Result]], switch: Callable[[], None
     bracket open wider than twice the proof walk's reach (:func:`search_gamma` tries
     levels down to 4^``PROOF_STEPS_BELOW`` = 256 tolerances below the optimum, 2.6 %
     for 10⁻⁴); a narrower one is the certificates' round-off just below the optimum,
-    which the other units share
-    (the bench's random n = 8 plant: [2.20847, 2.20941] balanced, [2.20775, 2.20943]
-    in plant units, at twice the cost). It is also made where the two runs solve
-    different problems (not ``shared_proofs``: the ε-regularized families of a
-    singular D₁₂ differ between coordinates, since εQ with Q = I does, and either
-    may reach the lower level). Where both runs' proofs are about the same problem,
-    the result is the lower feasible level of the two with the higher proved lower
-    end; where they are not, it is the run with the lower level, with its own
-    proofs. Every trial of both is kept (the second run's marked "plant units").
+    which the other units share (the bench's random n = 8 plant: [2.20847, 2.20941]
+    balanced, [2.20775, 2.20943] in plant units, at twice the cost). It is also
+    made where the two runs solve different problems (not ``shared_proofs``: the
+    ε-regularized families of a singular D₁₂ differ between coordinates, since εQ
+    with Q = I does, and either may reach the lower level). Where both runs' proofs
+    are about the same problem, the result is the lower feasible level of the two
+    with the higher proved lower end; where they are not, it is the run with the
+    lower level, with its own proofs. Every trial of both is kept (the second
+    run's marked "plant units").
     """
     try:
         first: GammaSearch[Result] | None = search()

@@ -265,7 +265,7 @@ class _DgkfLevels:
     """
 
     def __init__(self, P: GeneralizedPlant, balance: bool) -> None:
-        self.P = P
+        self.P, self.balance = P, balance
         self.plant, self.scaling = P.solving_form(balance)
         self.neighbour: tuple[NDArray, NDArray] | None = None
 
@@ -313,13 +313,13 @@ class _DgkfLevels:
         return HinfDesign(gamma=level, controller=controller, X=X, Y=Y, spectral_radius=radius,
                           closed_loop=closed, closed_loop_norm=norm, trials=())
 
-    def level_tests(self, balance: bool) -> LevelTests[HinfDesign]:
+    def level_tests(self) -> LevelTests[HinfDesign]:
         """What :func:`cltr.gamma_search.synthesize` needs: screen, prove, design at a level."""
         bound = _feedthrough_bound(_normalize(self.plant).D11, self.P.nu, self.P.ny)
         return LevelTests(screen=lambda level: self.attempt(level, screen=True),
                           prove=self.attempt, design=lambda level: self.attempt(level, exact=True),
                           lower=self.scaling.gamma(bound), start=lambda: self.scaling.search_start,
-                          reformulate=self.in_plant_units if balance else None)
+                          reformulate=self.in_plant_units if self.balance else None)
 
 
 def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
@@ -388,7 +388,7 @@ def hinf_dgkf(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     # Solved in balanced units (states, u, y, and one factor each for z and w), the
     # controller mapped back, so that the result does not depend on units or realization.
     levels = _DgkfLevels(P, balance)
-    search = synthesize(levels.level_tests(balance), gamma, tol, display)
+    search = synthesize(levels.level_tests(), gamma, tol, display)
     if gamma is not None:
         return replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower)
     search = reconciled(search, search.result.closed_loop_norm)

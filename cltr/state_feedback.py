@@ -413,7 +413,7 @@ class _StateFeedbackLevels:
     """
 
     def __init__(self, P: GeneralizedPlant, weight: NDArray, balance: bool) -> None:
-        self.P, self.weight = P, weight
+        self.P, self.weight, self.balance = P, weight, balance
         self.plant, self.scaling = P.solving_form(balance)
         self.neighbours: dict[float, NDArray] = {}   # X at each ε, from the last γ with one
 
@@ -491,14 +491,13 @@ class _StateFeedbackLevels:
             return design
         return at.largest_eps(index, design)
 
-    def level_tests(self, lower: float, balance: bool, singular: bool
-                    ) -> LevelTests[HinfStateFeedback]:
+    def level_tests(self, lower: float, singular: bool) -> LevelTests[HinfStateFeedback]:
         """What :func:`cltr.gamma_search.synthesize` needs: screen, prove, design at a level."""
         return LevelTests(screen=lambda level: self.attempt(level, screen=True),
                           prove=self.attempt, design=lambda level: self.attempt(level, exact=True),
                           lower=lower, start=lambda: self.scaling.search_start,
                           describe=lambda design: f"feasible with ε = {design.eps:.0e}",
-                          reformulate=self.in_plant_units if balance else None,
+                          reformulate=self.in_plant_units if self.balance else None,
                           shared_proofs=not singular)
 
     def cautions(self, design: HinfStateFeedback) -> HinfStateFeedback:
@@ -595,7 +594,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     # A singular D12's certificates are about the ε-family of the coordinates solved in.
     singular = _rank(np.linalg.svd(P.D12, compute_uv=False)) < P.nu
     try:
-        search = synthesize(levels.level_tests(lower, balance, singular), gamma, tol, display)
+        search = synthesize(levels.level_tests(lower, singular), gamma, tol, display)
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
         findings = P.axis_zero_findings(measured=False)
         if not findings:
