@@ -72,6 +72,8 @@ EPSILONS = tuple(10.0 ** -k for k in range(0, 13))
 #: ε = 10⁻¹² overflow the solver), so a solver failure there is not a verdict: the
 #: larger ε of the list are tried before the level is called undecided.
 PROBES = (len(EPSILONS) - 1, len(EPSILONS) - 4, len(EPSILONS) - 7, len(EPSILONS) - 10, 0)
+#: The rules for the ε of the returned design (``eps_choice`` of :func:`hinf_state_feedback`).
+EPS_CHOICES = ("largest", "lowest level")
 
 
 class _NoSolutionAtEpsError(CLTRError):
@@ -217,9 +219,15 @@ def riccati_matrices(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float,
     B = [D_H B_H] and R = diag(−I, M⁻¹) with M = Ξ_H + ΦᵀΦ/ε. ε = 0 is admissible when
     D₁₂ has full column rank (Φ is empty): then it is the standard state-feedback
     H∞ equation, with no ε-term at all.
+
+    M⁻¹ is formed in closed form, M⁻¹ = Ξ_H⁺ + εΦᵀΦ with Ξ_H⁺ = Σ₂ᵀ(UᵀRU)Σ₂: Ξ_H and
+    ΦᵀΦ act on complementary subspaces and Φ has orthonormal rows. Inverting the sum
+    M instead loses Ξ_H's part where ΦᵀΦ/ε dwarfs it (COMPleib AC9 in balanced units:
+    cond(M) ≈ 10²², which numpy refused as singular).
     """
     H = data
-    M = H.Xi + (H.Phi.T @ H.Phi / eps if H.Phi.size else 0.0)
+    M_inv = H.Sigma2.T @ (H.U.T @ H.R @ H.U) @ H.Sigma2 + (
+        eps * H.Phi.T @ H.Phi if H.Phi.size else 0.0)
     A_bar = H.A_H - H.B_H @ H.Xi @ H.E_H.T @ H.C_H
     # E_HΞ_HE_Hᵀ is the orthogonal projector onto range(E_H), so C_Hᵀ(I − E_HΞ_HE_Hᵀ)C_H
     # is the Gram matrix of C_H's part orthogonal to it: formed so, it has no cancellation
@@ -229,7 +237,7 @@ def riccati_matrices(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float,
     orthogonal = np.linalg.svd(H.E_H)[0][:, rank:].T @ H.C_H
     Q_bar = orthogonal.T @ orthogonal + eps * Q
     B_bar = np.hstack([H.D_H, H.B_H])
-    R_bar = sla.block_diag(-np.eye(P.nw), np.linalg.inv(M))
+    R_bar = sla.block_diag(-np.eye(P.nw), M_inv)
     return A_bar, B_bar, (Q_bar + Q_bar.T) / 2, (R_bar + R_bar.T) / 2
 
 
@@ -388,6 +396,29 @@ class _AtLevel:
                 failure = exc
         raise failure or UndecidedGammaError(f"γ = {self.level:.6g}: no ε of the scan verified")
 
+    def lowest_level(self, index: int, design: HinfStateFeedback) -> HinfStateFeedback:
+        """Of the grid's ε with a verified design at this γ, the one whose ‖T_cs‖∞ is least.
+
+        Every ε of the grid is solved and verified in full (``design`` is the one
+        the probes found at ``EPSILONS[index]``) and its exact ‖T_cs‖∞ compared.
+        """
+        best: HinfStateFeedback | None = None
+        failure: CLTRError | None = None
+        for trial in range(len(EPSILONS)):
+            candidate = design if trial == index else self.feasible_at(trial)
+            if candidate is None:
+                continue
+            try:
+                candidate = self.levels.verified(candidate, self.level)
+            except UndecidedGammaError as exc:
+                failure = exc
+                continue
+            if best is None or candidate.closed_loop_norm < best.closed_loop_norm:
+                best = candidate
+        if best is None:
+            raise failure or UndecidedGammaError(f"γ = {self.level:.6g}: no ε of the grid verified")
+        return best
+
 
 class _StateFeedbackLevels:
     """The level tests of (2.6.2-1) that :func:`cltr.gamma_search.synthesize` runs.
@@ -412,8 +443,9 @@ class _StateFeedbackLevels:
     its own units after :meth:`in_plant_units`), and K_c mapped back to P's units.
     """
 
-    def __init__(self, P: GeneralizedPlant, weight: NDArray, balance: bool) -> None:
-        self.P, self.weight, self.balance = P, weight, balance
+    def __init__(self, P: GeneralizedPlant, weight: NDArray, balance: bool,
+                 eps_choice: str = "largest") -> None:
+        self.P, self.weight, self.balance, self.eps_choice = P, weight, balance, eps_choice
         self.plant, self.scaling = P.solving_form(balance)
         self.neighbours: dict[float, NDArray] = {}   # X at each ε, from the last γ with one
 
@@ -489,6 +521,8 @@ class _StateFeedbackLevels:
         index, design = at.probe(exact)
         if index is None or not exact:
             return design
+        if self.eps_choice == "lowest level":
+            return at.lowest_level(index, design)
         return at.largest_eps(index, design)
 
     def level_tests(self, lower: float, singular: bool) -> LevelTests[HinfStateFeedback]:
@@ -509,7 +543,7 @@ class _StateFeedbackLevels:
 
 def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
                         Q: ArrayLike | None = None, balance: bool = True,
-                        display: bool = False) -> HinfStateFeedback:
+                        eps_choice: str = "largest", display: bool = False) -> HinfStateFeedback:
     """H∞ state feedback u = −K_c x by the one-Riccati algorithm of section 2.6.2.
 
     Works for any rank of D₁₂, including D₁₂ = 0 (then Ξ_H = 0 and the gain is
@@ -553,6 +587,15 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
         (default), so that γ does not depend on units or realization. ``False``
         solves it in the plant's own coordinates, where ε and Q = I have the
         meaning the thesis gives them (section 2.6.2).
+    eps_choice
+        Which ε of the grid the returned design uses at its γ. ``"largest"``
+        (default) is step (4) of section 2.6.2: the largest ε whose design is
+        verified, as the thesis does. ``"lowest level"`` solves and verifies the
+        design at every ε of the grid and returns the one whose exact ‖T_cs‖∞ is
+        smallest: for a singular D₁₂, where the level reached and not γ is the
+        result, the best level the ε-family reaches at γ (one verified solve and
+        one exact norm per ε). Where D₁₂ has full column rank and its ε = 0
+        equation decides, the ε = 0 design is returned either way.
     display
         Print each γ tested, as it is tested (MATLAB ``hinfsyn`` style).
 
@@ -587,9 +630,12 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     weight = np.eye(P.n) if Q is None else as_matrix("Q", Q, (P.n, P.n))
     if np.linalg.eigvalsh((weight + weight.T) / 2).min() <= 0:
         raise ParameterError("Q of (2.6.2-1) must be positive definite")
+    if eps_choice not in EPS_CHOICES:
+        raise ParameterError(f"eps_choice must be one of {', '.join(map(repr, EPS_CHOICES))}, "
+                             f"not {eps_choice!r}")
     # Solved in balanced units (states, u, and one factor each for z and w), the gain
     # mapped back, so that the result does not depend on units or realization.
-    levels = _StateFeedbackLevels(P, weight, balance)
+    levels = _StateFeedbackLevels(P, weight, balance, eps_choice)
     lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
     # A singular D12's certificates are about the ε-family of the coordinates solved in.
     singular = _rank(np.linalg.svd(P.D12, compute_uv=False)) < P.nu

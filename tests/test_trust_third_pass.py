@@ -217,3 +217,53 @@ def test_the_reported_level_bounds_what_the_controller_reaches_in_40_digits():
         assert notes and "is above both" in notes[0]
         spread = float(notes[0].split("known to ")[1].split(" only")[0])
         assert abs(peak - design.closed_loop_norm) <= spread * peak
+
+
+def test_a_rank_deficient_d12_dwarfed_by_its_eps_term_is_still_designed():
+    """COMPleib AC9 (D₁₂ of rank 1 with four inputs) raised numpy's LinAlgError.
+
+    In balanced units Ξ_H is about 10⁻¹⁰ and ΦᵀΦ/ε up to 10¹², so M = Ξ_H + ΦᵀΦ/ε has
+    a condition of 10²², and inverting it lost Ξ_H's part (numpy: "Singular matrix").
+    M⁻¹ is now formed in closed form.
+    """
+    P = PLANTS["COMPleib AC9"]
+    design = hinf_state_feedback_quiet(P)
+    assert design.regularized_gamma_lower is not None
+    assert design.gamma_lower <= reached(P, design) <= design.gamma
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_closed_form_of_m_inverse_is_the_inverse_of_m(seed):
+    """R of (2.6.2-1) holds M⁻¹ = Ξ_H⁺ + εΦᵀΦ; where M is well conditioned, it is inv(M)."""
+    from cltr.state_feedback import riccati_matrices, zhou_khargonekar_data
+
+    rng = np.random.default_rng(seed)
+    n, nu, nz = 3, 3, 4
+    D12 = rng.standard_normal((nz, 1)) @ rng.standard_normal((1, nu))     # rank 1
+    P = cltr.GeneralizedPlant(A=-np.eye(n), B1=rng.standard_normal((n, 2)),
+                              B2=rng.standard_normal((n, nu)), C1=rng.standard_normal((nz, n)),
+                              D11=0.1 * rng.standard_normal((nz, 2)), D12=D12)
+    data = zhou_khargonekar_data(P, 5.0)
+    for eps in (1.0, 1e-2):
+        M = data.Xi + data.Phi.T @ data.Phi / eps
+        R = riccati_matrices(P, data, eps, np.eye(n))[3]
+        assert np.allclose(R[2:, 2:], np.linalg.inv(M), rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["COMPleib AC1", "COMPleib ROC5"])
+def test_the_eps_family_is_searched_for_the_lowest_level_reached(name):
+    """Singular D₁₂: the level reached is the result, so the ε grid can be searched for it.
+
+    At the same γ, ``eps_choice="lowest level"`` returns the grid's ε whose exact
+    ‖T_cs‖∞ is least, never above step (4)'s largest ε (AC1: 1.0e-14 → 1.1e-15,
+    ROC5: 2.9e-6 → 5.1e-7 when this test was written).
+    """
+    P = PLANTS[name]
+    step_4 = hinf_state_feedback_quiet(P)
+    lowest = hinf_state_feedback_quiet(P, eps_choice="lowest level")
+    assert lowest.gamma == step_4.gamma
+    assert lowest.eps <= step_4.eps
+    assert reached(P, lowest) == pytest.approx(lowest.closed_loop_norm, rel=1e-9)
+    assert lowest.closed_loop_norm <= step_4.closed_loop_norm
+    with pytest.raises(cltr.ParameterError, match="eps_choice"):
+        cltr.hinf_state_feedback(P, eps_choice="smallest")
