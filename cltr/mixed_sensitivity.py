@@ -38,7 +38,7 @@ Method = Literal["cltr", "dgkf"]
 
 def mixed_sensitivity(G: SystemLike, *, ws: object, wks: object = None, wt: object = None,
                       method: Method = "cltr", gamma: float | None = None, tol: float = 1e-4,
-                      balance: bool = True, display: bool = False, **options: float
+                      balance: bool = True, display: bool = False, **options: float | str
                       ) -> HinfCLTRDesign | HinfDesign | DiscreteHinfCLTR:
     """Design a mixed-sensitivity H∞ controller for ``G``: min ‖[W_S S; W_KS KS; W_T T]‖∞.
 
@@ -59,8 +59,8 @@ def mixed_sensitivity(G: SystemLike, *, ws: object, wks: object = None, wt: obje
         As for the synthesis: relative tolerance of the γ search, solving in
         balanced units, printing each γ tested.
     **options
-        Passed to the synthesis: ``origin_shift`` and ``observer_margin`` for
-        ``"cltr"``, ``alpha`` for a discrete plant.
+        Passed to the synthesis: ``origin_shift``, ``observer_margin`` and
+        ``eps_choice`` for ``"cltr"``, ``alpha`` for a discrete plant.
 
     Returns
     -------

@@ -276,7 +276,8 @@ def _eigen_projector(M: NDArray, point: float, tol: float) -> NDArray:
 
 def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
               origin_shift: float = -1e-3, observer_margin: float = 1.0,
-              balance: bool = True, display: bool = False) -> HinfCLTRDesign:
+              balance: bool = True, eps_choice: str = "largest",
+              display: bool = False) -> HinfCLTRDesign:
     """Design an H∞/CLTR controller: H∞ state feedback, then closed-loop transfer recovery.
 
     Parameters
@@ -301,6 +302,10 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
         Passed to :func:`cltr.state_feedback.hinf_state_feedback`: solve step 1
         in balanced units (default) or in the plant's own coordinates, where ε
         and Q = I mean what the thesis says.
+    eps_choice
+        Passed to :func:`cltr.state_feedback.hinf_state_feedback`: step (4)'s
+        largest ε (``"largest"``, the thesis's rule) or the ε of the grid whose
+        state-feedback loop reaches the lowest ‖T_cs‖∞ (``"lowest level"``).
     display
         Print each γ tested, as it is tested (MATLAB ``hinfsyn`` style).
 
@@ -332,7 +337,8 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
     ('perfect', True)
     """
     design = recovered_design(P, gamma, tol=tol, origin_shift=origin_shift,
-                              observer_margin=observer_margin, balance=balance, display=display)
+                              observer_margin=observer_margin, balance=balance,
+                              eps_choice=eps_choice, display=display)
     notes = recovery_cautions(design.recovery, design.gamma, design.closed_loop_norm,
                               design.recovery_error)
     notes += level_cautions(P, design.gamma, design.closed_loop_norm, design.controller,
@@ -343,7 +349,7 @@ def hinf_cltr(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1
 
 def recovered_design(P: GeneralizedPlant, gamma: float | None, *, tol: float,
                      origin_shift: float, observer_margin: float, balance: bool,
-                     display: bool) -> HinfCLTRDesign:
+                     display: bool, eps_choice: str = "largest") -> HinfCLTRDesign:
     """What :func:`hinf_cltr` computes, before its recovery warnings are issued.
 
     :func:`cltr.discrete.hinf_cltr_discrete` issues them for the loop on the unit
@@ -354,7 +360,7 @@ def recovered_design(P: GeneralizedPlant, gamma: float | None, *, tol: float,
     plan = observer_plan(P, "hinf_cltr", origin_shift, observer_margin)
     design_plant, recovery, Kf, gain_design = plan
     state_feedback = hinf_state_feedback(design_plant, gamma, tol=tol, balance=balance,
-                                         display=display)
+                                         eps_choice=eps_choice, display=display)
     Kc = state_feedback.Kc
     controller = named_controller(observer_compensator(design_plant, Kc, Kf), "y")
     closed, target, error = recovery_loops(P, plan, controller, Kc, predictor=True,

@@ -22,8 +22,8 @@ controller achieves is an optimum it did not reach. The results go to
 ``data/bench/sweep.json``, which the book's failure-modes page summarizes; this
 is a benchmark, not a test.
 
-The plants are the 45 continuous examples of COMPleib 1.1 with inline data
-(``data/bench/compleib.json``, with their provenance), the distillation column
+The plants are the 107 examples of COMPleib 1.1 of order below 50, those with
+.mat data included (``data/bench/compleib.json``, with their provenance), the distillation column
 and the 2×2 plant of issue 14 in both realizations, the thesis's hydraulic
 actuator and large space structure problems, and seeded random mixed-sensitivity
 plants, some of them rescaled by a random diagonal similarity of condition 10¹².
