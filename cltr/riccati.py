@@ -548,6 +548,7 @@ def hamiltonian_spectrum(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike,
     its bound of the axis is *certified* on it when no other eigenvalue is close
     enough to its mirror image −λ̄ to be that mirror (the eigenvalues of a
     Hamiltonian pencil come in pairs λ, −λ̄). The states are balanced first.
+    Raises :class:`~cltr.errors.RiccatiError` if the eigenvalues cannot be computed.
 
     Examples
     --------
@@ -569,9 +570,36 @@ def _balanced_pencil(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArray
     return (*_deflated_pencil(A, B, Q, R, S), t)
 
 
+def _pencil_eigenvectors(M: NDArray, N: NDArray, domain: Domain
+                         ) -> tuple[NDArray, NDArray, NDArray]:
+    """Eigenvalues and left and right eigenvectors of M − λN, or :class:`RiccatiError`.
+
+    LAPACK's QZ iteration can fail to converge; that is no verdict on the equation.
+    """
+    try:
+        return sla.eig(M, N, left=True, right=True)
+    except np.linalg.LinAlgError as exc:
+        raise RiccatiError(f"{domain} ARE: the pencil's eigenvalues could not be computed "
+                           f"({exc}); undecided") from exc
+
+
+def _ordered_qz(M: NDArray, N: NDArray, sort: Callable[[NDArray, NDArray], NDArray],
+                domain: Domain) -> NDArray:
+    """The right deflating vectors Z of M − λN's QZ form ordered by ``sort``, or RiccatiError."""
+    try:
+        return sla.ordqz(M, N, sort=sort, output="complex")[-1]
+    except np.linalg.LinAlgError as exc:
+        raise RiccatiError(f"{domain} ARE: the ordered QZ form failed ({exc}); undecided"
+                           ) from exc
+
+
 def _spectrum(M: NDArray, N: NDArray) -> HamiltonianSpectrum:
-    """The classified spectrum of a deflated Hamiltonian pencil M − λN."""
-    eigenvalues, left, right = sla.eig(M, N, left=True, right=True)
+    """The classified spectrum of a deflated Hamiltonian pencil M − λN.
+
+    Raises :class:`RiccatiError` (undecided) if LAPACK's QZ iteration does not
+    converge (seen on COMPleib NN10's H∞ state feedback equation).
+    """
+    eigenvalues, left, right = _pencil_eigenvectors(M, N, "continuous")
     finite = np.isfinite(eigenvalues)
     eigenvalues, left, right = eigenvalues[finite], left[:, finite], right[:, finite]
     radius = _eigenvalue_radii(eigenvalues, left, right, M, N)
@@ -617,8 +645,8 @@ def _subspace_solution(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, S: NDArra
             f"continuous ARE: {2 * n - spectrum.stable - spectrum.unstable} Hamiltonian "
             "eigenvalues lie within round-off of the imaginary axis and cannot be placed "
             "(undecided)")
-    *_, Z = sla.ordqz(M, N, sort=lambda alpha, beta: (np.abs(beta) > 0) & (
-        (alpha / np.where(beta == 0, 1.0, beta)).real < 0), output="complex")
+    Z = _ordered_qz(M, N, lambda alpha, beta: (np.abs(beta) > 0) & (
+        (alpha / np.where(beta == 0, 1.0, beta)).real < 0), "continuous")
     U00, U10 = Z[:n, :n], Z[n:, :n]
     if np.linalg.cond(U00) > 1.0 / np.finfo(float).eps:
         raise RiccatiError("continuous ARE: no stabilizing solution could be formed, the stable "
@@ -825,7 +853,7 @@ def _discrete_subspace_solution(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, 
     q, _ = np.linalg.qr(M[:, 2 * n:], mode="complete")
     complement = q[:, m:].T
     M, N = complement @ M[:, :2 * n], complement @ N[:, :2 * n]
-    eigenvalues, left, right = sla.eig(M, N, left=True, right=True)
+    eigenvalues, left, right = _pencil_eigenvectors(M, N, "discrete")
     radius = _eigenvalue_radii(eigenvalues, left, right, M, N)
     inside = np.isfinite(eigenvalues) & (np.abs(eigenvalues) < 1.0 - radius)
     outside = ~np.isfinite(eigenvalues) | (np.abs(eigenvalues) > 1.0 + radius)
@@ -834,8 +862,7 @@ def _discrete_subspace_solution(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, 
             f"discrete ARE: {2 * n - int(inside.sum()) - int(outside.sum())} eigenvalues of the "
             "symplectic pencil lie within round-off of the unit circle and cannot be placed "
             "(undecided)")
-    *_, Z = sla.ordqz(M, N, sort=lambda alpha, beta: np.abs(alpha) < np.abs(beta),
-                      output="complex")
+    Z = _ordered_qz(M, N, lambda alpha, beta: np.abs(alpha) < np.abs(beta), "discrete")
     U00, U10 = Z[:n, :n], Z[n:, :n]
     if np.linalg.cond(U00) > 1.0 / np.finfo(float).eps:
         raise RiccatiError("discrete ARE: no stabilizing solution could be formed, the stable "

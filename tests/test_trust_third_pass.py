@@ -267,3 +267,25 @@ def test_the_eps_family_is_searched_for_the_lowest_level_reached(name):
     assert lowest.closed_loop_norm <= step_4.closed_loop_norm
     with pytest.raises(cltr.ParameterError, match="eps_choice"):
         cltr.hinf_state_feedback(P, eps_choice="smallest")
+
+
+def test_a_qz_iteration_that_does_not_converge_is_no_verdict():
+    """COMPleib NN10: LAPACK's ggev did not converge on a Hamiltonian pencil (a raw LinAlgError).
+
+    The pencil's failure now leaves that candidate solution undecided, and the next
+    one is tried. NN10's state feedback reaches ‖T_cs‖∞ = 0 (to round-off).
+    """
+    P = PLANTS["COMPleib NN10"]
+    design = hinf_state_feedback_quiet(P)
+    assert design.gamma_lower <= reached(P, design) <= design.gamma
+
+
+def test_a_failed_pencil_decomposition_raises_a_riccati_error(monkeypatch):
+    import scipy.linalg
+
+    def failing(*args, **kwargs):
+        raise np.linalg.LinAlgError("did not converge (LAPACK info=15)")
+
+    monkeypatch.setattr(scipy.linalg, "eig", failing)
+    with pytest.raises(cltr.RiccatiError, match="could not be computed"):
+        cltr.riccati.hamiltonian_spectrum([[-1.0]], [[1.0]], [[1.0]], [[-0.5]])

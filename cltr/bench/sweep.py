@@ -171,9 +171,14 @@ def _peer(P: GeneralizedPlant) -> dict:
 
 def run_problem(P: GeneralizedPlant) -> dict:
     """State feedback, DGKF and the peer on one plant."""
-    row = {"n": P.n, "state_feedback": solve(
-        lambda: hinf_state_feedback(P, tol=GAMMA_TOL),
-        lambda d: _achieved_norm(P.state_feedback_closed_loop(d.Kc)))}
+    def state_feedback(eps_choice: str) -> dict:
+        return solve(lambda: hinf_state_feedback(P, tol=GAMMA_TOL, eps_choice=eps_choice),
+                     lambda d: _achieved_norm(P.state_feedback_closed_loop(d.Kc)))
+
+    row = {"n": P.n, "state_feedback": state_feedback("largest")}
+    if "regularized_gamma_lower" in row["state_feedback"]:
+        # A singular D12: the level reached is the result, so the ε grid is searched for it.
+        row["state_feedback_lowest_level"] = state_feedback("lowest level")
     if P.C2 is not None:
         row["dgkf"] = solve(lambda: hinf_dgkf(P, tol=GAMMA_TOL),
                             lambda d: _achieved_norm(P.closed_loop(d.controller)))
@@ -189,6 +194,10 @@ def run_problem(P: GeneralizedPlant) -> dict:
     return row
 
 
+#: The methods of a row: the state feedback (step (4)'s ε, and for a singular D12 also the
+#: ε of the grid with the lowest level reached), DGKF and the peer.
+METHODS = ("state_feedback", "state_feedback_lowest_level", "dgkf", "peer")
+
 #: Relative margin by which a lower bound must exceed a level reached (or a level reached
 #: the reported γ) to count as a contradiction, the exact norms being computed to 1e-10.
 CONTRADICTION_RTOL = 1e-9
@@ -202,10 +211,11 @@ def summary(rows: Sequence[dict]) -> dict:
     method's own controller, or for the output-feedback methods any
     output-feedback controller of the run, reached; ``reached_above_reported`` those
     whose controller reaches more than the γ reported. Both must be 0: either is
-    a false statement.
+    a false statement. ``reached_over_step_4`` (of ``state_feedback_lowest_level``)
+    is the range of the ε grid's lowest level reached over step (4)'s, at the same γ.
     """
-    result: dict[str, object] = {}
-    for method in ("state_feedback", "dgkf", "peer"):
+    result: dict[str, dict] = {}
+    for method in METHODS:
         entries = [r[method] for r in rows if method in r]
         counts: dict[str, int] = {}
         for entry in entries:
@@ -238,6 +248,12 @@ def summary(rows: Sequence[dict]) -> dict:
             1 for e in solved if np.isfinite(e["achieved"])
             and e["achieved"] > e["gamma"] * (1 + CONTRADICTION_RTOL))
         result[method] = stats
+    ratios = [r["state_feedback_lowest_level"]["achieved"] / r["state_feedback"]["achieved"]
+              for r in rows if all(r.get(k, {}).get("outcome") == "solved" and
+                                   0 < r[k]["achieved"] < np.inf for k in METHODS[:2])]
+    if ratios:
+        # How far the ε grid's lowest level lies below step (4)'s, at the same γ.
+        result[METHODS[1]]["reached_over_step_4"] = [min(ratios), max(ratios)]
     return result
 
 
@@ -253,8 +269,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     for collection, name, P in sweep_plants():
         row = {"collection": collection, "name": name, **run_problem(P)}
         rows.append(row)
-        outcomes = ", ".join(f"{k} {row[k]['outcome']}" for k in ("state_feedback", "dgkf", "peer")
-                             if k in row)
+        outcomes = ", ".join(f"{k} {row[k]['outcome']}" for k in METHODS if k in row)
         print(f"[{time.perf_counter() - started:6.1f} s] {name}: {outcomes}", flush=True)
     result = {"summary": summary(rows), "problems": rows,
               "total_seconds": time.perf_counter() - started}
