@@ -104,7 +104,9 @@ class DesignReport:
                              f"of the ε-regularized family (ε ≥ 1e-12) [{_number(regularized)}, "
                              f"{_number(fields['gamma'])}]{tried}")
                 lines.append(f"  proved for the problem  optimum ≥ {_number(fields['gamma_lower'])}"
-                             " (D12 is singular: the level reached is the result)")
+                             " (only the ε-family is bounded, D12 being singular or P12 "
+                             "having a zero on the imaginary axis: the level reached is the "
+                             "result)")
         if "closed_loop_norm" in fields:
             lines.append(f"  level reached           ‖closed loop‖∞ = "
                          f"{_number(fields['closed_loop_norm'])}")

@@ -126,19 +126,21 @@ class HinfStateFeedback(DesignReport):
     gamma_lower
         A proved lower bound on the optimum of the problem posed: the optimum
         lies in [``gamma_lower``, ``closed_loop_norm``]. Where D₁₂ has full column
-        rank it is the largest γ proved infeasible (its ε = 0 equation decides),
-        equal to ``gamma`` within ``tol`` when every trial was decided; where D₁₂
-        is singular it is σ̄(D₁₁) = ‖T_cs(∞)‖, which no static state feedback
-        can go below (the search's certificates bound only the ε-family, see
+        rank and P₁₂ no zero on the imaginary axis it is the largest γ proved
+        infeasible (the ε = 0 equation decides), equal to ``gamma`` within ``tol``
+        when every trial was decided; otherwise (a *regularized* problem) it is
+        σ̄(D₁₁) = ‖T_cs(∞)‖, which no static state feedback can go below (the
+        search's certificates bound only the ε-family, see
         ``regularized_gamma_lower``). Never above the level the design reaches: a
         certificate that design contradicts is demoted to undecided
         (:func:`cltr.gamma_search.reconciled`).
     regularized_gamma_lower
-        For singular D₁₂ only (``None`` otherwise): the largest γ proved
-        infeasible for every ε ≥ 10⁻¹² of the grid, the lower end of the
-        ε-family's bracket [``regularized_gamma_lower``, ``gamma``]. The
-        problem's own infimum, approached as ε → 0, can lie below it: for a
-        singular problem ``closed_loop_norm``, the level reached, is the result.
+        For a singular D₁₂, or a P₁₂ with a zero on the imaginary axis, only
+        (``None`` otherwise): the largest γ proved infeasible for every
+        ε ≥ 10⁻¹² of the grid, the lower end of the ε-family's bracket
+        [``regularized_gamma_lower``, ``gamma``]. The problem's own infimum,
+        approached as ε → 0, can lie below it: for such a problem
+        ``closed_loop_norm``, the level reached, is the result.
     warnings
         The :mod:`cltr.diagnostics` warnings the design issued, as text.
     """
@@ -313,7 +315,7 @@ class _AtLevel:
         undecided where a screening fails there or every probe fails unproved.
         """
         level, data = self.level, self.data
-        if not (exact or self.screen or data.Phi.size):
+        if not (exact or self.screen or not self.levels.limit_decides):
             # The full test where D12 has full column rank: the ε = 0 equation decides γ
             # in any units, and the probes' equations differ from it only by εQ, so
             # where it is undecided they are too (each a verified solve and a Newton
@@ -334,7 +336,7 @@ class _AtLevel:
             if design is not None:
                 return index, design
             if index in self.proved and index == PROBES[0]:
-                if not data.Phi.size:
+                if self.levels.limit_decides:
                     # D12 has full column rank: ε = 0 is admissible and its equation
                     # decides γ in any units. A certificate at ε = 1e-12 alone is none:
                     # εQ need not be small where Ξ_H is large (a tiny D12 in the
@@ -345,7 +347,7 @@ class _AtLevel:
                 raise InfeasibleGammaError(
                     f"γ = {level:.6g}: (2.6.2-1) has no stabilizing solution X ≥ 0 for any "
                     f"ε ≥ {EPSILONS[index]:.0e} ({self.reasons[index]})")
-        if not data.Phi.size:
+        if self.levels.limit_decides:
             # D12 has full column rank: the ε = 0 equation, the standard H∞ state
             # feedback one, decides where every ε of the grid was undecided.
             try:
@@ -444,8 +446,12 @@ class _StateFeedbackLevels:
     """
 
     def __init__(self, P: GeneralizedPlant, weight: NDArray, balance: bool,
-                 eps_choice: str = "largest") -> None:
+                 eps_choice: str = "largest", limit_decides: bool = True) -> None:
         self.P, self.weight, self.balance, self.eps_choice = P, weight, balance, eps_choice
+        # Whether the ε = 0 equation decides γ: D12 of full column rank and P12 with no
+        # zero on the imaginary axis (where it has one, that equation has no stabilizing
+        # solution at any γ, and a negative X it yields proves nothing).
+        self.limit_decides = limit_decides
         self.plant, self.scaling = P.solving_form(balance)
         self.neighbours: dict[float, NDArray] = {}   # X at each ε, from the last γ with one
 
@@ -525,14 +531,14 @@ class _StateFeedbackLevels:
             return at.lowest_level(index, design)
         return at.largest_eps(index, design)
 
-    def level_tests(self, lower: float, singular: bool) -> LevelTests[HinfStateFeedback]:
+    def level_tests(self, lower: float, regularized: bool) -> LevelTests[HinfStateFeedback]:
         """What :func:`cltr.gamma_search.synthesize` needs: screen, prove, design at a level."""
         return LevelTests(screen=lambda level: self.attempt(level, screen=True),
                           prove=self.attempt, design=lambda level: self.attempt(level, exact=True),
                           lower=lower, start=lambda: self.scaling.search_start,
                           describe=lambda design: f"feasible with ε = {design.eps:.0e}",
                           reformulate=self.in_plant_units if self.balance else None,
-                          shared_proofs=not singular)
+                          shared_proofs=not regularized)
 
     def cautions(self, design: HinfStateFeedback) -> HinfStateFeedback:
         """``design`` with the high-gain warnings of :func:`cltr.diagnostics.high_gain_cautions`."""
@@ -633,14 +639,18 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     if eps_choice not in EPS_CHOICES:
         raise ParameterError(f"eps_choice must be one of {', '.join(map(repr, EPS_CHOICES))}, "
                              f"not {eps_choice!r}")
+    lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
+    # A singular D12's certificates are about the ε-family of the coordinates solved in,
+    # and so are those of a P12 with a zero on the imaginary axis (COMPleib NN16): the
+    # ε = 0 equation then has no stabilizing solution at any γ, and only the εQ term
+    # (Q > 0) makes the regularized one regular.
+    singular = _rank(np.linalg.svd(P.D12, compute_uv=False)) < P.nu
+    regularized = singular or bool(P.axis_zero_findings(measured=False))
     # Solved in balanced units (states, u, and one factor each for z and w), the gain
     # mapped back, so that the result does not depend on units or realization.
-    levels = _StateFeedbackLevels(P, weight, balance, eps_choice)
-    lower = float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0
-    # A singular D12's certificates are about the ε-family of the coordinates solved in.
-    singular = _rank(np.linalg.svd(P.D12, compute_uv=False)) < P.nu
+    levels = _StateFeedbackLevels(P, weight, balance, eps_choice, limit_decides=not regularized)
     try:
-        search = synthesize(levels.level_tests(lower, singular), gamma, tol, display)
+        search = synthesize(levels.level_tests(lower, regularized), gamma, tol, display)
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
         findings = P.axis_zero_findings(measured=False)
         if not findings:
@@ -652,7 +662,7 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     if gamma is not None:
         return levels.cautions(replace(search.result, gamma_lower=search.gamma_lower,
                                        trials=search.trials))
-    if singular:
+    if regularized:
         # The certificates are about the ε-regularized equation (ε ≥ 10⁻¹² of the grid),
         # whose infimum need not be the problem's, and which a design of the problem
         # reaching below them does not contradict. σ̄(D11) = ‖T_cs(∞)‖ bounds every

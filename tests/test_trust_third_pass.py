@@ -289,3 +289,21 @@ def test_a_failed_pencil_decomposition_raises_a_riccati_error(monkeypatch):
     monkeypatch.setattr(scipy.linalg, "eig", failing)
     with pytest.raises(cltr.RiccatiError, match="could not be computed"):
         cltr.riccati.hamiltonian_spectrum([[-1.0]], [[1.0]], [[1.0]], [[-0.5]])
+
+
+def test_an_axis_zero_of_p12_leaves_only_the_eps_family_bounded():
+    """COMPleib NN16 (D₁₂ of full column rank, P₁₂ with a zero at s = j).
+
+    The ε = 0 equation has no stabilizing solution at any γ there, yet its negative
+    X at γ = 0.3723 was taken as a proof: the bracket read [0.3723, 0.9556]. Only the
+    ε-regularized equation (εQ with Q > 0) is regular, so its certificates bound the
+    ε-family, and the problem posed gets σ̄(D₁₁).
+    """
+    P = PLANTS["COMPleib NN16"]
+    assert P.axis_zero_findings(measured=False)
+    design = hinf_state_feedback_quiet(P)
+    assert design.regularized_gamma_lower is not None
+    assert design.regularized_gamma_lower <= reached(P, design) <= design.gamma
+    assert design.gamma_lower == pytest.approx(np.linalg.norm(P.D11, 2) if P.D11.size else 0.0)
+    assert not any("ε = 0 form decides" in trial.reason for trial in design.trials)
+    assert "only the ε-family is bounded" in design.summary()
