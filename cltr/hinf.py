@@ -120,14 +120,14 @@ def _normalize(P: GeneralizedPlant, check: bool = True) -> _Normalized:
     U12, s12, V12t = np.linalg.svd(P.D12)
     if check and (nu > nz or s12.size < nu or s12[-1] <= 1e-12 * max(1.0, s12[0])):
         raise PlantAssumptionError(
-            f"DGKF needs D12 of full column rank {nu}; its singular values are "
-            f"{np.array2string(s12, precision=3)}. Add a control weight (augment(..., wks=...)) "
-            "or use hinf_state_feedback, which handles any rank of D12")
+            f"DGKF needs D12 of full column rank {nu}; D12 is {nz}×{nu} and its singular "
+            f"values are {np.array2string(s12, precision=3)}. Add a control weight "
+            "(augment(..., wks=...)) or use hinf_state_feedback, which handles any rank of D12")
     U21, s21, V21t = np.linalg.svd(P.D21)
     if check and (ny > nw or s21.size < ny or s21[-1] <= 1e-12 * max(1.0, s21[0])):
         raise PlantAssumptionError(
-            f"DGKF needs D21 of full row rank {ny}; its singular values are "
-            f"{np.array2string(s21, precision=3)}")
+            f"DGKF needs D21 of full row rank {ny}; D21 is {ny}×{nw} and its singular "
+            f"values are {np.array2string(s21, precision=3)}")
     theta_z = np.vstack([U12[:, nu:].T, U12[:, :nu].T])          # z̃ = Θ_z z
     u_scale = V12t.T @ np.diag(1.0 / s12)
     V21 = V21t.T

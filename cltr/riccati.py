@@ -131,7 +131,51 @@ def _stability(A: NDArray, domain: Domain, terms: NDArray | None = None
         np.linalg.solve(transform, terms @ transform), "fro"))
     radius = _eigenvalue_radii(eigenvalues, left, right, balanced, formed=formed)
     inside = -eigenvalues.real if domain == "continuous" else 1.0 - np.abs(eigenvalues)
-    return eigenvalues, inside - radius
+    margins = inside - radius
+    if np.any(margins <= 0) and np.all(inside > 0):
+        # First-order bounds are infinite for a defective eigenvalue (a Jordan block:
+        # COMPleib NN11's X closed loop at −0.97): a Lyapunov certificate covers it.
+        perturbation = EIGENVALUE_SAFETY * np.finfo(float).eps * max(
+            float(np.linalg.norm(balanced, "fro")), formed)
+        margins = np.maximum(margins, _lyapunov_margin(balanced, domain, perturbation))
+    return eigenvalues, margins
+
+
+def _lyapunov_margin(A: NDArray, domain: Domain, perturbation: float) -> float:
+    """A margin inside the stability boundary that every A + E, ‖E‖₂ ≤ ``perturbation``, keeps.
+
+    From P ≻ 0 with AᵀP + PA = −I + R (continuous) or AᵀPA − P = −I + R (discrete),
+    R the computed residual: (A + E)ᵀP + P(A + E) ⪯ −cI with
+    c = 1 − ‖R‖₂ − 2‖P‖₂‖E‖₂, so every eigenvalue of A + E has Re λ ≤ −c/(2‖P‖₂);
+    in the discrete case c = 1 − ‖R‖₂ − (2‖A‖₂ + ‖E‖₂)‖P‖₂‖E‖₂ and
+    |λ| ≤ √(1 − c/‖P‖₂). 0 where no such certificate is found.
+    """
+    unit = np.finfo(float).eps
+    n = A.shape[0]
+    try:
+        if domain == "continuous":
+            P = sla.solve_continuous_lyapunov(A.T, -np.eye(n))
+        else:
+            P = sla.solve_discrete_lyapunov(A.T, np.eye(n))
+    except (np.linalg.LinAlgError, ValueError):
+        return 0.0
+    P = (P + P.T) / 2
+    if not np.all(np.isfinite(P)):
+        return 0.0
+    size = float(np.linalg.norm(P, 2))
+    if not np.linalg.eigvalsh(P).min() > 10 * n * unit * size:
+        return 0.0
+    if domain == "continuous":
+        residual = A.T @ P + P @ A + np.eye(n)
+        rounding = 4 * n * unit * float(np.linalg.norm(A, 2)) * size
+        c = 1.0 - float(np.linalg.norm(residual, 2)) - rounding - 2 * size * perturbation
+        return c / (2 * size) if c > 0 else 0.0
+    residual = A.T @ P @ A - P + np.eye(n)
+    norm_a = float(np.linalg.norm(A, 2))
+    rounding = 4 * n * unit * (norm_a**2 + 1) * size
+    c = (1.0 - float(np.linalg.norm(residual, 2)) - rounding
+         - (2 * norm_a + perturbation) * size * perturbation)
+    return 1.0 - float(np.sqrt(1.0 - min(c / size, 1.0))) if c > 0 else 0.0
 
 
 @dataclass(frozen=True)

@@ -307,3 +307,35 @@ def test_an_axis_zero_of_p12_leaves_only_the_eps_family_bounded():
     assert design.gamma_lower == pytest.approx(np.linalg.norm(P.D11, 2) if P.D11.size else 0.0)
     assert not any("ε = 0 form decides" in trial.reason for trial in design.trials)
     assert "only the ε-family is bounded" in design.summary()
+
+
+@pytest.mark.parametrize("domain, eigenvalue", [("continuous", -1.0), ("discrete", 0.5)])
+def test_a_defective_stable_matrix_is_certified_stable(domain, eigenvalue):
+    """A Jordan block's first-order eigenvalue bound is infinite; a Lyapunov certificate is not."""
+    A = eigenvalue * np.eye(4) + np.diag(np.ones(3), 1)
+    assert cltr.riccati.certified_stable(A, domain)
+    boundary = np.eye(4) * (0.0 if domain == "continuous" else 1.0) + np.diag(np.ones(3), 1)
+    assert not cltr.riccati.certified_stable(boundary, domain)
+
+
+def test_regularized_nn11_is_decided_where_sb10ad_is():
+    """COMPleib NN11 with D12 = [0; 1e-3 I], D21 = [0 1e-3 I]: DGKF was undecided at every level.
+
+    X's closed loop has a defective eigenvalue near −0.97, whose first-order error
+    bound is infinite, so no solution was certified stabilizing. SB10AD's controller
+    reaches 0.057477 here.
+    """
+    control = pytest.importorskip("control")
+    pytest.importorskip("slycot")
+    P = PLANTS["COMPleib NN11"]
+    r = 1e-3
+    Q = cltr.GeneralizedPlant(
+        A=P.A, B1=np.hstack([P.B1, np.zeros((P.n, P.ny))]), B2=P.B2,
+        C1=np.vstack([P.C1, np.zeros((P.nu, P.n))]),
+        D11=np.zeros((P.nz + P.nu, P.nw + P.ny)), D12=np.vstack([P.D12, r * np.eye(P.nu)]),
+        C2=P.C2, D21=np.hstack([P.D21, r * np.eye(P.ny)]))
+    design = quietly(cltr.hinf_dgkf, Q, tol=1e-4)
+    K, *_ = control.hinfsyn(Q.ss, Q.ny, Q.nu)
+    peer = hinf_norm(Q.closed_loop(K)).norm
+    assert design.gamma_lower <= peer
+    assert design.closed_loop_norm <= design.gamma <= peer * (1 + 2e-4)
