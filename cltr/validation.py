@@ -12,6 +12,7 @@ from typing import Literal
 
 import control as ct
 import numpy as np
+import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
 from cltr.errors import (
@@ -336,8 +337,16 @@ def unstable_region(eigenvalues: NDArray[np.complex128], domain: Domain,
 
 def _pbh_failures(A: NDArray[np.float64], B: NDArray[np.float64], domain: Domain
                   ) -> list[complex]:
-    """Unstable eigenvalues λ of A at which rank [A − λI, B] < n (PBH test)."""
-    n = A.shape[0]
+    """Unstable eigenvalues λ of A at which rank [A − λI, B] < n (PBH test).
+
+    The rank is tested on [A B] balanced by a diagonal similarity of the states and
+    a scaling of B's columns, which change no rank: in states 10⁶ apart, a rank test
+    relative to ‖[A B]‖ called a double integrator unstabilizable (issue 28).
+    """
+    n, m = A.shape[0], B.shape[1]
+    square = np.block([[A, B], [np.zeros((m, n + m))]])
+    square = sla.matrix_balance(square, permute=False)[0]
+    A, B = square[:n, :n], square[:n, n:]
     scale = max(1.0, np.linalg.norm(np.hstack([A, B]), 2))
     eigenvalues = np.linalg.eigvals(A)
     failures = []

@@ -95,3 +95,22 @@ def test_compensator_formula():
     s = 2.0j
     expected = Kc @ np.linalg.solve(s * np.eye(4) - G.A + G.B @ Kc + Kf @ G.C, Kf)
     np.testing.assert_allclose(K(s), expected, rtol=1e-12)
+
+
+@pytest.mark.parametrize("scale", [1e6, 1e12])
+def test_lqg_ltr_does_not_depend_on_the_units_of_the_states(scale):
+    """Issue 28: states 10⁶ apart made the PBH test call a plant with an integrator unstabilizable.
+
+    The same transfer function and the same weight H(sI − A)⁻¹B in other units give
+    the same compensator K(s).
+    """
+    A, B, C = np.array([[0.0, 1.0], [0.0, -1.0]]), np.array([[0.0], [1.0]]), np.array([[1.0, 0.0]])
+    H = np.array([[1.0, 0.5]])
+    t = np.array([1.0, scale])
+    reference = lqg_ltr((A, B, C, [[0.0]]), H, 1.0, q=1e4)
+    scaled = lqg_ltr((A * t[None, :] / t[:, None], B / t[:, None], C * t[None, :], [[0.0]]),
+                     H * t[None, :], 1.0, q=1e4)
+    omega = np.logspace(-2, 3, 7)
+    expected = reference.controller.frequency_response(omega).fresp
+    got = scaled.controller.frequency_response(omega).fresp
+    assert np.allclose(got, expected, rtol=1e-6, atol=0)
