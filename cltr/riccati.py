@@ -153,11 +153,16 @@ def _lyapunov_margin(A: NDArray, domain: Domain, perturbation: float) -> float:
     unit = np.finfo(float).eps
     n = A.shape[0]
     try:
-        if domain == "continuous":
-            P = sla.solve_continuous_lyapunov(A.T, -np.eye(n))
-        else:
-            P = sla.solve_discrete_lyapunov(A.T, np.eye(n))
+        with warnings.catch_warnings(record=True) as caught:
+            # scipy warns where it perturbs a near-singular equation: no certificate then.
+            warnings.simplefilter("always", RuntimeWarning)
+            if domain == "continuous":
+                P = sla.solve_continuous_lyapunov(A.T, -np.eye(n))
+            else:
+                P = sla.solve_discrete_lyapunov(A.T, np.eye(n))
     except (np.linalg.LinAlgError, ValueError):
+        return 0.0
+    if caught:
         return 0.0
     P = (P + P.T) / 2
     if not np.all(np.isfinite(P)):
