@@ -27,9 +27,14 @@ from numpy.typing import ArrayLike, NDArray
 
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.diagnostics import recovery_cautions
-from cltr.errors import DimensionError, PlantAssumptionError
+from cltr.errors import DimensionError, ParameterError, PlantAssumptionError, UnstableSystemError
 from cltr.generalized import augment
-from cltr.lti import frequency_response, loop_sensitivities, named_controller
+from cltr.lti import (
+    frequency_response,
+    internal_stability,
+    loop_sensitivities,
+    named_controller,
+)
 from cltr.ltr import (
     KalmanEquality,
     LQRDesign,
@@ -57,6 +62,7 @@ from cltr.validation import (
     require_detectable,
     require_square,
     sample_period,
+    unstable_region,
 )
 
 __all__ = [
@@ -64,6 +70,7 @@ __all__ = [
     "DiscreteLQGLTR",
     "SimplifiedSISOLTR",
     "current_estimator_gain",
+    "current_estimator_lqg_compensator",
     "discrete_kalman_equality",
     "discrete_lqg_ltr",
     "discrete_lqr",
@@ -185,6 +192,26 @@ def negligible_delay_compensator(Gz: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -
     return ct.ss(A_o, Kp, Kc_bar @ A_o, Kc_bar @ Kp, plant.dt)
 
 
+def current_estimator_lqg_compensator(Gz: SystemLike, Kc: ArrayLike, Kf: ArrayLike
+                                      ) -> ct.StateSpace:
+    """The textbook LQG compensator with a current estimator, u = −K_c x̂(k), used as u = K(z)e.
+
+    x̂(k) = x̄(k) + K_fᶠ(y(k) − Cx̄(k)) and x̄(k + 1) = Ax̂(k) + Bu(k), so with the
+    predicted state x̄ as the compensator's (sign-flipped) state
+    K(z) = [(A − BK_c)(I − K_fᶠC), (A − BK_c)K_fᶠ; K_c(I − K_fᶠC), K_cK_fᶠ].
+    Unlike the recovery compensator (3.4.1-5) of :func:`negligible_delay_compensator`,
+    which leaves out the model's BK_c term, its loop with the plant has the
+    separation property: its poles are those of A − BK_c and A − AK_fᶠC.
+    """
+    plant = discrete_plant(Gz)
+    n, m = plant.nstates, plant.ninputs
+    Kc = as_matrix("Kc", Kc, (m, n))
+    Kf = as_matrix("Kf", Kf, (n, plant.noutputs))
+    regulator = plant.A - plant.B @ Kc
+    update = np.eye(n) - Kf @ plant.C
+    return ct.ss(regulator @ update, regulator @ Kf, Kc @ update, Kc @ Kf, plant.dt)
+
+
 def one_step_delay_loop(Gz: SystemLike, Kc: ArrayLike) -> ct.StateSpace:
     """L(z) = K_c(zI + BK_c)⁻¹A(zI − A)⁻¹B of the delayed control law (3.4.2-1)."""
     plant = discrete_plant(Gz)
@@ -271,7 +298,8 @@ class DiscreteLQGLTR(DesignReport):
 
 
 def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | None = None,
-                     delay: bool = False, side: Side = "input") -> DiscreteLQGLTR:
+                     delay: bool = False, side: Side = "input",
+                     compensator: Literal["recovery", "lqg"] = "recovery") -> DiscreteLQGLTR:
     """Discrete LQG/LTR with a current estimator (section 3.4), at the plant input or output.
 
     The output side is the input-side design of the dual plant (Aᵀ, Cᵀ, Bᵀ),
@@ -293,6 +321,16 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | Non
         ``False``: negligible processing time (3.4.1); ``True``: one-step delay (3.4.2).
     side
         ``"input"`` or ``"output"``: where the loop is shaped and recovered.
+    compensator
+        With ``delay=False``: ``"recovery"`` (default) is the thesis's recovery
+        compensator (3.4.1-5), K(z) = zK̄_c(zI − A + K_fᴾC)⁻¹K_fᴾ, which leaves out
+        the model's BK_c term: it recovers L(z) as K_f → K_fᶠ of perfect recovery,
+        but it is not an LQG compensator, and with a Kalman gain far from recovery
+        (small q) its loop can be unstable. ``"lqg"`` is the textbook
+        current-estimator LQG compensator with the same K_c and K_f
+        (:func:`current_estimator_lqg_compensator`), whose loop is stable by the
+        separation principle. With ``delay=True`` the thesis's compensator
+        (3.4.2) is the predictor LQG compensator, and both choices give it.
 
     Warns
     -----
@@ -303,10 +341,16 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | Non
     ------
     PlantAssumptionError
         If ``q`` is ``None`` and CB is singular or the plant is not minimum phase.
+    UnstableSystemError
+        If the loop closed with the compensator is not internally stable (the
+        recovery compensator at a small q): the message names its poles and
+        ``compensator="lqg"``.
     """
     plant = discrete_plant(Gz)
     require_square(plant)
     side = check_side(side)
+    if compensator not in ("recovery", "lqg"):
+        raise ParameterError(f"compensator must be 'recovery' or 'lqg', not {compensator!r}")
     shaped = plant if side == "input" else transposed(plant)
     lqr = discrete_lqr(shaped, H, rho)
     unstable = unstable_zeros(plant)
@@ -326,12 +370,26 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | Non
         controller = one_step_delay_compensator(shaped, lqr.Kc, Kf)
         target = one_step_delay_loop(shaped, lqr.Kc)
     else:
-        controller = negligible_delay_compensator(shaped, lqr.Kc, Kf)
+        build = (negligible_delay_compensator if compensator == "recovery"
+                 else current_estimator_lqg_compensator)
+        controller = build(shaped, lqr.Kc, Kf)
         target = lqr.target_loop
     Kc, predictor = lqr.Kc, shaped.A @ Kf
     if side == "output":
         controller, target = transposed(controller), transposed(target)
         Kc, Kf, predictor = Kf.T, Kc.T, predictor.T
+    loop = internal_stability(plant, controller)
+    if not loop.stable:
+        outside = ", ".join(f"{p:.4g}" for p in loop.poles[unstable_region(loop.poles,
+                                                                           "discrete")][:4])
+        thesis_form = compensator == "recovery" and not delay
+        hint = ("; the recovery compensator (3.4.1-5) is no LQG compensator, and at "
+                f"q = {q:g} its Kalman gain is far from recovery: compensator='lqg' gives "
+                "the current-estimator LQG loop with the same K_c and K_f, or raise q"
+                if thesis_form and q is not None else "")
+        raise UnstableSystemError(
+            "discrete_lqg_ltr: the loop closed with the compensator is not internally stable "
+            f"(poles {outside} on or outside the unit circle){hint}")
     return loop_design(DiscreteLQGLTR, plant, named_controller(controller, "e"), target, side,
                        Kc=Kc, Kf=Kf, Kf_predictor=predictor,
                        recovery="perfect" if q is None else "partial",

@@ -192,3 +192,37 @@ def test_discrete_hinf_cltr_documents_its_levels_and_passes_options_through():
     assert design.closed_loop_norm <= design.gamma * (1 + 1e-6)
     with pytest.raises(ParameterError, match="origin_shift"):
         hinf_cltr_discrete(Gz, **weights, origin_shift=0.0)
+
+
+def _sampled_resonance() -> ct.StateSpace:
+    return ct.c2d(ct.ss(ct.tf([1.0], [1.0, 0.1, 1.0])), 0.1, "zoh")
+
+
+def test_the_recovery_compensator_far_from_recovery_is_refused_with_its_reason():
+    """Issue 28: at a small q the thesis's (3.4.1-5) loop is unstable; a norm raised from inside.
+
+    The refusal names the poles and the LQG compensator that the same weights give.
+    """
+    from cltr.errors import UnstableSystemError
+
+    G = _sampled_resonance()
+    with pytest.raises(UnstableSystemError, match=r"compensator='lqg'.*raise q"):
+        discrete_lqg_ltr(G, G.C, 1e-2, q=1.0)
+    with pytest.raises(ValueError, match="compensator must be"):
+        discrete_lqg_ltr(G, G.C, 1e-2, q=1.0, compensator="kalman")
+
+
+@pytest.mark.parametrize("q", [1.0, 100.0, 1e4])
+def test_the_lqg_compensator_has_the_separation_poles_of_dlqr_and_dlqe(q):
+    """compensator='lqg' closes with the poles of A − BK (dlqr) and A − LC (dlqe), same weights."""
+    from cltr.lti import internal_stability
+
+    G = _sampled_resonance()
+    design = discrete_lqg_ltr(G, G.C, 1e-2, q=q, compensator="lqg")
+    K, *_ = ct.dlqr(G.A, G.B, G.C.T @ G.C, 1e-2 * np.eye(1))
+    L, *_ = ct.dlqe(G.A, G.B, G.C, q**2 * np.eye(1), np.eye(1))
+    expected = np.sort_complex(np.r_[np.linalg.eigvals(G.A - G.B @ K),
+                                     np.linalg.eigvals(G.A - L @ G.C)])
+    poles = np.sort_complex(internal_stability(G, design.controller).poles)
+    assert np.allclose(poles, expected, atol=1e-8)
+    assert design.closed_loop_norm < np.inf
