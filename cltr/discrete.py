@@ -44,6 +44,7 @@ from cltr.ltr import (
     loop_design,
     lqr_design,
     non_minimum_phase_cautions,
+    recovery_factor,
     transposed,
     unstable_zeros,
 )
@@ -366,6 +367,7 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | Non
     else:
         notes = non_minimum_phase_cautions(unstable, "discrete_lqg_ltr")
         Kf, _ = current_estimator_gain(shaped, q)
+    factor = None
     if delay:
         controller = one_step_delay_compensator(shaped, lqr.Kc, Kf)
         target = one_step_delay_loop(shaped, lqr.Kc)
@@ -374,10 +376,12 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | Non
                  else current_estimator_lqg_compensator)
         controller = build(shaped, lqr.Kc, Kf)
         target = lqr.target_loop
+        factor = recovery_factor(shaped, lqr.Kc, controller)
     Kc, predictor = lqr.Kc, shaped.A @ Kf
     if side == "output":
         controller, target = transposed(controller), transposed(target)
         Kc, Kf, predictor = Kf.T, Kc.T, predictor.T
+        factor = None if factor is None else transposed(factor)
     loop = internal_stability(plant, controller)
     if not loop.stable:
         outside = ", ".join(f"{p:.4g}" for p in loop.poles[unstable_region(loop.poles,
@@ -391,7 +395,7 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | Non
             "discrete_lqg_ltr: the loop closed with the compensator is not internally stable "
             f"(poles {outside} on or outside the unit circle){hint}")
     return loop_design(DiscreteLQGLTR, plant, named_controller(controller, "e"), target, side,
-                       Kc=Kc, Kf=Kf, Kf_predictor=predictor,
+                       factor, Kc=Kc, Kf=Kf, Kf_predictor=predictor,
                        recovery="perfect" if q is None else "partial",
                        minimum_phase=minimum_phase, delay=delay, lqr=lqr, warnings=notes)
 

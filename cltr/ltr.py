@@ -53,6 +53,7 @@ __all__ = [
     "lqr_design",
     "lqr_loop_shaping",
     "non_minimum_phase_cautions",
+    "recovery_factor",
     "transposed",
     "unstable_zeros",
 ]
@@ -414,28 +415,51 @@ def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, *, q: float,
     kbf = kalman_bucy_filter(shaped, q, process_noise)
     K = lqg_compensator(shaped, lqr.Kc, kbf.Kf)
     Kc, Kf, target = lqr.Kc, kbf.Kf, lqr.target_loop
+    factor = recovery_factor(shaped, lqr.Kc, K)
     if side == "output":
         K, Kc, Kf, target = transposed(K), kbf.Kf.T, lqr.Kc.T, transposed(target)
-    return loop_design(LQGLTRDesign, plant, named_controller(K, "e"), target, side,
+        factor = transposed(factor)
+    return loop_design(LQGLTRDesign, plant, named_controller(K, "e"), target, side, factor,
                        Kc=Kc, Kf=Kf, recovery="partial", lqr=lqr, kbf=kbf, q=float(q),
                        warnings=notes)
 
 
+def recovery_factor(plant: ct.StateSpace, Kc: NDArray, K: ct.StateSpace) -> ct.StateSpace:
+    """E = (L − KG)(I + L)⁻¹ for L = K_c(sI − A)⁻¹B, as (K_c − K(s)C)(sI − A + BK_c)⁻¹B.
+
+    L − KG = (K_c − K(s)C)(sI − A)⁻¹B, and (sI − A)⁻¹B(I + L)⁻¹ = (sI − A + BK_c)⁻¹B
+    (push-through), so E has the poles of A − BK_c and of K only. The product of
+    L − KG with (I + L)⁻¹ instead carries A's integrators, whose cancellation
+    round-off splits into slow spurious poles: on Maciejowski's AIRC with integral
+    action (issue 28) they made a peak of 1.873 at ω = 0 where E, evaluated in
+    50 digits, peaks at 0.635 (16 rad/s). Also for z, with (zI − A).
+    """
+    A, B, C = plant.A, plant.B, plant.C
+    n, nk = A.shape[0], K.nstates
+    return ct.ss(np.block([[A - B @ Kc, np.zeros((n, nk))], [K.B @ C, K.A]]),
+                 np.vstack([B, np.zeros((nk, B.shape[1]))]),
+                 np.hstack([Kc - K.D @ C, -K.C]), np.zeros((Kc.shape[0], B.shape[1])), plant.dt)
+
+
 def loop_design(cls: type[Design], plant: ct.StateSpace, K: ct.StateSpace,
-                target: ct.StateSpace, side: Side, **fields: object) -> Design:
+                target: ct.StateSpace, side: Side, factor: ct.StateSpace | None = None,
+                **fields: object) -> Design:
     """A loop-shaping design of class ``cls``: its recovered loop, error and closed loop.
 
     One place for what continuous and discrete LQG/LTR share: the loop broken at
     the ``side`` (KG or GK), ‖L − recovered‖∞ and ‖E‖∞ with
     E = (L − KG)(I + L)⁻¹ (or (I + L)⁻¹(L − GK)) exact, T = GK(I + GK)⁻¹ and ‖T‖∞.
+    ``factor`` is E's realization where the caller has one free of L's poles
+    (:func:`recovery_factor`); otherwise E is formed as that product.
     """
     recovered = K * plant if side == "input" else plant * K
     difference = target - recovered
-    identity = ct.ss(np.zeros((0, 0)), np.zeros((0, target.ninputs)), np.zeros((target.ninputs, 0)),
-                     np.eye(target.ninputs), plant.dt)
-    target_sensitivity = ct.feedback(identity, target)
-    factor = (difference * target_sensitivity if side == "input"
-              else target_sensitivity * difference)
+    if factor is None:
+        identity = ct.ss(np.zeros((0, 0)), np.zeros((0, target.ninputs)),
+                         np.zeros((target.ninputs, 0)), np.eye(target.ninputs), plant.dt)
+        target_sensitivity = ct.feedback(identity, target)
+        factor = (difference * target_sensitivity if side == "input"
+                  else target_sensitivity * difference)
     closed = loop_sensitivities(plant, K).T
     return cls(controller=K, target_loop=target, recovered_loop=recovered,
                recovery_error=cancelled_linf_norm(difference),

@@ -16,6 +16,7 @@ from cltr.ltr import (
     lqg_compensator,
     lqg_ltr,
     lqr_loop_shaping,
+    recovery_factor,
 )
 from cltr.thesis.plants import TWO_BY_TWO_H, two_by_two_example
 from tests.conftest import minimum_phase_square_plant
@@ -114,3 +115,43 @@ def test_lqg_ltr_does_not_depend_on_the_units_of_the_states(scale):
     expected = reference.controller.frequency_response(omega).fresp
     got = scaled.controller.frequency_response(omega).fresp
     assert np.allclose(got, expected, rtol=1e-6, atol=0)
+
+
+def _high_precision_sigma(systems, omega: float, digits: int = 50) -> float:
+    """σ̄ of E = (L − KG)(I + L)⁻¹ at jω, with L and KG evaluated in ``digits`` digits."""
+    import mpmath as mp
+
+    with mp.workdps(digits):
+        def response(sys):
+            A, B = mp.matrix(sys.A.tolist()), mp.matrix(sys.B.tolist())
+            C, D = mp.matrix(sys.C.tolist()), mp.matrix(sys.D.tolist())
+            return C * (mp.inverse(mp.mpc(0, omega) * mp.eye(A.rows) - A) * B) + D
+
+        L, KG = (response(sys) for sys in systems)
+        E = (L - KG) * mp.inverse(mp.eye(L.rows) + L)
+        return float(mp.sqrt(max(mp.re(e) for e in mp.eig(E.H * E, left=False, right=False))))
+
+
+@pytest.mark.parametrize("q", [1e4, 1e6])
+def test_the_relative_recovery_error_is_the_peak_of_e_evaluated_in_50_digits(q):
+    """Issue 28: on COMPleib AC1 (the AIRC aircraft) with integral action, ρ = 0.01, the
+    relative recovery error rose with q (0.985 → 1.873 → 2.247, reproduced here) while E fell.
+
+    E was formed as (L − KG)·(I + L)⁻¹, whose integrators cancel only to round-off and
+    left slow spurious poles with a false peak at ω = 0 (1.873 where E is 0.571 in 50
+    digits). It is now (K_c − KC)(sI − A + BK_c)⁻¹B, free of L's poles.
+    """
+    from cltr import integral_action
+    from cltr.bench.sweep import compleib_plants
+    from cltr.norms import linf_norm
+
+    P = dict(compleib_plants())["COMPleib AC1"]
+    shaped = integral_action(ct.ss(P.A, P.B2, P.C2, np.zeros((3, 3))))
+    design = lqg_ltr(shaped.design_plant, shaped.H, 1e-2, q=q)
+    loops = (design.target_loop, design.recovered_loop)
+    peak = linf_norm(recovery_factor(shaped.design_plant, design.Kc,
+                                     ct.ss(design.controller))).peak_frequency
+    assert design.relative_recovery_error == pytest.approx(
+        _high_precision_sigma(loops, peak), rel=1e-7)
+    for omega in (1e-9, 1e-6, 1.0):
+        assert _high_precision_sigma(loops, omega) <= design.relative_recovery_error
