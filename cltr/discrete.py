@@ -45,6 +45,7 @@ from cltr.ltr import (
     lqr_design,
     non_minimum_phase_cautions,
     recovery_factor,
+    require_square_loop,
     transposed,
     unstable_zeros,
 )
@@ -348,7 +349,7 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | Non
         ``compensator="lqg"``.
     """
     plant = discrete_plant(Gz)
-    require_square(plant)
+    require_square_loop(plant, "discrete_lqg_ltr")
     side = check_side(side)
     if compensator not in ("recovery", "lqg"):
         raise ParameterError(f"compensator must be 'recovery' or 'lqg', not {compensator!r}")

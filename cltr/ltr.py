@@ -31,7 +31,6 @@ from cltr.validation import (
     as_statespace,
     domain_of,
     require_detectable,
-    require_square,
     require_stabilizable,
     unstable_region,
 )
@@ -54,6 +53,7 @@ __all__ = [
     "lqr_loop_shaping",
     "non_minimum_phase_cautions",
     "recovery_factor",
+    "require_square_loop",
     "transposed",
     "unstable_zeros",
 ]
@@ -364,6 +364,31 @@ def non_minimum_phase_cautions(unstable: NDArray[np.complex128], method: str
                     "not recovered there however large q is"),)
 
 
+def require_square_loop(plant: ct.StateSpace, method: str) -> None:
+    """Raise :class:`~cltr.errors.DimensionError` naming the squaring-down step, unless square.
+
+    The LQG/LTR routes here are built for square plants, the thesis's setting: the
+    perfect-recovery gain B(CB)⁻¹ and the minimum-phase test that decides whether
+    recovery can hold use the square plant's transmission zeros. A non-square plant
+    is first squared down: output combinations W·G to control (W of m × p, e.g. the
+    leading left singular vectors of G(0) or of C, transposed), or input
+    combinations G·V.
+    """
+    p, m = plant.noutputs, plant.ninputs
+    if p == m:
+        return
+    if p > m:
+        step = (f"square it down to W·G with a {m}×{p} W choosing the {m} output combinations "
+                "to control (e.g. the first left singular vectors of G(0) or of C, transposed)")
+    else:
+        step = (f"square it down to G·V with a {m}×{p} V choosing {p} input combinations "
+                "(e.g. the first right singular vectors of G(0))")
+    raise DimensionError(
+        f"{method} needs a square plant (as many outputs as inputs); G has {p} outputs and "
+        f"{m} inputs: {step}, then design on the square plant; mixed_sensitivity designs "
+        "non-square plants directly")
+
+
 def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, *, q: float,
             side: Side = "input", process_noise: ArrayLike | None = None) -> LQGLTRDesign:
     """Design an LQG/LTR compensator: loop shaping, then recovery, at the plant input or output.
@@ -404,7 +429,7 @@ def lqg_ltr(G: SystemLike, H: ArrayLike, rho: float, *, q: float,
     True
     """
     plant = strictly_proper_plant(G)
-    require_square(plant)
+    require_square_loop(plant, "lqg_ltr")
     side = check_side(side)
     notes = non_minimum_phase_cautions(unstable_zeros(plant), "lqg_ltr")
     if process_noise is not None and side == "output":

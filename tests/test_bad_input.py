@@ -48,7 +48,7 @@ REFUSALS = [
      lambda: lqr_loop_shaping(G, np.ones((2, 3)), 1.0), DimensionError, "H must have shape"),
     ("dimensions", "a non-square plant for LQG/LTR",
      lambda: lqg_ltr(ct.ss(G.A, G.B[:, :1], G.C, np.zeros((2, 1))), TWO_BY_TWO_H, 1.0, q=10.0),
-     DimensionError, "must be square"),
+     DimensionError, "needs a square plant.*square it down"),
     ("dimensions", "a non-square A",
      lambda: lqr_loop_shaping(([[0.0, 1.0]], [[1.0]], [[1.0]], [[0.0]]), [[1.0]], 1.0),
      DimensionError, "G.A must be square"),

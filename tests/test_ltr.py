@@ -155,3 +155,13 @@ def test_the_relative_recovery_error_is_the_peak_of_e_evaluated_in_50_digits(q):
         _high_precision_sigma(loops, peak), rel=1e-7)
     for omega in (1e-9, 1e-6, 1.0):
         assert _high_precision_sigma(loops, omega) <= design.relative_recovery_error
+
+
+@pytest.mark.parametrize("outputs, inputs, step", [(2, 1, "W·G"), (1, 2, "G·V")])
+def test_a_non_square_plant_is_refused_with_the_squaring_down_step(outputs, inputs, step):
+    """Issue 28: lqg_ltr takes square plants; the refusal names the standard squaring-down."""
+    from cltr.errors import DimensionError
+
+    G = ct.ss(-np.eye(2), np.ones((2, inputs)), np.ones((outputs, 2)), np.zeros((outputs, inputs)))
+    with pytest.raises(DimensionError, match=f"square it down to {step}"):
+        lqg_ltr(G, np.eye(2), 1.0, q=1e3)
