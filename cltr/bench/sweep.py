@@ -177,7 +177,8 @@ def run_problem(P: GeneralizedPlant) -> dict:
 
     row = {"n": P.n, "state_feedback": state_feedback("largest")}
     if "regularized_gamma_lower" in row["state_feedback"]:
-        # A singular D12: the level reached is the result, so the ε grid is searched for it.
+        # Only the ε-family bounded (a singular D12, or P12 with an axis zero): the level
+        # reached is the result, so the ε grid is searched for it.
         row["state_feedback_lowest_level"] = state_feedback("lowest level")
     if P.C2 is not None:
         row["dgkf"] = solve(lambda: hinf_dgkf(P, tol=GAMMA_TOL),
@@ -194,8 +195,8 @@ def run_problem(P: GeneralizedPlant) -> dict:
     return row
 
 
-#: The methods of a row: the state feedback (step (4)'s ε, and for a singular D12 also the
-#: ε of the grid with the lowest level reached), DGKF and the peer.
+#: The methods of a row: the state feedback (step (4)'s ε, and where only the ε-family is
+#: bounded also the ε of the grid with the lowest level reached), DGKF and the peer.
 METHODS = ("state_feedback", "state_feedback_lowest_level", "dgkf", "peer")
 
 #: Relative margin by which a lower bound must exceed a level reached (or a level reached
