@@ -339,3 +339,13 @@ def test_regularized_nn11_is_decided_where_sb10ad_is():
     peer = hinf_norm(Q.closed_loop(K)).norm
     assert design.gamma_lower <= peer
     assert design.closed_loop_norm <= design.gamma <= peer * (1 + 2e-4)
+
+
+def test_dgkf_on_eb5_reaches_the_reference_level():
+    """Issue 25: DGKF on COMPleib EB5 stopped at 2.239 with the bracket [1.436, 2.239]; the
+    reference is 1.797. The bracket is now within the search tolerance of it."""
+    P = PLANTS["COMPleib EB5"]
+    design = quietly(cltr.hinf_dgkf, P, tol=1e-4)
+    assert design.gamma_lower <= design.closed_loop_norm <= design.gamma
+    assert design.gamma / design.gamma_lower - 1 < 2e-4
+    assert design.gamma < 1.798
