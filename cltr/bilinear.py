@@ -21,7 +21,7 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 
-from cltr.errors import PlantAssumptionError
+from cltr.errors import ParameterError, PlantAssumptionError
 from cltr.validation import (
     SystemLike,
     as_positive,
@@ -74,14 +74,18 @@ def z_to_w(Gz: SystemLike, alpha: float | None = None) -> ct.StateSpace:
     return ct.ss(A, B, C, D)
 
 
-def w_to_z(Gw: SystemLike, alpha: float, dt: float | None = None) -> ct.StateSpace:
+def w_to_z(Gw: SystemLike, alpha: float | None = None, dt: float | None = None
+           ) -> ct.StateSpace:
     """Map a w-plane (continuous) system back to the z-plane with sampling period ``dt``.
 
-    ``dt`` defaults to T = 2α, the period that α = T/2 of the transformation
-    w = (1/α)(z − 1)/(z + 1) fixes; give it explicitly for a prewarped α.
+    Give α, ``dt`` or both. ``dt`` defaults to T = 2α, the period that α = T/2 of
+    the transformation w = (1/α)(z − 1)/(z + 1) fixes; α defaults to T/2, as in
+    :func:`z_to_w`; give both for a prewarped α.
 
     Raises
     ------
+    ParameterError
+        If neither α nor ``dt`` is given.
     PlantAssumptionError
         If A has an eigenvalue at w = 1/α, where the map is singular.
 
@@ -94,10 +98,15 @@ def w_to_z(Gw: SystemLike, alpha: float, dt: float | None = None) -> ct.StateSpa
     1.0
     >>> w_to_z(Gw, 0.05).dt                 # T = 2α
     0.1
+    >>> bool(np.allclose(w_to_z(Gw, dt=0.1).A, Gz.A))   # α = T/2
+    True
     """
     G = as_statespace(Gw, name="Gw", domain="continuous")
-    a = _alpha(alpha, 1.0)
-    dt = 2.0 * a if dt is None else as_positive("dt", dt)
+    if alpha is None and dt is None:
+        raise ParameterError("w_to_z needs α or the sampling period dt (then α = dt/2)")
+    dt = None if dt is None else as_positive("dt", dt)
+    a = _alpha(alpha, dt if dt is not None else 0.0)
+    dt = 2.0 * a if dt is None else dt
     n = G.nstates
     shifted = np.eye(n) - a * G.A
     if n and is_numerically_singular(shifted):

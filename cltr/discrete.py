@@ -27,7 +27,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.diagnostics import recovery_cautions
-from cltr.errors import DimensionError, ParameterError, PlantAssumptionError, UnstableSystemError
+from cltr.errors import (
+    DimensionError,
+    ParameterError,
+    PlantAssumptionError,
+    TimeDomainError,
+    UnstableSystemError,
+)
 from cltr.generalized import augment
 from cltr.lti import (
     frequency_response,
@@ -60,6 +66,7 @@ from cltr.validation import (
     as_matrix,
     as_positive,
     as_statespace,
+    domain_of,
     is_numerically_singular,
     require_detectable,
     require_square,
@@ -534,7 +541,7 @@ class DiscreteHinfCLTR(RecoveredDesign):
         return self.w_plane.state_feedback
 
 
-def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = None,
+def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object = None, wks: object = None,
                        alpha: float | None = None, gamma: float | None = None,
                        tol: float = 1e-4, origin_shift: float = -1e-3,
                        observer_margin: float = 1.0, balance: bool = True,
@@ -547,7 +554,10 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = 
     Tustin discretization of W), :func:`cltr.recovery.hinf_cltr` designs there,
     and the controller is mapped back. The closed loops T_c(z), T_cs(z) and
     their norms are computed on discrete systems: T_c(z) from the discrete
-    loop with the discretized weights, T_cs(z) by mapping the w-plane one.
+    loop with the discretized weights, T_cs(z) by mapping the w-plane one. A
+    weight may also be given as a discrete system of the plant's sampling
+    period; it is then mapped to the w-plane with the same α. ``wt`` and ``wks``
+    may be left out.
     ``origin_shift``, ``observer_margin``, ``balance`` and ``display`` are passed
     to :func:`cltr.recovery.hinf_cltr`, and mean what they mean there.
 
@@ -570,16 +580,16 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = 
     T = sample_period(plant)
     a = T / 2.0 if alpha is None else float(alpha)
     Gw = z_to_w(plant, a)
-    design = recovered_design(augment(Gw, ws=ws, wks=wks, wt=wt), gamma, tol=tol,
-                              origin_shift=origin_shift, observer_margin=observer_margin,
-                              balance=balance, display=display)
+    weights = {name: _weight_in_both_planes(weight, name, a, plant)
+               for name, weight in (("ws", ws), ("wks", wks), ("wt", wt)) if weight is not None}
+    design = recovered_design(
+        augment(Gw, **{name: w_plane for name, (w_plane, _) in weights.items()}), gamma,
+        tol=tol, origin_shift=origin_shift, observer_margin=observer_margin, balance=balance,
+        display=display)
     Kz = named_controller(w_to_z(design.controller, a, plant.dt), "y")
     S, Tz = loop_sensitivities(plant, Kz)
-    blocks = [w_to_z(as_statespace(ws, name="ws"), a, plant.dt) * S]
-    if wks is not None:
-        blocks.append(w_to_z(as_statespace(wks, name="wks"), a, plant.dt) * Kz * S)
-    blocks.append(w_to_z(as_statespace(wt, name="wt"), a, plant.dt) * Tz)
-    closed = _stack(blocks)
+    after = {"ws": S, "wks": Kz * S, "wt": Tz}
+    closed = _stack([z_plane * after[name] for name, (_, z_plane) in weights.items()])
     target = w_to_z(design.state_feedback_loop, a, plant.dt)
     reached, error = hinf_norm(closed).norm, hinf_norm(closed - target).norm
     notes = recovery_cautions(design.recovery, design.gamma, reached, error)
@@ -587,6 +597,24 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object, wks: object = 
         controller=Kz, w_plane=design, alpha=a, closed_loop=closed, state_feedback_loop=target,
         closed_loop_norm=reached, state_feedback_norm=hinf_norm(target).norm,
         recovery_error=error, warnings=design.warnings + notes)
+
+
+def _weight_in_both_planes(weight: object, name: str, alpha: float, plant: ct.StateSpace
+                           ) -> tuple[ct.StateSpace, ct.StateSpace]:
+    """A weight as (its w-plane system, its z-plane system), from either plane.
+
+    Raises
+    ------
+    TimeDomainError
+        If a discrete weight's sampling period is not the plant's.
+    """
+    W = as_statespace(weight, name=name)
+    if domain_of(W) == "continuous":
+        return W, w_to_z(W, alpha, plant.dt)
+    if not np.isclose(W.dt, plant.dt, rtol=1e-12, atol=0.0) and W.dt is not True:
+        raise TimeDomainError(f"{name} is sampled with dt = {W.dt}, the plant with "
+                              f"dt = {plant.dt}: a discrete weight takes the plant's period")
+    return z_to_w(W, alpha), W
 
 
 def _stack(blocks: Sequence[ct.StateSpace]) -> ct.StateSpace:

@@ -36,7 +36,13 @@ __all__ = ["mixed_sensitivity"]
 Method = Literal["cltr", "dgkf"]
 
 
-def mixed_sensitivity(G: SystemLike, *, ws: object, wks: object = None, wt: object = None,
+#: The options ``mixed_sensitivity`` passes to :func:`cltr.recovery.hinf_cltr`.
+CONTINUOUS_OPTIONS = ("origin_shift", "observer_margin", "eps_choice")
+#: The options it passes to :func:`cltr.discrete.hinf_cltr_discrete`.
+DISCRETE_OPTIONS = ("alpha", "origin_shift", "observer_margin")
+
+
+def mixed_sensitivity(G: SystemLike, ws: object, wks: object = None, wt: object = None, *,
                       method: Method = "cltr", gamma: float | None = None, tol: float = 1e-4,
                       balance: bool = True, display: bool = False, **options: float | str
                       ) -> HinfCLTRDesign | HinfDesign | DiscreteHinfCLTR:
@@ -47,9 +53,12 @@ def mixed_sensitivity(G: SystemLike, *, ws: object, wks: object = None, wt: obje
     G
         The plant: continuous, or discrete (then the w-plane route of section 3.6.2).
     ws, wks, wt
-        The weights on S, KS and T (numbers, SISO or square systems; see
-        :func:`cltr.generalized.augment`). For a discrete plant they are w-plane
-        (continuous) weights, as :func:`cltr.discrete.hinf_cltr_discrete` takes them.
+        The weights on S, KS and T, in the order of MATLAB's and python-control's
+        ``mixsyn`` (W1, W2, W3), positional or by name: numbers, ``(num, den)``,
+        SISO or square systems (see :func:`cltr.generalized.augment`). For a
+        discrete plant they are w-plane (continuous) weights, or discrete ones of
+        the plant's sampling period, as :func:`cltr.discrete.hinf_cltr_discrete`
+        takes them; ``wt`` may then be left out too.
     method
         ``"cltr"`` (H∞/CLTR) or ``"dgkf"`` (two Riccati equations; continuous only).
     gamma
@@ -87,6 +96,14 @@ def mixed_sensitivity(G: SystemLike, *, ws: object, wks: object = None, wt: obje
     if method not in ("cltr", "dgkf"):
         raise ParameterError(f"method must be 'cltr' or 'dgkf', got {method!r}")
     plant = as_statespace(G, name="G")
+    accepted = (DISCRETE_OPTIONS if domain_of(plant) == "discrete"
+                else CONTINUOUS_OPTIONS if method == "cltr" else ())
+    unknown = sorted(set(options) - set(accepted))
+    if unknown:
+        raise ParameterError(
+            f"mixed_sensitivity(method={method!r}) on a {domain_of(plant)} plant takes no "
+            f"option {', '.join(map(repr, unknown))}; its options are "
+            f"{', '.join(map(repr, accepted)) if accepted else 'none'}")
     if domain_of(plant) == "discrete":
         if method != "cltr":
             raise ParameterError(
@@ -97,8 +114,6 @@ def mixed_sensitivity(G: SystemLike, *, ws: object, wks: object = None, wt: obje
     else:
         P = augment(plant, ws=ws, wks=wks, wt=wt)
         if method == "dgkf":
-            if options:
-                raise ParameterError(f"method='dgkf' takes no {', '.join(options)}")
             if P.D12.size == 0 or not P.D12.any():
                 raise PlantAssumptionError(
                     "method='dgkf' needs D12 of full column rank: give a control weight wks "

@@ -249,7 +249,9 @@ def as_statespace(sys: SystemLike, *, name: str = "G", domain: Domain | None = N
     ----------
     sys
         A ``StateSpace``, a ``TransferFunction``, a tuple ``(A, B, C, D)``
-        (a continuous-time system) or a number or ``ndarray`` (a static gain).
+        (a continuous-time system), a tuple ``(num, den)`` of polynomial
+        coefficients (a continuous SISO transfer function, as ``ct.tf(num, den)``)
+        or a number or ``ndarray`` (a static gain).
     name
         The argument's name, used in error messages.
     domain
@@ -261,7 +263,15 @@ def as_statespace(sys: SystemLike, *, name: str = "G", domain: Domain | None = N
     >>> G = as_statespace(([[-1.0]], [[1.0]], [[2.0]], [[0.0]]))
     >>> float(G.dcgain())
     2.0
+    >>> float(as_statespace(([2.0], [1.0, 1.0])).dcgain())
+    2.0
     """
+    if isinstance(sys, (tuple, list)) and len(sys) == 2:
+        num, den = (np.atleast_1d(np.asarray(part, dtype=float)) for part in sys)
+        if num.ndim != 1 or den.ndim != 1:
+            raise DimensionError(f"{name} as (num, den) takes two 1-D coefficient lists, "
+                                 "highest power first")
+        sys = ct.tf(num, den)
     if isinstance(sys, ct.TransferFunction):
         try:
             sys = ct.tf2ss(sys)
@@ -286,8 +296,8 @@ def as_statespace(sys: SystemLike, *, name: str = "G", domain: Domain | None = N
         sys = ct.ss(A, B, C, D)
     else:
         raise DimensionError(
-            f"{name} must be a StateSpace, a TransferFunction or a tuple (A, B, C, D); "
-            f"got {type(sys).__name__}")
+            f"{name} must be a StateSpace, a TransferFunction, a tuple (A, B, C, D) or "
+            f"(num, den); got {type(sys).__name__}")
     for part in ("A", "B", "C", "D"):
         as_matrix(f"{name}.{part}", getattr(sys, part))      # finite, not masked, not huge
     if sys.A.shape[0] != sys.A.shape[1]:

@@ -525,3 +525,43 @@ def test_a_delayed_discrete_integrator_is_named_as_the_cause():
     delayed = Gz * ct.tf([0.1], [1.0, -1.0], 0.1)
     with pytest.raises(cltr.PlantAssumptionError, match=r"T/\(z − 1\)"):
         cltr.discrete_lqg_ltr(ct.ss(delayed), [[1.0, 1.0]], 1.0)
+
+
+def test_mixed_sensitivity_takes_mixsyns_weights_in_its_order_and_as_num_den():
+    """Issue 28: mixed_sensitivity(G, Ws) raised TypeError, and ws=(num, den) was refused."""
+    s = ct.tf("s")
+    G, ws, wt = 1 / (s + 1), 1 / (s + 0.01), (s + 1) / (0.01 * s + 10)
+    by_name = cltr.mixed_sensitivity(G, ws=ws, wks=0.1, wt=wt, method="dgkf")
+    positional = cltr.mixed_sensitivity(G, ws, 0.1, wt, method="dgkf")
+    as_tuple = cltr.mixed_sensitivity(G, ([1.0], [1.0, 0.01]), 0.1, wt, method="dgkf")
+    assert positional.gamma == by_name.gamma == as_tuple.gamma
+
+
+def test_mixed_sensitivity_names_an_unknown_option_itself():
+    s = ct.tf("s")
+    with pytest.raises(cltr.ParameterError, match=r"mixed_sensitivity.*no option 'foo'"):
+        cltr.mixed_sensitivity(1 / (s + 1), 1 / (s + 0.01), foo=1)
+    with pytest.raises(cltr.ParameterError, match=r"method='dgkf'.*'origin_shift'"):
+        cltr.mixed_sensitivity(1 / (s + 1), 1 / (s + 0.01), 0.1, method="dgkf", origin_shift=-1)
+
+
+def test_a_discrete_plant_takes_discrete_weights_and_no_wt():
+    """Issue 28: a discrete plant without wt was told 'wt must be a StateSpace … got NoneType',
+    and a discrete weight 'the plant is continuous'. A discrete weight of the plant's period
+    is the Tustin image of the w-plane weight, so both give one design."""
+    s = ct.tf("s")
+    Gz = ct.c2d(ct.ss(1 / (s + 1)), 0.1)
+    ws = 1 / (s + 0.01)
+    assert np.isfinite(cltr.mixed_sensitivity(Gz, ws).closed_loop_norm)
+    w_plane = cltr.mixed_sensitivity(Gz, ws, wt=0.5)
+    sampled = cltr.mixed_sensitivity(Gz, cltr.w_to_z(ct.ss(ws), dt=0.1), wt=0.5)
+    assert sampled.closed_loop_norm == pytest.approx(w_plane.closed_loop_norm, rel=1e-8)
+    with pytest.raises(cltr.TimeDomainError, match="plant's period"):
+        cltr.mixed_sensitivity(Gz, cltr.w_to_z(ct.ss(ws), dt=0.2), wt=0.5)
+
+
+def test_w_to_z_defaults_alpha_as_z_to_w_does():
+    Gw = ct.ss(ct.tf([1.0], [1.0, 1.0]))
+    assert np.allclose(cltr.w_to_z(Gw, dt=0.1).A, cltr.w_to_z(Gw, 0.05, 0.1).A)
+    with pytest.raises(cltr.ParameterError, match="needs α or the sampling period"):
+        cltr.w_to_z(Gw)
