@@ -48,6 +48,8 @@ __all__ = [
     "high_gain_cautions",
     "level_cautions",
     "recovery_cautions",
+    "relative_to",
+    "share_of",
 ]
 
 #: ‖K_c‖₂ above which a searched design is flagged (gains of 10⁸–10¹⁰ are the
@@ -137,6 +139,32 @@ def _caller_stacklevel() -> int:
     return level
 
 
+def relative_to(value: float, reference: float) -> str:
+    """``value`` against ``reference`` in words a reader takes in: "+18.3%", or "157× it".
+
+    A percentage past ±100 % ("+15649.5%") is harder to read than the factor.
+
+    Examples
+    --------
+    >>> relative_to(1.183, 1.0), relative_to(157.0, 1.0), relative_to(0.5, 1.0)
+    ('+18.3%', '157× it', '-50.0%')
+    """
+    ratio = value / reference
+    return f"{ratio - 1:+.1%}" if ratio <= 2 else f"{ratio:.3g}× it"
+
+
+def share_of(part: float, whole: float) -> str:
+    """``part`` as a share of ``whole``: "168%" up to ten times, then "157×".
+
+    Examples
+    --------
+    >>> share_of(1.68, 1.0), share_of(157.0, 1.0)
+    ('168%', '157×')
+    """
+    ratio = part / whole
+    return f"{ratio:.0%}" if ratio < 10 else f"{ratio:.3g}×"
+
+
 def caution(category: type[CLTRWarning], message: str) -> str:
     """Issue ``message`` as a ``category`` warning and return the text the design records.
 
@@ -167,7 +195,7 @@ def recovery_cautions(recovery: str, gamma: float, reached: float, error: float
             ApproximateRecoveryWarning,
             f"approximate recovery (K_f D21 ≠ B1 on an unstable plant): the loop reaches "
             f"‖T_c‖∞ = {reached:.6g} against the state-feedback level γ = {gamma:.6g} "
-            f"({reached / gamma - 1:+.1%}); ‖T_c − T_cs‖∞ = {error:.3g}"))
+            f"({relative_to(reached, gamma)}); ‖T_c − T_cs‖∞ = {error:.3g}"))
     if reached > 0 and error >= RECOVERY_ERROR_RATIO * reached:
         why = {"origin-shift": "; the origin shift of an integrating plant recovers T_cs only "
                                "above the shifted eigenvalue's frequency",
@@ -176,7 +204,8 @@ def recovery_cautions(recovery: str, gamma: float, reached: float, error: float
                                     "of u = −K_c x − K_c L D21 w, not T_cs"}.get(recovery, "")
         notes.append(caution(
             RecoveryErrorWarning,
-            f"‖T_c − T_cs‖∞ = {error:.6g} is {error / reached:.0%} of ‖T_c‖∞ = {reached:.6g} "
+            f"‖T_c − T_cs‖∞ = {error:.6g} is {share_of(error, reached)} of ‖T_c‖∞ = "
+            f"{reached:.6g} "
             f"({recovery} recovery): the state-feedback loop T_cs says little about this "
             f"loop{why}"))
     return tuple(notes)

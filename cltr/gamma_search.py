@@ -27,6 +27,7 @@ conditions — then run the full, verified test once at the bracket's lower end
 
 from __future__ import annotations
 
+import textwrap
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import ClassVar, Generic, Literal, TypeVar
@@ -137,8 +138,12 @@ class TrialLog(list[GammaTrial]):
         """Log ``trial``, and print it when displaying."""
         super().append(trial)
         if self.display:
-            reason = trial.reason if len(trial.reason) <= 90 else trial.reason[:87] + "..."
-            print(f"  {trial.gamma:12.6g}   {self.MARKS[trial.outcome]}   {reason}")
+            # The whole reason, wrapped under its column: a cut reason hid the part that
+            # explains the outcome.
+            print(textwrap.fill(trial.reason, width=100, break_long_words=False,
+                                initial_indent=f"  {trial.gamma:12.6g}   "
+                                               f"{self.MARKS[trial.outcome]}   ",
+                                subsequent_indent=" " * 22))
 
 
 def _tried(test: Callable[[float], Result], gamma: float, trials: list[GammaTrial],

@@ -164,7 +164,7 @@ def _screened_level(equations: tuple[tuple[NDArray, ...], tuple[NDArray, ...]], 
     psd = ("positive definite", "positive semidefinite")
     if X.definiteness not in psd or Y.definiteness not in psd or not radius < gamma**2:
         raise UndecidedGammaError(
-            f"screening at γ = {gamma:.6g}: X is {X.definiteness}, Y is {Y.definiteness}, "
+            f"screening: X is {X.definiteness}, Y is {Y.definiteness}, "
             f"ρ(XY)/γ² = {radius / gamma**2:.6g} (not certified)")
     return X, Y, radius
 
@@ -183,7 +183,9 @@ def _verified_level(equations: tuple[tuple[NDArray, ...], tuple[NDArray, ...]], 
         error = sum(S.forward_error / max(float(np.linalg.norm(S.X, 2)), np.finfo(float).tiny)
                     for S in (X, Y))
         margin = 10.0 * error + 1e-10
-        message = f"ρ(XY) = {radius:.6g} is not below γ² = {gamma**2:.6g}"
+        # Relative, so that the message holds in the units the caller reports in (the
+        # equations are solved at a normalized level).
+        message = f"ρ(XY)/γ² = {radius / gamma**2:.6g} is not below 1"
         if radius >= gamma**2 * (1.0 + margin):
             raise InfeasibleGammaError(message + f" (beyond the relative error {margin:.1e})")
         raise UndecidedGammaError(message + f" but within the relative error {margin:.1e}")

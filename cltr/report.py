@@ -115,7 +115,8 @@ class DesignReport:
         if "recovery_error" in fields:
             error = fields["recovery_error"]
             relative = ""
-            if "closed_loop_norm" in fields and fields["closed_loop_norm"] > 0:
+            if ("closed_loop_norm" in fields and fields["closed_loop_norm"] > 0
+                    and np.isfinite(error)):
                 relative = f" ({error / fields['closed_loop_norm']:.3g} × the level reached)"
             lines.append(f"  recovery error          {_number(error)}{relative}")
         for name in ("Kc", "Kf"):

@@ -475,11 +475,15 @@ def test_discrete_augment_is_the_mixed_sensitivity_plant():
 
 def test_display_prints_one_line_per_level_tested(capsys):
     design = quietly(cltr.hinf_dgkf, cltr.augment(STABLE, ws=WS, wks=0.1, wt=WT), display=True)
-    lines = capsys.readouterr().out.strip().splitlines()
+    lines = capsys.readouterr().out.rstrip().splitlines()
     assert "p/f" in lines[0]
-    assert len(lines) - 1 == len(design.trials)
-    assert [line.split()[1] for line in lines[1:]] == [
+    # A long reason wraps under its column (issue 28: it was cut at 90 characters).
+    entries = [line for line in lines[1:] if line[:22].strip()]
+    assert len(entries) == len(design.trials)
+    assert [line.split()[1] for line in entries] == [
         {"feasible": "p", "infeasible": "f", "undecided": "?"}[t.outcome] for t in design.trials]
+    printed = " ".join(" ".join(line.split()) for line in lines[1:])
+    assert all(" ".join(t.reason.split()) in printed for t in design.trials)
 
 
 def test_mixed_sensitivity_is_augment_then_the_synthesis():
