@@ -110,24 +110,28 @@ class _Normalized:
     y_scale: NDArray   # ỹ = y_scale y
 
 
-def _normalize(P: GeneralizedPlant, check: bool = True) -> _Normalized:
+def _normalize(P: GeneralizedPlant, check: bool = True,
+               reported: GeneralizedPlant | None = None) -> _Normalized:
     """Rotate and scale P so that D₁₂ = [0; I] and D₂₁ = [0 I] (full rank required).
 
     ``check=False`` skips the rank tests, for a rescaled copy of a plant whose
-    ranks were checked in its own units.
+    ranks were checked already. A refusal quotes the singular values of
+    ``reported``'s D₁₂ or D₂₁ (the user's plant, where P is its balanced form).
     """
     nz, nu, nw, ny = P.nz, P.nu, P.nw, P.ny
+    shown = P if reported is None else reported
     U12, s12, V12t = np.linalg.svd(P.D12)
     if check and (nu > nz or s12.size < nu or s12[-1] <= 1e-12 * max(1.0, s12[0])):
         raise PlantAssumptionError(
             f"DGKF needs D12 of full column rank {nu}; D12 is {nz}×{nu} and its singular "
-            f"values are {np.array2string(s12, precision=3)}. Add a control weight "
-            "(augment(..., wks=...)) or use hinf_state_feedback, which handles any rank of D12")
+            f"values are {np.array2string(np.linalg.svd(shown.D12, compute_uv=False), precision=3)}"
+            ". Add a control weight (augment(..., wks=...)) or use hinf_state_feedback, which "
+            "handles any rank of D12")
     U21, s21, V21t = np.linalg.svd(P.D21)
     if check and (ny > nw or s21.size < ny or s21[-1] <= 1e-12 * max(1.0, s21[0])):
         raise PlantAssumptionError(
-            f"DGKF needs D21 of full row rank {ny}; D21 is {ny}×{nw} and its singular "
-            f"values are {np.array2string(s21, precision=3)}")
+            f"DGKF needs D21 of full row rank {ny}; D21 is {ny}×{nw} and its singular values "
+            f"are {np.array2string(np.linalg.svd(shown.D21, compute_uv=False), precision=3)}")
     theta_z = np.vstack([U12[:, nu:].T, U12[:, :nu].T])          # z̃ = Θ_z z
     u_scale = V12t.T @ np.diag(1.0 / s12)
     V21 = V21t.T
@@ -317,7 +321,8 @@ class _DgkfLevels:
 
     def level_tests(self) -> LevelTests[HinfDesign]:
         """What :func:`cltr.gamma_search.synthesize` needs: screen, prove, design at a level."""
-        bound = _feedthrough_bound(_normalize(self.plant).D11, self.P.nu, self.P.ny)
+        bound = _feedthrough_bound(_normalize(self.plant, reported=self.P).D11, self.P.nu,
+                                   self.P.ny)
         return LevelTests(screen=lambda level: self.attempt(level, screen=True),
                           prove=self.attempt, design=lambda level: self.attempt(level, exact=True),
                           lower=self.scaling.gamma(bound), start=lambda: self.scaling.search_start,

@@ -142,3 +142,18 @@ def test_rank_deficient_d12_and_infeasible_gamma_are_refused():
     with pytest.raises(StabilizabilityError, match=r"\(A, B2\) is not stabilizable"):
         hinf_dgkf(GeneralizedPlant(A=[[1.0]], B1=[[1.0, 0.0]], B2=[[0.0]], C1=[[1.0], [0.0]],
                                    D12=[[0.0], [1.0]], C2=[[1.0]], D21=[[0.0, 1.0]]))
+
+
+def test_a_rank_refusal_quotes_the_plants_own_singular_values():
+    """Issue 28: the refusal quoted D12's singular values in balanced units."""
+    from cltr import GeneralizedPlant
+    from cltr.errors import PlantAssumptionError
+
+    D21 = np.diag([0.0, 0.707])
+    P = GeneralizedPlant(A=-np.diag([1.0, 1e4]), B1=np.eye(2), B2=np.eye(2),
+                         C1=np.vstack([np.eye(2), np.zeros((2, 2))]),
+                         D12=np.vstack([np.zeros((2, 2)), 0.707 * np.eye(2)]), C2=np.eye(2),
+                         D21=D21)
+    with pytest.raises(PlantAssumptionError, match=r"D21 is 2×2 and its singular values are "
+                                                    r"\[0\.707 0\.   \]"):
+        hinf_dgkf(P)
