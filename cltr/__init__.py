@@ -42,7 +42,7 @@ the bracket [``gamma_lower``, ``gamma``] of what was proved.
 
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.comparison import SystemComparison, compare_systems
-from cltr.delayed_loop import DelayedLoopShaping, delayed_loop_shaping
+from cltr.delayed_loop import DelayedLoopShapingDesign, delayed_loop_shaping
 from cltr.diagnostics import (
     ApproximateRecoveryWarning,
     CLTRWarning,
@@ -52,18 +52,21 @@ from cltr.diagnostics import (
     UncertainLevelWarning,
 )
 from cltr.discrete import (
-    DiscreteHinfCLTR,
-    DiscreteLQGLTR,
-    SimplifiedSISOLTR,
+    DiscreteHinfCLTRDesign,
+    DiscreteLQGLTRDesign,
+    SimplifiedSISOLTRDesign,
+    discrete_hinf_cltr,
     discrete_lqg_ltr,
     discrete_lqr,
-    hinf_cltr_discrete,
     multiplicative_uncertainty_bound,
     simplified_siso_ltr,
     zoh_family,
 )
-from cltr.discrete_recovery import DirectDiscreteHinfCLTR, hinf_cltr_direct
-from cltr.discrete_state_feedback import DiscreteHinfStateFeedback, hinf_state_feedback_discrete
+from cltr.discrete_recovery import DiscreteHinfCLTRDirectDesign, discrete_hinf_cltr_direct
+from cltr.discrete_state_feedback import (
+    DiscreteHinfStateFeedbackDesign,
+    discrete_hinf_state_feedback,
+)
 from cltr.errors import (
     ArgumentTypeError,
     CLTRError,
@@ -122,10 +125,11 @@ from cltr.observers import (
 )
 from cltr.realization import minimal_realization
 from cltr.recovery import HinfCLTRDesign, hinf_cltr
+from cltr.renames import renamed_attribute
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
 from cltr.sampled_data import SampledDataGain, prewarped_weight, sampled_data_gain
 from cltr.shaping import IntegralAction, integral_action
-from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
+from cltr.state_feedback import HinfStateFeedbackDesign, hinf_state_feedback
 from cltr.storage import load_design, save_design
 
 __version__ = "0.1.0"
@@ -136,19 +140,19 @@ __all__ = [
     "CLTRError",
     "CLTRWarning",
     "ConvergenceError",
-    "DelayedLoopShaping",
+    "DelayedLoopShapingDesign",
     "DesignFileError",
     "DimensionError",
-    "DirectDiscreteHinfCLTR",
-    "DiscreteHinfCLTR",
-    "DiscreteHinfStateFeedback",
-    "DiscreteLQGLTR",
+    "DiscreteHinfCLTRDesign",
+    "DiscreteHinfCLTRDirectDesign",
+    "DiscreteHinfStateFeedbackDesign",
+    "DiscreteLQGLTRDesign",
     "GeneralizedPlant",
     "HighGainWarning",
     "HinfCLTRDesign",
     "HinfDesign",
     "HinfNorm",
-    "HinfStateFeedback",
+    "HinfStateFeedbackDesign",
     "InfeasibleGammaError",
     "IntegralAction",
     "InternalStability",
@@ -167,7 +171,7 @@ __all__ = [
     "RiccatiNoSolutionError",
     "RiccatiSolution",
     "SampledDataGain",
-    "SimplifiedSISOLTR",
+    "SimplifiedSISOLTRDesign",
     "StabilizabilityError",
     "SystemComparison",
     "TimeDomainError",
@@ -182,18 +186,18 @@ __all__ = [
     "crossover_estimate",
     "delayed_loop_shaping",
     "difference_norm",
+    "discrete_hinf_cltr",
+    "discrete_hinf_cltr_direct",
+    "discrete_hinf_state_feedback",
     "discrete_lqg_ltr",
     "discrete_lqr",
     "frequency_grid",
     "frequency_response",
     "full_order_observer",
     "hinf_cltr",
-    "hinf_cltr_direct",
-    "hinf_cltr_discrete",
     "hinf_dgkf",
     "hinf_norm",
     "hinf_state_feedback",
-    "hinf_state_feedback_discrete",
     "integral_action",
     "internal_stability",
     "is_stable",
@@ -226,3 +230,8 @@ __all__ = [
     "z_to_w",
     "zoh_family",
 ]
+
+
+def __getattr__(name: str) -> object:
+    """An old name of the package, renamed for one naming scheme (:mod:`cltr.renames`)."""
+    return renamed_attribute(__name__, name)

@@ -39,9 +39,10 @@ from cltr.discrete import discrete_lqr, discrete_plant, one_step_delay_loop
 from cltr.errors import ConvergenceError, ParameterError
 from cltr.lti import crossing_frequencies, frequency_response
 from cltr.ltr import KalmanEquality, LQRDesign
+from cltr.renames import renamed_attribute
 from cltr.validation import SystemLike, as_matrix, as_positive, sample_period
 
-__all__ = ["DelayedLoopShaping", "delay_factor", "delayed_kalman_equality",
+__all__ = ["DelayedLoopShapingDesign", "delay_factor", "delayed_kalman_equality",
            "delayed_loop_shaping", "delayed_margin_bound", "delayed_weight"]
 
 
@@ -118,7 +119,7 @@ def delayed_margin_bound(Gz: SystemLike, design: LQRDesign) -> float:
 
 
 @dataclass(frozen=True)
-class DelayedLoopShaping:
+class DelayedLoopShapingDesign:
     """An LQR gain whose one-step-delay loop L_d crosses over where asked.
 
     Attributes
@@ -151,7 +152,8 @@ def _last_crossing(loop: ct.StateSpace) -> float:
 
 
 def delayed_loop_shaping(Gz: SystemLike, H: ArrayLike, crossover: float, *,
-                         rho_bracket: tuple[float, float] = (1e-8, 1e8)) -> DelayedLoopShaping:
+                         rho_bracket: tuple[float, float] = (1e-8, 1e8)
+                         ) -> DelayedLoopShapingDesign:
     """Choose ρ so that the delayed loop's σ̄(L_d) crosses 1 at ``crossover`` (rad/s).
 
     The shape comes from H as in section 3.4.1 (σ_i(L) follow σ_i(W)/√ρ below
@@ -203,6 +205,10 @@ def delayed_loop_shaping(Gz: SystemLike, H: ArrayLike, crossover: float, *,
             f"the delayed loop cannot cross over at {crossover:g} rad/s: as ρ varies its last "
             f"crossing jumps past it (to {reached:.4g} rad/s at ρ = {rho:.3g}); one sample of "
             "delay limits the bandwidth this H can reach")
-    return DelayedLoopShaping(lqr=lqr, rho=rho, delayed_loop=delayed, crossover=reached,
+    return DelayedLoopShapingDesign(lqr=lqr, rho=rho, delayed_loop=delayed, crossover=reached,
                               margin_bound=delayed_margin_bound(plant, lqr))
 
+
+def __getattr__(name: str) -> object:
+    """An old name of this module, renamed for one naming scheme (:mod:`cltr.renames`)."""
+    return renamed_attribute(__name__, name)

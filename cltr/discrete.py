@@ -58,9 +58,10 @@ from cltr.ltr import (
 from cltr.norms import hinf_norm
 from cltr.observers import strictly_proper_plant
 from cltr.recovery import HinfCLTRDesign, recovered_design
+from cltr.renames import renamed_attribute
 from cltr.report import DesignReport, RecoveredDesign
 from cltr.riccati import RiccatiSolution, solve_dare
-from cltr.state_feedback import HinfStateFeedback
+from cltr.state_feedback import HinfStateFeedbackDesign
 from cltr.validation import (
     SystemLike,
     as_matrix,
@@ -75,16 +76,16 @@ from cltr.validation import (
 )
 
 __all__ = [
-    "DiscreteHinfCLTR",
-    "DiscreteLQGLTR",
-    "SimplifiedSISOLTR",
+    "DiscreteHinfCLTRDesign",
+    "DiscreteLQGLTRDesign",
+    "SimplifiedSISOLTRDesign",
     "current_estimator_gain",
     "current_estimator_lqg_compensator",
+    "discrete_hinf_cltr",
     "discrete_kalman_equality",
     "discrete_lqg_ltr",
     "discrete_lqr",
     "discrete_plant",
-    "hinf_cltr_discrete",
     "multiplicative_uncertainty_bound",
     "negligible_delay_compensator",
     "one_step_delay_compensator",
@@ -242,7 +243,7 @@ def one_step_delay_compensator(Gz: SystemLike, Kc: ArrayLike, Kf: ArrayLike) -> 
 
 
 @dataclass(frozen=True, repr=False)
-class DiscreteLQGLTR(DesignReport):
+class DiscreteLQGLTRDesign(DesignReport):
     """A discrete LQG/LTR design, recovered at the plant input or output.
 
     Attributes
@@ -308,7 +309,7 @@ class DiscreteLQGLTR(DesignReport):
 
 def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | None = None,
                      delay: bool = False, side: Side = "input",
-                     compensator: Literal["recovery", "lqg"] = "recovery") -> DiscreteLQGLTR:
+                     compensator: Literal["recovery", "lqg"] = "recovery") -> DiscreteLQGLTRDesign:
     """Discrete LQG/LTR with a current estimator (section 3.4), at the plant input or output.
 
     The output side is the input-side design of the dual plant (Aᵀ, Cᵀ, Bᵀ),
@@ -402,14 +403,14 @@ def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | Non
         raise UnstableSystemError(
             "discrete_lqg_ltr: the loop closed with the compensator is not internally stable "
             f"(poles {outside} on or outside the unit circle){hint}")
-    return loop_design(DiscreteLQGLTR, plant, named_controller(controller, "e"), target, side,
+    return loop_design(DiscreteLQGLTRDesign, plant, named_controller(controller, "e"), target, side,
                        factor, Kc=Kc, Kf=Kf, Kf_predictor=predictor,
                        recovery="perfect" if q is None else "partial",
                        minimum_phase=minimum_phase, delay=delay, lqr=lqr, warnings=notes)
 
 
 @dataclass(frozen=True, repr=False)
-class SimplifiedSISOLTR(DesignReport):
+class SimplifiedSISOLTRDesign(DesignReport):
     """The simplified SISO design of section 3.5: K(z) poles at the plant's n − 1 zeros.
 
     Attributes
@@ -437,7 +438,7 @@ class SimplifiedSISOLTR(DesignReport):
 
 
 def simplified_siso_ltr(Gz: SystemLike, zeros: ArrayLike, gain: float | None = None
-                        ) -> SimplifiedSISOLTR:
+                        ) -> SimplifiedSISOLTRDesign:
     """K(z) = k Π(z − z_k)/Π(z − z_g): the chosen zeros z_k over the plant's zeros z_g (3.5).
 
     Then L(z) = K(z)G(z) = k b Π(z − z_k)/Π(z − p_g) exactly; by default
@@ -483,12 +484,12 @@ def simplified_siso_ltr(Gz: SystemLike, zeros: ArrayLike, gain: float | None = N
     K = ct.tf(k * np.real(np.poly(chosen)), np.real(np.poly(plant_zeros)), plant.dt)
     L = ct.tf(k * leading * np.real(np.poly(chosen)), den / den[0], plant.dt)
     closed = ct.feedback(L, 1)
-    return SimplifiedSISOLTR(controller=K, loop=L, closed_loop=closed,
+    return SimplifiedSISOLTRDesign(controller=K, loop=L, closed_loop=closed,
                              stable=bool(np.all(np.abs(closed.poles()) < 1)), zeros=chosen)
 
 
 @dataclass(frozen=True, repr=False)
-class DiscreteHinfCLTR(RecoveredDesign):
+class DiscreteHinfCLTRDesign(RecoveredDesign):
     """A discrete H∞/CLTR design through the w-plane (section 3.6.2).
 
     Attributes
@@ -536,16 +537,16 @@ class DiscreteHinfCLTR(RecoveredDesign):
         return self.w_plane.recovery
 
     @property
-    def state_feedback(self) -> HinfStateFeedback:
+    def state_feedback(self) -> HinfStateFeedbackDesign:
         """The w-plane state-feedback design of step 1."""
         return self.w_plane.state_feedback
 
 
-def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object = None, wks: object = None,
+def discrete_hinf_cltr(Gz: SystemLike, *, ws: object, wt: object = None, wks: object = None,
                        alpha: float | None = None, gamma: float | None = None,
                        tol: float = 1e-4, origin_shift: float = -1e-3,
                        observer_margin: float = 1.0, balance: bool = True,
-                       display: bool = False) -> DiscreteHinfCLTR:
+                       display: bool = False) -> DiscreteHinfCLTRDesign:
     """H∞/CLTR for a discrete plant by the bilinear transformation (section 3.6.2).
 
     The plant is mapped to the w-plane (α = T/2 by default), the weights are
@@ -572,7 +573,7 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object = None, wks: ob
     --------
     >>> import control as ct
     >>> Gz = ct.c2d(ct.ss(ct.tf([10.0], [1.0, 1.0])), 0.01)
-    >>> d = hinf_cltr_discrete(Gz, ws=ct.tf([1.0], [1.0, 0.01]), wt=ct.tf([1.0, 1.0], [1.0, 100.0]))
+    >>> d = discrete_hinf_cltr(Gz, ws=ct.tf([1.0], [1.0, 0.01]), wt=ct.tf([1.0, 1.0], [1.0, 100.0]))
     >>> bool(d.recovery_error <= 1e-8 * d.state_feedback_norm)
     True
     """
@@ -593,15 +594,18 @@ def hinf_cltr_discrete(Gz: SystemLike, *, ws: object, wt: object = None, wks: ob
     target = w_to_z(design.state_feedback_loop, a, plant.dt)
     reached, error = hinf_norm(closed).norm, hinf_norm(closed - target).norm
     notes = recovery_cautions(design.recovery, design.gamma, reached, error)
-    return DiscreteHinfCLTR(
+    return DiscreteHinfCLTRDesign(
         controller=Kz, w_plane=design, alpha=a, closed_loop=closed, state_feedback_loop=target,
         closed_loop_norm=reached, state_feedback_norm=hinf_norm(target).norm,
         recovery_error=error, warnings=design.warnings + notes)
 
 
 def _weight_in_both_planes(weight: object, name: str, alpha: float, plant: ct.StateSpace
-                           ) -> tuple[ct.StateSpace, ct.StateSpace]:
-    """A weight as (its w-plane system, its z-plane system), from either plane.
+                           ) -> tuple[object, ct.StateSpace]:
+    """A weight as (its w-plane form, its z-plane system), from either plane.
+
+    A continuous weight is passed on as given (``augment`` realizes it), a discrete
+    one mapped to the w-plane with the design's α.
 
     Raises
     ------
@@ -610,7 +614,7 @@ def _weight_in_both_planes(weight: object, name: str, alpha: float, plant: ct.St
     """
     W = as_statespace(weight, name=name)
     if domain_of(W) == "continuous":
-        return W, w_to_z(W, alpha, plant.dt)
+        return weight, w_to_z(W, alpha, plant.dt)
     if not np.isclose(W.dt, plant.dt, rtol=1e-12, atol=0.0) and W.dt is not True:
         raise TimeDomainError(f"{name} is sampled with dt = {W.dt}, the plant with "
                               f"dt = {plant.dt}: a discrete weight takes the plant's period")
@@ -661,3 +665,8 @@ def multiplicative_uncertainty_bound(family: Sequence[SystemLike], nominal: Syst
     G0 = frequency_response(nominal, omega)[:, 0, 0]
     members = np.stack([frequency_response(G, omega)[:, 0, 0] for G in family])
     return np.max(np.abs((members - G0) / G0), axis=0)
+
+
+def __getattr__(name: str) -> object:
+    """An old name of this module, renamed for one naming scheme (:mod:`cltr.renames`)."""
+    return renamed_attribute(__name__, name)

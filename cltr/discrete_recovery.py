@@ -1,7 +1,7 @@
 """Direct discrete H∞/CLTR: discrete H∞ state feedback, then discrete transfer recovery.
 
 The thesis's recommendation of section 5.2 in full: no bilinear transformation.
-Step 1 is :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete`,
+Step 1 is :func:`cltr.discrete_state_feedback.discrete_hinf_state_feedback`,
 u[k] = −K_c x[k], with the state-feedback loop
 
     T_cs(z) = (C₁ − D₁₂K_c)(zI − A + B₂K_c)⁻¹B₁ + D₁₁.
@@ -54,7 +54,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from cltr.diagnostics import recovery_cautions
-from cltr.discrete_state_feedback import DiscreteHinfStateFeedback, hinf_state_feedback_discrete
+from cltr.discrete_state_feedback import (
+    DiscreteHinfStateFeedbackDesign,
+    discrete_hinf_state_feedback,
+)
 from cltr.errors import ParameterError, PlantAssumptionError
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import named_controller
@@ -66,17 +69,22 @@ from cltr.recovery import (
     reached_level,
     recovery_loops,
 )
+from cltr.renames import renamed_attribute
 from cltr.report import RecoveredDesign
 from cltr.validation import is_numerically_singular
 
-__all__ = ["DirectDiscreteHinfCLTR", "current_estimator_compensator",
-           "full_information_loop", "hinf_cltr_direct"]
+__all__ = [
+    "DiscreteHinfCLTRDirectDesign",
+    "current_estimator_compensator",
+    "discrete_hinf_cltr_direct",
+    "full_information_loop",
+]
 
 Estimator = Literal["predictor", "current"]
 
 
 @dataclass(frozen=True, repr=False)
-class DirectDiscreteHinfCLTR(RecoveredDesign):
+class DiscreteHinfCLTRDirectDesign(RecoveredDesign):
     """A direct discrete H∞/CLTR design (section 5.2, no bilinear transformation).
 
     Attributes
@@ -128,7 +136,7 @@ class DirectDiscreteHinfCLTR(RecoveredDesign):
     recovery_error: float
     closed_loop_norm: float
     recovery: Recovery
-    state_feedback: DiscreteHinfStateFeedback
+    state_feedback: DiscreteHinfStateFeedbackDesign
     observer_gain_design: MinimumNormGain | None
     warnings: tuple[str, ...] = ()
 
@@ -180,10 +188,10 @@ def full_information_loop(P: GeneralizedPlant, Kc: NDArray, Kw: NDArray) -> ct.S
                  P.dt)
 
 
-def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
+def discrete_hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
                      estimator: Estimator = "predictor", tol: float = 1e-4,
                      origin_shift: float = -1e-3, observer_margin: float = 1.0,
-                     balance: bool = True, display: bool = False) -> DirectDiscreteHinfCLTR:
+                     balance: bool = True, display: bool = False) -> DiscreteHinfCLTRDirectDesign:
     """Direct discrete H∞/CLTR: discrete H∞ state feedback, then a discrete estimator.
 
     Parameters
@@ -197,7 +205,7 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
         ``"predictor"`` (recovers T_cs exactly for a stable plant) or
         ``"current"`` (uses y[k] in u[k]; recovers the full-information loop).
     tol, balance, display
-        As for :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete`.
+        As for :func:`cltr.discrete_state_feedback.discrete_hinf_state_feedback`.
     origin_shift
         The λ < 0 to which eigenvalues of A − B₁D₂₁⁻¹C₂ at z = 1 are moved, as
         z = e^{λT}, in the design model.
@@ -227,15 +235,15 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
     >>> from cltr.generalized import augment
     >>> Gz = ct.c2d(ct.ss(ct.tf([1.0], [1.0, 1.0])), 0.1)
     >>> P = augment(Gz, ws=ct.c2d(ct.tf([1.0], [1.0, 0.01]), 0.1, "tustin"), wks=0.1)
-    >>> design = hinf_cltr_direct(P)
+    >>> design = discrete_hinf_cltr_direct(P)
     >>> design.recovery, bool(design.recovery_error < 1e-8 * design.closed_loop_norm)
     ('perfect', True)
     """
-    P = require_generalized(P, "hinf_cltr_direct")
-    P.require_domain("discrete", "hinf_cltr_direct")
+    P = require_generalized(P, "discrete_hinf_cltr_direct")
+    P.require_domain("discrete", "discrete_hinf_cltr_direct")
     if estimator not in ("predictor", "current"):
         raise ParameterError(f"estimator must be 'predictor' or 'current', got {estimator!r}")
-    plan = observer_plan(P, "hinf_cltr_direct", origin_shift, observer_margin)
+    plan = observer_plan(P, "discrete_hinf_cltr_direct", origin_shift, observer_margin)
     design_plant, recovery, Kf, gain_design = plan
     L = None
     if estimator == "current":
@@ -244,7 +252,7 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
                 "the current estimator needs A invertible (L = A⁻¹K_f with K_f D21 = B1); "
                 "A has an eigenvalue at z = 0 (a pure delay): use estimator='predictor'")
         L = np.linalg.solve(design_plant.A, Kf)
-    state_feedback = hinf_state_feedback_discrete(design_plant, gamma, tol=tol, balance=balance,
+    state_feedback = discrete_hinf_state_feedback(design_plant, gamma, tol=tol, balance=balance,
                                                   display=display)
     Kc = state_feedback.Kc
     if L is None:
@@ -259,10 +267,14 @@ def hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *,
     reached = reached_level(closed, target, error)
     notes = recovery_cautions(recovery if L is None else "current-estimator",
                               state_feedback.gamma, reached, error)
-    return DirectDiscreteHinfCLTR(
+    return DiscreteHinfCLTRDirectDesign(
         gamma=state_feedback.gamma, Kc=Kc, Kf=Kf, L=L, estimator=estimator,
         controller=controller, closed_loop=closed, state_feedback_loop=target,
         recovered_loop=recovered, recovery_error=error, closed_loop_norm=reached,
         recovery=recovery, state_feedback=state_feedback, observer_gain_design=gain_design,
         warnings=state_feedback.warnings + notes)
 
+
+def __getattr__(name: str) -> object:
+    """An old name of this module, renamed for one naming scheme (:mod:`cltr.renames`)."""
+    return renamed_attribute(__name__, name)

@@ -43,11 +43,12 @@ from cltr.gamma_search import GammaTrial, LevelTests, synthesize
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.lti import is_stable
 from cltr.norms import hinf_norm
+from cltr.renames import renamed_attribute
 from cltr.report import DesignReport
 from cltr.riccati import RiccatiSolution, solve_dare
 from cltr.state_feedback import state_feedback_controller
 
-__all__ = ["DiscreteHinfStateFeedback", "hinf_state_feedback_discrete"]
+__all__ = ["DiscreteHinfStateFeedbackDesign", "discrete_hinf_state_feedback"]
 
 #: A matrix of the theorem counts as proved indefinite when its smallest eigenvalue is
 #: below −DEFINITENESS_RTOL times the norm of the matrix it is computed from.
@@ -55,7 +56,7 @@ DEFINITENESS_RTOL = 1e-8
 
 
 @dataclass(frozen=True, repr=False)
-class DiscreteHinfStateFeedback(DesignReport):
+class DiscreteHinfStateFeedbackDesign(DesignReport):
     """A discrete H∞ state-feedback design u = −K_c x.
 
     Attributes
@@ -123,9 +124,9 @@ def _require_positive(M: NDArray, name: str, scale: float) -> None:
                               f"{smallest:.3e})")
 
 
-def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None, *,
+def discrete_hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *,
                                  tol: float = 1e-4, balance: bool = True,
-                                 display: bool = False) -> DiscreteHinfStateFeedback:
+                                 display: bool = False) -> DiscreteHinfStateFeedbackDesign:
     """Discrete H∞ state feedback u = −K_c x by one discrete Riccati equation.
 
     During the γ bisection a level is feasible when the Riccati equation has a
@@ -171,18 +172,18 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
     --------
     >>> P = GeneralizedPlant(A=[[0.5]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0], [0.0]],
     ...                      D12=[[0.0], [1.0]], dt=1.0)
-    >>> design = hinf_state_feedback_discrete(P, tol=1e-6)
+    >>> design = discrete_hinf_state_feedback(P, tol=1e-6)
     >>> bool(design.closed_loop_norm < design.gamma), round(design.gamma, 4)   # √5/2, K_c = ½
     (True, 1.118)
     """
-    P = require_generalized(P, "hinf_state_feedback_discrete")
-    P.require_domain("discrete", "hinf_state_feedback_discrete")
-    P.require_hinf_assumptions("hinf_state_feedback_discrete", measured=False)
+    P = require_generalized(P, "discrete_hinf_state_feedback")
+    P.require_domain("discrete", "discrete_hinf_state_feedback")
+    P.require_hinf_assumptions("discrete_hinf_state_feedback", measured=False)
     # Solve in balanced units at unit level (z divided by γ) and map the gain back, so
     # that the result does not depend on units: cltr.generalized.GeneralizedPlant.balanced.
     scaled, scaling = P.solving_form(balance)
 
-    def attempt(level: float, exact: bool = False) -> DiscreteHinfStateFeedback:
+    def attempt(level: float, exact: bool = False) -> DiscreteHinfStateFeedbackDesign:
         plant, unit = scaling.level_problem(scaled, level)
         B = np.hstack([plant.B1, plant.B2])
         D = np.hstack([plant.D11, plant.D12])
@@ -204,10 +205,10 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
             if not norm < level:
                 raise UndecidedGammaError(f"γ = {level:.6g}: ‖T_zw‖∞ = {norm:.6g} is not "
                                           "below γ")
-        return DiscreteHinfStateFeedback(gamma=level, Kc=Kc, X=X, closed_loop=closed,
+        return DiscreteHinfStateFeedbackDesign(gamma=level, Kc=Kc, X=X, closed_loop=closed,
                                          closed_loop_norm=norm, trials=())
 
-    def cautions(design: DiscreteHinfStateFeedback) -> DiscreteHinfStateFeedback:
+    def cautions(design: DiscreteHinfStateFeedbackDesign) -> DiscreteHinfStateFeedbackDesign:
         return replace(design, warnings=high_gain_cautions(
             design.Kc, design.gamma, P.D12, lambda level: attempt(level, exact=True).Kc,
             scaling.scaled_state_gain))
@@ -217,3 +218,8 @@ def hinf_state_feedback_discrete(P: GeneralizedPlant, gamma: float | None = None
         lower=float(np.linalg.norm(P.D11, 2)) if P.D11.size else 0.0,
         start=lambda: scaling.search_start), gamma, tol, display)
     return cautions(replace(search.result, trials=search.trials, gamma_lower=search.gamma_lower))
+
+
+def __getattr__(name: str) -> object:
+    """An old name of this module, renamed for one naming scheme (:mod:`cltr.renames`)."""
+    return renamed_attribute(__name__, name)

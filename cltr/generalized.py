@@ -425,7 +425,7 @@ class GeneralizedPlant:
     def require_domain(self, domain: str, method: str) -> None:
         """Raise :class:`~cltr.errors.TimeDomainError` unless the plant is ``domain``."""
         if self.domain != domain:
-            other = "cltr.hinf_state_feedback_discrete" if domain == "continuous" else (
+            other = "cltr.discrete_hinf_state_feedback" if domain == "continuous" else (
                 "the continuous syntheses")
             raise TimeDomainError(f"{method} needs a {domain} generalized plant; this one is "
                                   f"{self.domain} (dt = {self.dt}); see {other}")
@@ -627,7 +627,7 @@ def augment(G: SystemLike, *, ws: object = None, wks: object = None, wt: object 
 
     A discrete plant takes discrete weights with its sampling period (or
     numbers), and gives a discrete plant (``dt`` = T) for
-    :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete`; discrete
+    :func:`cltr.discrete_state_feedback.discrete_hinf_state_feedback`; discrete
     weights must be proper. This is MATLAB's ``augw`` in either domain.
 
     Raises

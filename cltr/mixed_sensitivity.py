@@ -11,7 +11,7 @@ the controller:
   (:func:`cltr.hinf.hinf_dgkf`); needs D₁₂ of full column rank, i.e. a ``wks``
   with a nonzero feedthrough (or a biproper plant).
 
-A discrete plant is designed through the w-plane (:func:`cltr.discrete.hinf_cltr_discrete`,
+A discrete plant is designed through the w-plane (:func:`cltr.discrete.discrete_hinf_cltr`,
 method ``"cltr"`` only), with w-plane weights.
 
 The controller returned is used as u = K e, e = r − y: its inputs are named
@@ -23,7 +23,7 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Literal
 
-from cltr.discrete import DiscreteHinfCLTR, hinf_cltr_discrete
+from cltr.discrete import DiscreteHinfCLTRDesign, discrete_hinf_cltr
 from cltr.errors import ParameterError, PlantAssumptionError
 from cltr.generalized import augment
 from cltr.hinf import HinfDesign, hinf_dgkf
@@ -38,14 +38,14 @@ Method = Literal["cltr", "dgkf"]
 
 #: The options ``mixed_sensitivity`` passes to :func:`cltr.recovery.hinf_cltr`.
 CONTINUOUS_OPTIONS = ("origin_shift", "observer_margin", "eps_choice")
-#: The options it passes to :func:`cltr.discrete.hinf_cltr_discrete`.
+#: The options it passes to :func:`cltr.discrete.discrete_hinf_cltr`.
 DISCRETE_OPTIONS = ("alpha", "origin_shift", "observer_margin")
 
 
 def mixed_sensitivity(G: SystemLike, ws: object, wks: object = None, wt: object = None, *,
                       method: Method = "cltr", gamma: float | None = None, tol: float = 1e-4,
                       balance: bool = True, display: bool = False, **options: float | str
-                      ) -> HinfCLTRDesign | HinfDesign | DiscreteHinfCLTR:
+                      ) -> HinfCLTRDesign | HinfDesign | DiscreteHinfCLTRDesign:
     """Design a mixed-sensitivity H∞ controller for ``G``: min ‖[W_S S; W_KS KS; W_T T]‖∞.
 
     Parameters
@@ -57,7 +57,7 @@ def mixed_sensitivity(G: SystemLike, ws: object, wks: object = None, wt: object 
         ``mixsyn`` (W1, W2, W3), positional or by name: numbers, ``(num, den)``,
         SISO or square systems (see :func:`cltr.generalized.augment`). For a
         discrete plant they are w-plane (continuous) weights, or discrete ones of
-        the plant's sampling period, as :func:`cltr.discrete.hinf_cltr_discrete`
+        the plant's sampling period, as :func:`cltr.discrete.discrete_hinf_cltr`
         takes them; ``wt`` may then be left out too.
     method
         ``"cltr"`` (H∞/CLTR) or ``"dgkf"`` (two Riccati equations; continuous only).
@@ -73,7 +73,7 @@ def mixed_sensitivity(G: SystemLike, ws: object, wks: object = None, wt: object 
 
     Returns
     -------
-    HinfCLTRDesign, HinfDesign or DiscreteHinfCLTR
+    HinfCLTRDesign, HinfDesign or DiscreteHinfCLTRDesign
         The design; its ``controller`` has inputs ``e[i]`` and outputs ``u[i]``,
         ``closed_loop`` is [W_S S; W_KS KS; W_T T] and ``closed_loop_norm`` the
         level it reaches.
@@ -109,7 +109,7 @@ def mixed_sensitivity(G: SystemLike, ws: object, wks: object = None, wt: object 
             raise ParameterError(
                 "a discrete plant is designed through the w-plane with method='cltr'; the "
                 "DGKF synthesis here is continuous (map the plant with cltr.z_to_w first)")
-        design = hinf_cltr_discrete(plant, ws=ws, wks=wks, wt=wt, gamma=gamma, tol=tol,
+        design = discrete_hinf_cltr(plant, ws=ws, wks=wks, wt=wt, gamma=gamma, tol=tol,
                                     balance=balance, display=display, **options)
     else:
         P = augment(plant, ws=ws, wks=wks, wt=wt)

@@ -40,7 +40,7 @@ from cltr.lti import named_controller
 from cltr.norms import hinf_norm
 from cltr.observer_design import MinimumNormGain, minimum_norm_observer_gain
 from cltr.report import RecoveredDesign
-from cltr.state_feedback import HinfStateFeedback, hinf_state_feedback
+from cltr.state_feedback import HinfStateFeedbackDesign, hinf_state_feedback
 from cltr.validation import as_positive, is_numerically_singular, unstable_region
 
 __all__ = ["HinfCLTRDesign", "ObserverPlan", "hinf_cltr", "observer_compensator",
@@ -94,7 +94,7 @@ class HinfCLTRDesign(RecoveredDesign):
     recovery_error: float
     closed_loop_norm: float
     recovery: Recovery
-    state_feedback: HinfStateFeedback
+    state_feedback: HinfStateFeedbackDesign
     observer_gain_design: MinimumNormGain | None
     warnings: tuple[str, ...] = ()
 
@@ -352,7 +352,7 @@ def recovered_design(P: GeneralizedPlant, gamma: float | None, *, tol: float,
                      display: bool, eps_choice: str = "largest") -> HinfCLTRDesign:
     """What :func:`hinf_cltr` computes, before its recovery warnings are issued.
 
-    :func:`cltr.discrete.hinf_cltr_discrete` issues them for the loop on the unit
+    :func:`cltr.discrete.discrete_hinf_cltr` issues them for the loop on the unit
     circle instead of the w-plane's.
     """
     P = require_generalized(P, "hinf_cltr")

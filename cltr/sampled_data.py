@@ -72,7 +72,7 @@ def hold_response(omega: ArrayLike, T: float) -> NDArray[np.complex128]:
 def prewarped_weight(W: SystemLike, T: float, frequency: float) -> ct.TransferFunction:
     """W(c·w), c = ω₀/ν₀ with ν₀ = (2/T)tan(ω₀T/2): equal to W(jω₀) at the warped ν₀.
 
-    Used as a w-plane weight (:func:`cltr.discrete.hinf_cltr_discrete` with
+    Used as a w-plane weight (:func:`cltr.discrete.discrete_hinf_cltr` with
     α = T/2), it bounds the discrete loop at z = e^{jω₀T} exactly as W bounds the
     continuous loop at ω₀; elsewhere the frequency axis is warped.
 

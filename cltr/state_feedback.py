@@ -47,6 +47,7 @@ from cltr.errors import (
 from cltr.gamma_search import GammaTrial, LevelTests, reconciled, synthesize
 from cltr.generalized import GeneralizedPlant, require_generalized
 from cltr.norms import hinf_norm, hinf_norm_below
+from cltr.renames import renamed_attribute
 from cltr.report import DesignReport
 from cltr.riccati import (
     RiccatiSolution,
@@ -56,8 +57,8 @@ from cltr.riccati import (
 )
 from cltr.validation import as_matrix, unstable_region
 
-__all__ = ["HinfStateFeedback", "ZhouKhargonekarData", "hinf_state_feedback", "riccati_matrices",
-           "solve_at", "state_feedback_controller", "state_feedback_gain",
+__all__ = ["HinfStateFeedbackDesign", "ZhouKhargonekarData", "hinf_state_feedback",
+           "riccati_matrices", "solve_at", "state_feedback_controller", "state_feedback_gain",
            "zhou_khargonekar_data"]
 
 #: The ε grid of step (4) of section 2.6.2 (start at ε = 1 and decrease it until
@@ -101,7 +102,7 @@ class ZhouKhargonekarData:
 
 
 @dataclass(frozen=True, repr=False)
-class HinfStateFeedback(DesignReport):
+class HinfStateFeedbackDesign(DesignReport):
     """An H∞ state-feedback design u = −K_c x.
 
     Attributes
@@ -287,7 +288,8 @@ class _AtLevel:
         self.reasons: dict[int, str] = {}
         self.proved: set[int] = set()
 
-    def feasible_at(self, index: int, screened: bool | None = None) -> HinfStateFeedback | None:
+    def feasible_at(self, index: int, screened: bool | None = None
+                    ) -> HinfStateFeedbackDesign | None:
         """The design at ε = EPSILONS[index], or None with the reason (and proof) recorded."""
         try:
             return self.levels.at_eps(self.level, self.plant, self.data, EPSILONS[index],
@@ -302,13 +304,13 @@ class _AtLevel:
             self.reasons[index] = f"ε={EPSILONS[index]:.0e}: {exc}"
             return None
 
-    def screened_at(self, index: int) -> HinfStateFeedback | None:
+    def screened_at(self, index: int) -> HinfStateFeedbackDesign | None:
         try:
             return self.feasible_at(index, screened=True)
         except _NoSolutionAtEpsError:
             return None
 
-    def probe(self, exact: bool) -> tuple[int | None, HinfStateFeedback]:
+    def probe(self, exact: bool) -> tuple[int | None, HinfStateFeedbackDesign]:
         """The first ε of ``PROBES`` with a design, or (None, the ε = 0 design) where it decides.
 
         Raises the level's verdict: infeasible on a certificate at the smallest ε,
@@ -362,7 +364,7 @@ class _AtLevel:
             f"has full column rank), and no certificate that none exists (smallest ε: "
             f"{self.reasons[PROBES[0]]})")
 
-    def largest_eps(self, index: int, design: HinfStateFeedback) -> HinfStateFeedback:
+    def largest_eps(self, index: int, design: HinfStateFeedbackDesign) -> HinfStateFeedbackDesign:
         """Step (4): the design at the largest ε of the grid that works, verified in full.
 
         Larger ε only strengthens both ε-terms of (2.6.2-1), so a galloping search
@@ -398,13 +400,13 @@ class _AtLevel:
                 failure = exc
         raise failure or UndecidedGammaError(f"γ = {self.level:.6g}: no ε of the scan verified")
 
-    def lowest_level(self, index: int, design: HinfStateFeedback) -> HinfStateFeedback:
+    def lowest_level(self, index: int, design: HinfStateFeedbackDesign) -> HinfStateFeedbackDesign:
         """Of the grid's ε with a verified design at this γ, the one whose ‖T_cs‖∞ is least.
 
         Every ε of the grid is solved and verified in full (``design`` is the one
         the probes found at ``EPSILONS[index]``) and its exact ‖T_cs‖∞ compared.
         """
-        best: HinfStateFeedback | None = None
+        best: HinfStateFeedbackDesign | None = None
         failure: CLTRError | None = None
         for trial in range(len(EPSILONS)):
             candidate = design if trial == index else self.feasible_at(trial)
@@ -461,7 +463,7 @@ class _StateFeedbackLevels:
         self.neighbours.clear()
 
     def at_eps(self, level: float, plant: GeneralizedPlant, data: ZhouKhargonekarData,
-               eps: float, screen: bool = False) -> HinfStateFeedback:
+               eps: float, screen: bool = False) -> HinfStateFeedbackDesign:
         """The design at one ε, its X screened or verified, or the reason there is none."""
         X: RiccatiSolution | Screening | None = None
         if screen:                         # a level the search only tests
@@ -494,11 +496,11 @@ class _StateFeedbackLevels:
             raise UndecidedGammaError("‖T_cs‖∞ is not below γ although X ≥ 0 (X is singular "
                                       "or its stability uncertified)")
         # The returned design's norm is computed exactly (confirm_gamma).
-        return HinfStateFeedback(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=None,
+        return HinfStateFeedbackDesign(gamma=level, Kc=Kc, X=X, eps=eps, closed_loop=None,
                                  closed_loop_norm=float("nan"), data=data, trials=())
 
     def limit_design(self, level: float, plant: GeneralizedPlant, data: ZhouKhargonekarData
-                     ) -> HinfStateFeedback:
+                     ) -> HinfStateFeedbackDesign:
         """The design at ε = 0 (D₁₂ of full column rank), or a verdict valid for every ε."""
         try:
             return self.at_eps(level, plant, data, 0.0)
@@ -511,7 +513,7 @@ class _StateFeedbackLevels:
         except CLTRError as exc:
             raise UndecidedGammaError(f"γ = {level:.6g}: ε = 0: {exc}") from exc
 
-    def verified(self, candidate: HinfStateFeedback, level: float) -> HinfStateFeedback:
+    def verified(self, candidate: HinfStateFeedbackDesign, level: float) -> HinfStateFeedbackDesign:
         """``candidate`` with its closed loop T_cs and its exact norm, which must be below γ."""
         closed = self.P.state_feedback_closed_loop(candidate.Kc)
         norm = hinf_norm(closed).norm
@@ -521,7 +523,7 @@ class _StateFeedbackLevels:
         return replace(candidate, closed_loop=closed, closed_loop_norm=norm)
 
     def attempt(self, level: float, exact: bool = False, screen: bool = False
-                ) -> HinfStateFeedback:
+                ) -> HinfStateFeedbackDesign:
         """The level's test: screened (``screen``), full, or the exact design (``exact``)."""
         at = _AtLevel(self, level, screen)
         index, design = at.probe(exact)
@@ -531,7 +533,7 @@ class _StateFeedbackLevels:
             return at.lowest_level(index, design)
         return at.largest_eps(index, design)
 
-    def level_tests(self, lower: float, regularized: bool) -> LevelTests[HinfStateFeedback]:
+    def level_tests(self, lower: float, regularized: bool) -> LevelTests[HinfStateFeedbackDesign]:
         """What :func:`cltr.gamma_search.synthesize` needs: screen, prove, design at a level."""
         return LevelTests(screen=lambda level: self.attempt(level, screen=True),
                           prove=self.attempt, design=lambda level: self.attempt(level, exact=True),
@@ -540,7 +542,7 @@ class _StateFeedbackLevels:
                           reformulate=self.in_plant_units if self.balance else None,
                           shared_proofs=not regularized)
 
-    def cautions(self, design: HinfStateFeedback) -> HinfStateFeedback:
+    def cautions(self, design: HinfStateFeedbackDesign) -> HinfStateFeedbackDesign:
         """``design`` with the high-gain warnings of :func:`cltr.diagnostics.high_gain_cautions`."""
         return replace(design, warnings=high_gain_cautions(
             design.Kc, design.gamma, self.P.D12,
@@ -549,7 +551,8 @@ class _StateFeedbackLevels:
 
 def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol: float = 1e-4,
                         Q: ArrayLike | None = None, balance: bool = True,
-                        eps_choice: str = "largest", display: bool = False) -> HinfStateFeedback:
+                        eps_choice: str = "largest", display: bool = False
+                        ) -> HinfStateFeedbackDesign:
     """H∞ state feedback u = −K_c x by the one-Riccati algorithm of section 2.6.2.
 
     Works for any rank of D₁₂, including D₁₂ = 0 (then Ξ_H = 0 and the gain is
@@ -675,3 +678,8 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     search = reconciled(search, search.result.closed_loop_norm)
     return levels.cautions(replace(search.result, trials=search.trials,
                                    gamma_lower=search.gamma_lower))
+
+
+def __getattr__(name: str) -> object:
+    """An old name of this module, renamed for one naming scheme (:mod:`cltr.renames`)."""
+    return renamed_attribute(__name__, name)

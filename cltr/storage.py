@@ -47,6 +47,7 @@ import control as ct
 import numpy as np
 
 from cltr.errors import ArgumentTypeError, DesignFileError, NonFiniteError
+from cltr.renames import RENAMED
 
 __all__ = ["FORMAT", "load_design", "save_design"]
 
@@ -123,6 +124,10 @@ def _registry() -> dict[str, type]:
             if (isinstance(value, type) and dataclasses.is_dataclass(value)
                     and value.__module__ == module.__name__):
                 classes[f"{value.__module__}.{value.__qualname__}"] = value
+    # A file saved before a class was renamed names it by its old name (cltr.renames).
+    for old, (module_name, new) in RENAMED.items():
+        if f"{module_name}.{new}" in classes:
+            classes[f"{module_name}.{old}"] = classes[f"{module_name}.{new}"]
     return classes
 
 

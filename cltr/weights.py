@@ -112,7 +112,7 @@ def _require_weight_domain(spec: ct.LTI, name: str, dt: float) -> None:
         raise TimeDomainError(
             f"{name} is a discrete-time weight (dt={spec.dt}) but the plant is continuous; "
             "give a continuous weight (or, for the w-plane design, a w-plane transfer "
-            "function: see cltr.hinf_cltr_discrete)")
+            "function: see cltr.discrete_hinf_cltr)")
     if dt and not discrete and ct.ss(spec).nstates:
         raise TimeDomainError(
             f"{name} is a continuous-time weight but the plant is discrete (T = {dt}); "

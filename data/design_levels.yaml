@@ -41,7 +41,7 @@ levels:
     rule: margin
     level: 0.905
     problem: section 4.4, w-plane H∞/CLTR with the toolbox demo's weights (the w-plane level)
-    search: hinf_cltr_discrete(balance=False)
+    search: discrete_hinf_cltr(balance=False)
     upper_when_recorded: 0.8959889
   lss_hinf:
     rule: toolbox

@@ -14,9 +14,9 @@ from cltr import (
     PlantAssumptionError,
     TimeDomainError,
     compare_systems,
+    discrete_hinf_cltr,
     discrete_lqg_ltr,
     discrete_lqr,
-    hinf_cltr_discrete,
     hinf_norm,
     linf_norm,
     multiplicative_uncertainty_bound,
@@ -149,7 +149,7 @@ def test_simplified_siso_method_gives_kg_equal_l():
 
 def test_discrete_hinf_cltr_recovers_and_preserves_norms():
     Gz = ct.c2d(ct.ss(ct.tf([10.0], [1.0, 1.0]) * ct.tf([1.0], [0.1, 1.0])), 0.01)
-    design = hinf_cltr_discrete(Gz, ws=ct.tf([1.0], [1.0, 0.01]),
+    design = discrete_hinf_cltr(Gz, ws=ct.tf([1.0], [1.0, 0.01]),
                                 wt=ct.tf([1.0, 1.0], [1.0, 100.0]), wks=0.01)
     assert design.recovery_error <= 1e-8 * design.state_feedback_norm
     assert design.closed_loop_norm == pytest.approx(design.w_plane.closed_loop_norm, rel=1e-6)
@@ -187,11 +187,11 @@ def test_recovery_error_stays_finite_when_a_double_integrator_does_not_reduce():
 def test_discrete_hinf_cltr_documents_its_levels_and_passes_options_through():
     Gz = ct.c2d(ct.ss(ct.tf([10.0], [1.0, 1.0])), 0.01)
     weights = dict(ws=ct.tf([1.0], [1.0, 0.01]), wt=ct.tf([1.0, 1.0], [1.0, 100.0]))
-    design = hinf_cltr_discrete(Gz, **weights, observer_margin=2.0, origin_shift=-1e-2)
+    design = discrete_hinf_cltr(Gz, **weights, observer_margin=2.0, origin_shift=-1e-2)
     assert design.gamma == design.w_plane.gamma and design.gamma_lower <= design.gamma
     assert design.closed_loop_norm <= design.gamma * (1 + 1e-6)
     with pytest.raises(ParameterError, match="origin_shift"):
-        hinf_cltr_discrete(Gz, **weights, origin_shift=0.0)
+        discrete_hinf_cltr(Gz, **weights, origin_shift=0.0)
 
 
 def _sampled_resonance() -> ct.StateSpace:

@@ -13,8 +13,8 @@ from hypothesis import strategies as st
 import cltr
 from cltr.discrete_recovery import (
     current_estimator_compensator,
+    discrete_hinf_cltr_direct,
     full_information_loop,
-    hinf_cltr_direct,
 )
 from cltr.generalized import GeneralizedPlant
 from cltr.lti import frequency_response
@@ -77,7 +77,7 @@ def test_predictor_with_kf_d21_equal_b1_recovers_tcs_exactly(seed, n):
     P = random_plant(seed, n)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", cltr.CLTRWarning)
-        design = hinf_cltr_direct(P, tol=1e-3)
+        design = discrete_hinf_cltr_direct(P, tol=1e-3)
     assert design.recovery == "perfect"
     assert np.allclose(design.Kf @ P.D21, P.B1, rtol=0, atol=1e-14)
     difference = cltr.hinf_norm(design.closed_loop - design.state_feedback_loop).norm
@@ -110,7 +110,7 @@ def test_current_estimator_with_a_l_d21_equal_b1_recovers_the_full_information_l
         return
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", cltr.CLTRWarning)
-        design = hinf_cltr_direct(P, tol=1e-3, estimator="current")
+        design = discrete_hinf_cltr_direct(P, tol=1e-3, estimator="current")
     assert np.allclose(P.A @ design.L @ P.D21, P.B1, atol=1e-12 * max(1.0, np.abs(P.B1).max()))
     gap = cltr.hinf_norm(design.closed_loop - design.recovered_loop).norm
     assert gap <= 1e-8 * max(1.0, design.closed_loop_norm)
@@ -128,7 +128,7 @@ def test_discrete_integrating_plant_uses_the_origin_shift():
     P = cltr.augment(Gz, ws=ct.c2d(ct.tf([1.0], [1.0, 0.01]), T, "tustin"), wks=0.1)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", cltr.CLTRWarning)
-        design = hinf_cltr_direct(P, tol=1e-3)
+        design = discrete_hinf_cltr_direct(P, tol=1e-3)
     assert design.recovery == "origin-shift"
     assert cltr.is_stable(design.closed_loop)
     shifted = np.linalg.eigvals(design.state_feedback.closed_loop.A)
@@ -139,7 +139,7 @@ def test_discrete_unstable_plant_gets_approximate_recovery():
     Gz = ct.c2d(ct.ss(ct.tf([1.0], [1.0, -1.0])), T)
     P = cltr.augment(Gz, ws=ct.c2d(ct.tf([1.0], [1.0, 0.01]), T, "tustin"), wks=0.1)
     with pytest.warns(cltr.ApproximateRecoveryWarning, match="against the state-feedback level"):
-        design = hinf_cltr_direct(P, tol=1e-3)
+        design = discrete_hinf_cltr_direct(P, tol=1e-3)
     assert design.recovery == "approximate" and cltr.is_stable(design.closed_loop)
     poles = design.observer_gain_design.observer_poles
     assert np.all(np.abs(poles) <= np.exp(-1.0 * T) + 1e-9)
@@ -148,13 +148,13 @@ def test_discrete_unstable_plant_gets_approximate_recovery():
 def test_direct_discrete_design_refuses_what_it_cannot_do():
     P = cltr.augment(ct.tf([1.0], [1.0, 1.0]), ws=0.5, wks=0.1)
     with pytest.raises(cltr.TimeDomainError, match="needs a discrete"):
-        hinf_cltr_direct(P)
+        discrete_hinf_cltr_direct(P)
     Pz = cltr.augment(ct.c2d(ct.ss(ct.tf([1.0], [1.0, 1.0])), T), ws=0.5, wks=0.1)
     with pytest.raises(cltr.ParameterError, match="estimator must be"):
-        hinf_cltr_direct(Pz, estimator="filter")
+        discrete_hinf_cltr_direct(Pz, estimator="filter")
     delayed = cltr.augment(ct.ss([[0.0]], [[1.0]], [[1.0]], [[0.0]], T), ws=0.5, wks=0.1)
     with pytest.raises(cltr.PlantAssumptionError, match="A invertible"):
-        hinf_cltr_direct(delayed, estimator="current")
+        discrete_hinf_cltr_direct(delayed, estimator="current")
 
 
 @given(seed=st.integers(0, 10_000), n=st.integers(1, 5))

@@ -10,10 +10,10 @@ from cltr import (
     GeneralizedPlant,
     InfeasibleGammaError,
     TimeDomainError,
+    discrete_hinf_state_feedback,
     hinf_cltr,
     hinf_dgkf,
     hinf_state_feedback,
-    hinf_state_feedback_discrete,
 )
 from cltr.norms import hinf_norm, hinf_norm_below
 
@@ -31,7 +31,7 @@ def test_scalar_example_matches_the_hand_solution():
     # x⁺ = x/2 + w + u, z = (x, u): ‖T‖ = √(1 + k²)/(1 − |½ − k|) is least at k = ½: √5/2
     P = GeneralizedPlant(A=[[0.5]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0], [0.0]],
                          D12=[[0.0], [1.0]], dt=1.0)
-    design = hinf_state_feedback_discrete(P, tol=1e-8)
+    design = discrete_hinf_state_feedback(P, tol=1e-8)
     assert design.gamma == pytest.approx(np.sqrt(5) / 2, rel=1e-7)
     assert design.Kc[0, 0] == pytest.approx(0.5, abs=1e-5)
 
@@ -39,12 +39,12 @@ def test_scalar_example_matches_the_hand_solution():
 @pytest.mark.parametrize("seed", range(5))
 def test_the_level_is_reached_and_is_optimal_to_the_tolerance(seed):
     P = random_discrete_plant(seed)
-    design = hinf_state_feedback_discrete(P, tol=1e-5)
+    design = discrete_hinf_state_feedback(P, tol=1e-5)
     assert design.closed_loop_norm == pytest.approx(hinf_norm(design.closed_loop).norm)
     assert design.closed_loop_norm < design.gamma
     assert np.all(np.abs(np.linalg.eigvals(P.A - P.B2 @ design.Kc)) < 1)
     with pytest.raises(InfeasibleGammaError):
-        hinf_state_feedback_discrete(P, gamma=design.gamma * (1 - 1e-3))
+        discrete_hinf_state_feedback(P, gamma=design.gamma * (1 - 1e-3))
 
 
 def test_each_synthesis_refuses_the_other_time_domain():
@@ -54,7 +54,7 @@ def test_each_synthesis_refuses_the_other_time_domain():
     Pc = GeneralizedPlant(A=[[-1.0]], B1=[[1.0]], B2=[[1.0]], C1=[[1.0], [0.0]],
                           D12=[[0.0], [1.0]], C2=[[1.0]], D21=[[1.0]])
     with pytest.raises(TimeDomainError, match="needs a discrete generalized plant"):
-        hinf_state_feedback_discrete(Pc)
+        discrete_hinf_state_feedback(Pc)
     measured = GeneralizedPlant(**{**Pc.__dict__, "dt": 0.1})
     for synthesis in (hinf_dgkf, hinf_cltr):
         with pytest.raises(TimeDomainError, match="continuous"):

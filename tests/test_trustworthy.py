@@ -354,14 +354,14 @@ def test_w_to_z_takes_the_period_that_alpha_fixes():
 def test_discrete_state_feedback_does_not_depend_on_units(exponents):
     # The direct discrete design had no balancing: states scaled by 10^±6 left every level
     # undecided (the bilinear map of the norm saw a "pole at z = −1" in cond(I + A)).
-    from cltr import hinf_state_feedback_discrete
+    from cltr import discrete_hinf_state_feedback
     from cltr.thesis.chapter5 import discrete_hydraulic_plant
     P = discrete_hydraulic_plant()
     t = np.logspace(*exponents, P.n)
     Q = GeneralizedPlant(A=P.A * t[None, :] / t[:, None], B1=1e3 * P.B1 / t[:, None],
                          B2=P.B2 / t[:, None], C1=P.C1 * t[None, :], D11=1e3 * P.D11,
                          D12=P.D12, dt=P.dt)
-    base, scaled = hinf_state_feedback_discrete(P), hinf_state_feedback_discrete(Q)
+    base, scaled = discrete_hinf_state_feedback(P), discrete_hinf_state_feedback(Q)
     assert abs(scaled.gamma / 1e3 / base.gamma - 1) <= 2 * TOL
     assert scaled.closed_loop_norm < scaled.gamma and scaled.gamma_lower <= scaled.gamma
 

@@ -45,15 +45,16 @@ def designs() -> dict[str, DesignReport]:
     Pz = cltr.augment(Gz, ws=ct.c2d(WS, T_SAMPLE, "tustin"), wks=0.1)
     return {
         "LQGLTRDesign": quietly(cltr.lqg_ltr, G, G.C, 0.01, q=1e4),
-        "DiscreteLQGLTR": quietly(cltr.discrete_lqg_ltr, Gz, Gz.C, 0.01),
+        "DiscreteLQGLTRDesign": quietly(cltr.discrete_lqg_ltr, Gz, Gz.C, 0.01),
         "HinfCLTRDesign": quietly(cltr.hinf_cltr, P),
         "HinfDesign": quietly(cltr.hinf_dgkf, P),
-        "HinfStateFeedback": quietly(cltr.hinf_state_feedback, P),
-        "DiscreteHinfStateFeedback": quietly(cltr.hinf_state_feedback_discrete, Pz),
-        "DiscreteHinfCLTR": quietly(cltr.hinf_cltr_discrete, Gz, ws=WS, wt=WT),
-        "DirectDiscreteHinfCLTR": quietly(
-            cltr.hinf_cltr_direct, cltr.augment(Gz, ws=ct.c2d(WS, T_SAMPLE, "tustin"), wks=0.1)),
-        "SimplifiedSISOLTR": cltr.simplified_siso_ltr(
+        "HinfStateFeedbackDesign": quietly(cltr.hinf_state_feedback, P),
+        "DiscreteHinfStateFeedbackDesign": quietly(cltr.discrete_hinf_state_feedback, Pz),
+        "DiscreteHinfCLTRDesign": quietly(cltr.discrete_hinf_cltr, Gz, ws=WS, wt=WT),
+        "DiscreteHinfCLTRDirectDesign": quietly(
+            cltr.discrete_hinf_cltr_direct,
+            cltr.augment(Gz, ws=ct.c2d(WS, T_SAMPLE, "tustin"), wks=0.1)),
+        "SimplifiedSISOLTRDesign": cltr.simplified_siso_ltr(
             ct.tf([1.0, -0.5], [1.0, -1.5, 0.56], 1.0), [0.2]),
     }
 
@@ -69,14 +70,14 @@ RECOVERY = {"Kc", "Kf", "controller", "target_or_state_feedback_loop", "recovery
             "recovery_error", "closed_loop", "closed_loop_norm", "warnings"}
 SHARED = {
     "LQGLTRDesign": RECOVERY | {"relative_recovery_error", "side", "plant"},
-    "DiscreteLQGLTR": RECOVERY | {"relative_recovery_error", "side", "plant"},
+    "DiscreteLQGLTRDesign": RECOVERY | {"relative_recovery_error", "side", "plant"},
     "HinfCLTRDesign": HINF | RECOVERY | {"state_feedback"},
-    "DiscreteHinfCLTR": HINF | {"recovery", "recovery_error", "state_feedback"},
-    "DirectDiscreteHinfCLTR": HINF | RECOVERY | {"state_feedback", "estimator"},
+    "DiscreteHinfCLTRDesign": HINF | {"recovery", "recovery_error", "state_feedback"},
+    "DiscreteHinfCLTRDirectDesign": HINF | RECOVERY | {"state_feedback", "estimator"},
     "HinfDesign": HINF,
-    "HinfStateFeedback": HINF | {"Kc"},
-    "DiscreteHinfStateFeedback": HINF | {"Kc"},
-    "SimplifiedSISOLTR": {"controller", "closed_loop", "warnings"},
+    "HinfStateFeedbackDesign": HINF | {"Kc"},
+    "DiscreteHinfStateFeedbackDesign": HINF | {"Kc"},
+    "SimplifiedSISOLTRDesign": {"controller", "closed_loop", "warnings"},
 }
 KINDS = {"gamma": float, "gamma_lower": float, "closed_loop_norm": float, "recovery_error": float,
          "relative_recovery_error": float, "recovery": str, "warnings": tuple,
@@ -220,8 +221,10 @@ def _deleted(manifest, arrays):
 
 
 @pytest.mark.parametrize(("change", "message"), [
-    (lambda m, a: m["fields"].update({"gamma": "0.5"}), "a str where HinfStateFeedback holds"),
-    (lambda m, a: m["fields"].update({"gamma": [1.0]}), "a list where HinfStateFeedback holds"),
+    (lambda m, a: m["fields"].update({"gamma": "0.5"}),
+     "a str where HinfStateFeedbackDesign holds"),
+    (lambda m, a: m["fields"].update({"gamma": [1.0]}),
+     "a list where HinfStateFeedbackDesign holds"),
     (lambda m, a: m["fields"].update({"trials": 3}), r"\.trials: a int"),
     (lambda m, a: m["fields"].update({"Kc": 1.0}), r"\.Kc: a float"),
     (lambda m, a: m.update({"__dataclass__": "cltr.hinf.HinfDesign"}), "does not have that class"),
@@ -232,7 +235,7 @@ def _deleted(manifest, arrays):
 ])
 def test_damaged_or_forged_files_raise_a_named_error(designs, tmp_path, change, message):
     """Issue 25, item 3: each tampering a named refusal, even when the digest is recomputed."""
-    design = designs["HinfStateFeedback"]
+    design = designs["HinfStateFeedbackDesign"]
     design.save(tmp_path / "design.npz")
     manifest, arrays = _contents(tmp_path / "design.npz")
     change(manifest, arrays)
@@ -245,7 +248,7 @@ def test_damaged_or_forged_files_raise_a_named_error(designs, tmp_path, change, 
 
 
 def test_an_edited_file_fails_its_digest(designs, tmp_path):
-    designs["HinfStateFeedback"].save(tmp_path / "design.npz")
+    designs["HinfStateFeedbackDesign"].save(tmp_path / "design.npz")
     manifest, arrays = _contents(tmp_path / "design.npz")
     manifest["fields"]["gamma"] = manifest["fields"]["gamma"] * 0.5      # a plausible lie
     np.savez(tmp_path / "edited.npz", __manifest__=np.array(json.dumps(manifest)), **arrays)
@@ -254,7 +257,7 @@ def test_an_edited_file_fails_its_digest(designs, tmp_path):
 
 
 def test_truncated_and_unknown_version_files_are_refused(designs, tmp_path):
-    designs["HinfStateFeedback"].save(tmp_path / "design.npz")
+    designs["HinfStateFeedbackDesign"].save(tmp_path / "design.npz")
     data = (tmp_path / "design.npz").read_bytes()
     (tmp_path / "short.npz").write_bytes(data[: len(data) // 2])
     with pytest.raises(cltr.DesignFileError, match="damaged or truncated"):
@@ -267,8 +270,8 @@ def test_truncated_and_unknown_version_files_are_refused(designs, tmp_path):
 
 
 def test_a_design_with_nan_matrices_is_not_saved(designs, tmp_path):
-    design = dataclasses.replace(designs["HinfStateFeedback"],
-                                 Kc=np.full_like(designs["HinfStateFeedback"].Kc, np.nan))
+    design = dataclasses.replace(designs["HinfStateFeedbackDesign"],
+                                 Kc=np.full_like(designs["HinfStateFeedbackDesign"].Kc, np.nan))
     with pytest.raises(cltr.NonFiniteError):
         design.save(tmp_path / "nan.npz")
 
@@ -335,9 +338,9 @@ def test_no_forged_manifest_imports_or_returns_another_design(saved_design, data
 @pytest.fixture(scope="module")
 def saved_design(designs, tmp_path_factory):
     path = tmp_path_factory.mktemp("fuzz") / "design.npz"
-    designs["HinfStateFeedback"].save(path)
+    designs["HinfStateFeedbackDesign"].save(path)
     manifest, arrays = _contents(path)
-    return path, manifest, arrays, designs["HinfStateFeedback"]
+    return path, manifest, arrays, designs["HinfStateFeedbackDesign"]
 
 
 @pytest.mark.parametrize("name", sorted(SHARED))
@@ -469,7 +472,7 @@ def test_discrete_augment_is_the_mixed_sensitivity_plant():
     zero = np.zeros_like(G)
     expected = np.block([[W, -W * G], [zero, zero + 0.1], [np.ones_like(G), -G]])
     assert np.max(np.abs(response - expected)) <= 1e-10 * np.max(np.abs(expected))
-    design = quietly(cltr.hinf_state_feedback_discrete, P)
+    design = quietly(cltr.discrete_hinf_state_feedback, P)
     assert design.closed_loop_norm < design.gamma
 
 
@@ -494,7 +497,7 @@ def test_mixed_sensitivity_is_augment_then_the_synthesis():
     cltr_design = quietly(cltr.mixed_sensitivity, STABLE, ws=WS, wt=WT, observer_margin=2.0)
     assert cltr_design.recovery == "perfect"
     discrete = quietly(cltr.mixed_sensitivity, ct.c2d(ct.ss(STABLE), T_SAMPLE), ws=WS, wt=WT)
-    assert isinstance(discrete, cltr.DiscreteHinfCLTR)
+    assert isinstance(discrete, cltr.DiscreteHinfCLTRDesign)
     with pytest.raises(cltr.PlantAssumptionError, match="needs D12 of full column rank"):
         cltr.mixed_sensitivity(STABLE, ws=WS, wt=WT, method="dgkf")
     with pytest.raises(cltr.ParameterError, match="w-plane"):
@@ -569,3 +572,36 @@ def test_w_to_z_defaults_alpha_as_z_to_w_does():
     assert np.allclose(cltr.w_to_z(Gw, dt=0.1).A, cltr.w_to_z(Gw, 0.05, 0.1).A)
     with pytest.raises(cltr.ParameterError, match="needs α or the sampling period"):
         cltr.w_to_z(Gw)
+
+
+@pytest.mark.parametrize("old", sorted(cltr.renames.RENAMED))
+def test_an_old_name_still_works_and_names_its_successor(old):
+    """Issue 28's naming scheme: each renamed object keeps its old name, deprecated, one release."""
+    module, new = cltr.renames.RENAMED[old]
+    for home in ("cltr", module):
+        with pytest.warns(DeprecationWarning, match=f"renamed {new}"):
+            obj = getattr(importlib.import_module(home), old)
+        assert obj is getattr(importlib.import_module(module), new)
+    with pytest.raises(AttributeError):
+        cltr.no_such_name  # noqa: B018
+
+
+def test_the_scheme_holds_for_every_public_name():
+    """Discrete functions start with discrete_, design result classes end in Design."""
+    from cltr.report import DesignReport
+
+    for name in cltr.__all__:
+        obj = getattr(cltr, name)
+        if isinstance(obj, type) and issubclass(obj, DesignReport):
+            assert name.endswith("Design"), name
+        assert not name.endswith("_discrete"), name
+
+
+def test_a_file_saved_under_an_old_class_name_loads_as_the_new_class(designs, tmp_path):
+    design = designs["HinfStateFeedbackDesign"]
+    design.save(tmp_path / "design.npz")
+    _tampered(tmp_path / "design.npz", tmp_path / "old.npz",
+              lambda m: m.update({"__dataclass__": "cltr.state_feedback.HinfStateFeedback"}))
+    loaded = cltr.load_design(tmp_path / "old.npz")
+    assert type(loaded) is cltr.HinfStateFeedbackDesign
+    assert loaded.gamma == design.gamma

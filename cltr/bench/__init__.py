@@ -26,7 +26,7 @@ What is timed:
 4. :func:`cltr.norms.hinf_norm` against slycot's AB13DD and a 10⁴-point grid, on four
    systems and on seeded random lightly damped systems of order 4 … 64.
 5. The whole book: ``pytest`` and a cold ``jupyter-book build``.
-6. :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete` against the bilinear route.
+6. :func:`cltr.discrete_state_feedback.discrete_hinf_state_feedback` against the bilinear route.
 """
 
 from __future__ import annotations
@@ -51,7 +51,7 @@ import numpy as np
 import scipy
 import scipy.linalg as sla
 
-from cltr.discrete_state_feedback import hinf_state_feedback_discrete
+from cltr.discrete_state_feedback import discrete_hinf_state_feedback
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import hinf_dgkf
 from cltr.lti import singular_values
@@ -438,7 +438,7 @@ def discrete_routes(sizes: Sequence[int], repeats: int) -> list[dict]:
     rows = []
     for name, (Pz, alpha) in problems.items():
         row: dict[str, object] = {"problem": name, "states": Pz.n}
-        for route, method, plant in (("direct", hinf_state_feedback_discrete, Pz),
+        for route, method, plant in (("direct", discrete_hinf_state_feedback, Pz),
                                      ("bilinear", hinf_state_feedback, bilinear_image(Pz, alpha))):
             timing, design = timed(lambda m=method, p=plant: m(p, tol=GAMMA_TOL), repeats)
             row[route] = {"timing": timing, **route_summary(design)}

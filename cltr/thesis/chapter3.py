@@ -17,10 +17,10 @@ from numpy.typing import NDArray
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.comparison import compare_systems
 from cltr.discrete import (
+    discrete_hinf_cltr,
     discrete_kalman_equality,
     discrete_lqg_ltr,
     discrete_lqr,
-    hinf_cltr_discrete,
     simplified_siso_ltr,
 )
 from cltr.lti import frequency_response, loop_sensitivities, singular_values
@@ -28,7 +28,7 @@ from cltr.norms import hinf_norm
 from cltr.thesis.figure_data import FigureData, floats
 from cltr.thesis.plants import TWO_BY_TWO_H, hydraulic_actuator, two_by_two_example
 
-__all__ = ["FIGURES", "bilinear_properties", "discrete_hinf_cltr", "discrete_lqg_ltr_figure",
+__all__ = ["FIGURES", "bilinear_properties", "discrete_hinf_cltr_figure", "discrete_lqg_ltr_figure",
            "simplified_siso"]
 
 #: Sampling period of the chapter-3 illustrations (s).
@@ -114,11 +114,11 @@ def bilinear_properties() -> FigureData:
 T_HYDRAULIC = 0.01
 
 
-def discrete_hinf_cltr() -> FigureData:
+def discrete_hinf_cltr_figure() -> FigureData:
     """Section 3.6.2: H∞/CLTR of the sampled hydraulic actuator through the w-plane."""
     Gz = ct.c2d(hydraulic_actuator(), T_HYDRAULIC)
     ws, wt = ct.tf([5.0], [1.0, 0.001]), ct.tf([9.5, 95.0], [1.0, 300.0])
-    design = hinf_cltr_discrete(Gz, ws=ws, wt=wt, gamma=0.5, balance=False)
+    design = discrete_hinf_cltr(Gz, ws=ws, wt=wt, gamma=0.5, balance=False)
     w = np.logspace(-3, np.log10(0.999 * np.pi / T_HYDRAULIC), 241)
     S, T = loop_sensitivities(Gz, design.controller)
     return FigureData(
@@ -140,5 +140,5 @@ FIGURES: dict[str, Callable[[], FigureData]] = {
     "ch3_discrete_lqg_ltr": discrete_lqg_ltr_figure,
     "ch3_simplified_siso": simplified_siso,
     "ch3_bilinear": bilinear_properties,
-    "ch3_discrete_hinf_cltr": discrete_hinf_cltr,
+    "ch3_discrete_hinf_cltr": discrete_hinf_cltr_figure,
 }

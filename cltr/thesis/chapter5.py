@@ -6,7 +6,7 @@ Two ways to an H∞ state-feedback gain for a discrete plant P(z):
   α = T/2 (:func:`cltr.bilinear.z_to_w`), solve the continuous one-Riccati
   problem there (:func:`cltr.state_feedback.hinf_state_feedback`);
 - **direct** (the thesis's recommendation for future work):
-  :func:`cltr.discrete_state_feedback.hinf_state_feedback_discrete` on P(z).
+  :func:`cltr.discrete_state_feedback.discrete_hinf_state_feedback` on P(z).
 
 The bilinear map preserves ‖·‖∞ but not "state feedback": a static gain on the
 w-plane state is a dynamic-free but *different* law in z (the w-plane state
@@ -21,7 +21,7 @@ from collections.abc import Callable
 import numpy as np
 
 from cltr.bilinear import w_to_z, z_to_w
-from cltr.discrete_state_feedback import hinf_state_feedback_discrete
+from cltr.discrete_state_feedback import discrete_hinf_state_feedback
 from cltr.generalized import GeneralizedPlant
 from cltr.state_feedback import hinf_state_feedback
 from cltr.thesis.discrete_hydraulic import DISCRETE_HYDRAULIC_PERIOD, text_weights_w_plane_plant
@@ -62,7 +62,7 @@ def route_summary(design: object) -> dict[str, float]:
 
 
 def _route_rows(Pz: GeneralizedPlant, alpha: float) -> dict[str, dict[str, float]]:
-    return {"direct": route_summary(hinf_state_feedback_discrete(Pz, tol=GAMMA_TOL,
+    return {"direct": route_summary(discrete_hinf_state_feedback(Pz, tol=GAMMA_TOL,
                                                                  balance=False)),
             "bilinear": route_summary(hinf_state_feedback(bilinear_image(Pz, alpha),
                                                           tol=GAMMA_TOL, balance=False))}

@@ -3,7 +3,7 @@
 The plant is the ZOH of G_o(s) = 9000/(s³ + 30s² + 700s + 1000) at
 T = 0.01 s, the period of the toolbox demo ``actdemo.m`` that section 4.4
 follows (the thesis does not print it), in controller-canonical form. The design is
-:func:`cltr.discrete.hinf_cltr_discrete`: w-plane plant (α = T/2) and, as
+:func:`cltr.discrete.discrete_hinf_cltr`: w-plane plant (α = T/2) and, as
 Table 4.4 shows (:func:`w_plane_plant`), the demo's weights
 W₁ = 1.5(1 + s/30)²/(0.01(1 + s)²) and W₃ = (1 + s/10)/(3.16(1 + s/300)) as
 w-plane weights — not those of section 4.3 that the text names — H∞/CLTR at its
@@ -20,7 +20,7 @@ import numpy as np
 
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.comparison import compare_systems
-from cltr.discrete import DiscreteHinfCLTR, hinf_cltr_discrete
+from cltr.discrete import DiscreteHinfCLTRDesign, discrete_hinf_cltr
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.lti import frequency_response, loop_sensitivities, singular_values
 from cltr.norms import hinf_norm
@@ -104,7 +104,7 @@ def text_weights_w_plane_plant() -> GeneralizedPlant:
 
 
 @cache
-def discrete_hydraulic_design() -> DiscreteHinfCLTR:
+def discrete_hydraulic_design() -> DiscreteHinfCLTRDesign:
     """The section-4.4 design on Table 4.4's weights at its recorded w-plane level.
 
     The level is 1 % above the optimum that
@@ -113,7 +113,7 @@ def discrete_hydraulic_design() -> DiscreteHinfCLTR:
     γ search happened to stop.
     """
     W1, W3 = toolbox_actuator_weights()
-    return hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W3,
+    return discrete_hinf_cltr(discrete_hydraulic_actuator(), ws=W1, wt=W3,
                               gamma=design_level("discrete_hydraulic_cltr"), balance=False)
 
 
@@ -125,7 +125,7 @@ def optimum_bracket() -> np.ndarray:
     the ε-regularized state-feedback family of (2.6.2-1), ε ≥ 10⁻¹².
     """
     W1, W3 = toolbox_actuator_weights()
-    return proved_bracket(hinf_cltr_discrete(discrete_hydraulic_actuator(), ws=W1, wt=W3,
+    return proved_bracket(discrete_hinf_cltr(discrete_hydraulic_actuator(), ws=W1, wt=W3,
                                              tol=GAMMA_TOL, balance=False).w_plane)
 
 

@@ -21,7 +21,7 @@ import control as ct
 import numpy as np
 from scipy.optimize import minimize_scalar
 
-from cltr.discrete import DiscreteLQGLTR, discrete_lqg_ltr, discrete_lqr
+from cltr.discrete import DiscreteLQGLTRDesign, discrete_lqg_ltr, discrete_lqr
 from cltr.discrete import multiplicative_uncertainty_bound as bound_over
 from cltr.extrema import (
     largest_loop_gap,
@@ -63,7 +63,7 @@ def discrete_mass_spring(k: float = 1.5, b: float = 0.25) -> ct.StateSpace:
 
 
 @cache
-def discrete_mass_spring_design(q: float = DISCRETE_MASS_SPRING_Q) -> DiscreteLQGLTR:
+def discrete_mass_spring_design(q: float = DISCRETE_MASS_SPRING_Q) -> DiscreteLQGLTRDesign:
     """The discrete LQG/LTR design of section 4.2.2 (negligible processing time)."""
     return discrete_lqg_ltr(discrete_mass_spring(), printed(SOURCE, "H").values[None, :],
                             MASS_SPRING_RHO, q=q)
