@@ -56,6 +56,7 @@ from cltr.discrete import (
     DiscreteLQGLTRDesign,
     SimplifiedSISOLTRDesign,
     discrete_hinf_cltr,
+    discrete_kalman_equality,
     discrete_lqg_ltr,
     discrete_lqr,
     multiplicative_uncertainty_bound,
@@ -85,10 +86,18 @@ from cltr.errors import (
     UndecidedGammaError,
     UnstableSystemError,
 )
+from cltr.extrema import (
+    largest_loop_gap,
+    margin_function,
+    refined_extremum,
+    robust_stability_margin,
+    threshold_crossings,
+)
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import HinfDesign, hinf_dgkf
 from cltr.lti import (
     InternalStability,
+    balanced_frequency_response,
     bandwidth,
     crossing_frequencies,
     frequency_grid,
@@ -96,6 +105,7 @@ from cltr.lti import (
     internal_stability,
     is_stable,
     loop_sensitivities,
+    loop_sensitivity_responses,
     named_controller,
     singular_values,
 )
@@ -123,14 +133,26 @@ from cltr.observers import (
     recovery_error_response,
     state_feedback_loop,
 )
-from cltr.realization import minimal_realization
-from cltr.recovery import HinfCLTRDesign, hinf_cltr
+from cltr.realization import balance_states, balanced, minimal_realization
+from cltr.recovery import (
+    HinfCLTRDesign,
+    hinf_cltr,
+    observer_compensator,
+    reached_level,
+    recovery_error_system,
+)
 from cltr.renames import renamed_attribute
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
 from cltr.sampled_data import SampledDataGain, prewarped_weight, sampled_data_gain
 from cltr.shaping import IntegralAction, integral_action
-from cltr.state_feedback import HinfStateFeedbackDesign, hinf_state_feedback
+from cltr.state_feedback import (
+    HinfStateFeedbackDesign,
+    hinf_state_feedback,
+    solve_at,
+    zhou_khargonekar_data,
+)
 from cltr.storage import load_design, save_design
+from cltr.validation import as_positive, as_statespace
 
 __version__ = "0.1.0"
 
@@ -179,7 +201,12 @@ __all__ = [
     "UndecidedGammaError",
     "UnstableSystemError",
     "appendix_a_observer",
+    "as_positive",
+    "as_statespace",
     "augment",
+    "balance_states",
+    "balanced",
+    "balanced_frequency_response",
     "bandwidth",
     "compare_systems",
     "crossing_frequencies",
@@ -189,6 +216,7 @@ __all__ = [
     "discrete_hinf_cltr",
     "discrete_hinf_cltr_direct",
     "discrete_hinf_state_feedback",
+    "discrete_kalman_equality",
     "discrete_lqg_ltr",
     "discrete_lqr",
     "frequency_grid",
@@ -203,12 +231,15 @@ __all__ = [
     "is_stable",
     "kalman_bucy_filter",
     "kalman_equality",
+    "largest_loop_gap",
     "linf_norm",
     "load_design",
     "loop_sensitivities",
+    "loop_sensitivity_responses",
     "lqg_compensator",
     "lqg_ltr",
     "lqr_loop_shaping",
+    "margin_function",
     "minimal_order_observer",
     "minimal_order_recovery_gain",
     "minimal_realization",
@@ -216,18 +247,26 @@ __all__ = [
     "mixed_sensitivity",
     "multiplicative_uncertainty_bound",
     "named_controller",
+    "observer_compensator",
     "prewarped_weight",
+    "reached_level",
     "recovery_error",
     "recovery_error_response",
+    "recovery_error_system",
+    "refined_extremum",
+    "robust_stability_margin",
     "sampled_data_gain",
     "save_design",
     "simplified_siso_ltr",
     "singular_values",
+    "solve_at",
     "solve_care",
     "solve_dare",
     "state_feedback_loop",
+    "threshold_crossings",
     "w_to_z",
     "z_to_w",
+    "zhou_khargonekar_data",
     "zoh_family",
 ]
 

@@ -66,3 +66,16 @@ def test_the_layout_test_catches_an_offending_import(tmp_path: Path) -> None:
     module.write_text("def f():\n    from cltr.thesis.plants import hydraulic_actuator\n"
                       "    from cltr import thesis\n")
     assert [reaches_reproduction(m, n) for m, n in imports_of(module)] == [True, True]
+
+
+@pytest.mark.parametrize("path", REPRODUCTION, ids=lambda p: p.name)
+def test_reproduction_uses_only_names_cltr_exports(path: Path) -> None:
+    """Issue 28: one public line. What the reproduction imports from the library is in
+    ``cltr.__all__``, the surface a user is promised (it had imported 17 names beyond it)."""
+    import cltr
+
+    beyond = [f"{module}.{name}" for module, names in imports_of(path)
+              if module.startswith("cltr") and not reaches_reproduction(module, names)
+              for name in names if name not in cltr.__all__ and name != "thesis"]
+    assert not beyond, (f"cltr/thesis/{path.name} imports {beyond}, which cltr.__all__ does "
+                        "not export")
