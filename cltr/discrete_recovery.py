@@ -204,8 +204,13 @@ def discrete_hinf_cltr_direct(P: GeneralizedPlant, gamma: float | None = None, *
     estimator
         ``"predictor"`` (recovers T_cs exactly for a stable plant) or
         ``"current"`` (uses y[k] in u[k]; recovers the full-information loop).
-    tol, balance, display
-        As for :func:`cltr.discrete_state_feedback.discrete_hinf_state_feedback`.
+    tol
+        Relative tolerance of the γ search.
+    balance
+        Solve in balanced units (default); as for
+        :func:`cltr.discrete_state_feedback.discrete_hinf_state_feedback`.
+    display
+        Print each γ tested, as it is tested.
     origin_shift
         The λ < 0 to which eigenvalues of A − B₁D₂₁⁻¹C₂ at z = 1 are moved, as
         z = e^{λT}, in the design model.

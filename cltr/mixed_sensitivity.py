@@ -64,9 +64,12 @@ def mixed_sensitivity(G: SystemLike, ws: object, wks: object = None, wt: object 
     gamma
         The level γ (the state-feedback level for ``"cltr"``); ``None`` searches
         the optimum to ``tol``.
-    tol, balance, display
-        As for the synthesis: relative tolerance of the γ search, solving in
-        balanced units, printing each γ tested.
+    tol
+        Relative tolerance of the γ search.
+    balance
+        Solve in balanced units (default), as the synthesis does.
+    display
+        Print each γ tested, as it is tested.
     **options
         Passed to the synthesis: ``origin_shift``, ``observer_margin`` and
         ``eps_choice`` for ``"cltr"``, ``alpha`` for a discrete plant.
