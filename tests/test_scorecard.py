@@ -259,3 +259,12 @@ def test_appendix_b_compensator_is_the_printed_h_infinity_cltr_design():
 def test_the_entries_not_yet_tried_hard_say_what_was_tried(entry_id, words):
     entry = next(e for e in load_scorecard() if e.id == entry_id)
     assert words in f"{entry.measured} {entry.reason}", entry_id
+
+
+def test_the_compact_table_cuts_no_clause():
+    """Issue 28: scorecard cells ended in "…"; each row now holds its first clause whole."""
+    entries = load_scorecard()
+    table = markdown_table(entries)
+    assert "…" not in table
+    for entry in entries:
+        assert (entry.measured or entry.reason).split("; ")[0] in table

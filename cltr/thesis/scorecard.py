@@ -315,10 +315,13 @@ def verify(entries: list[ScorecardEntry]) -> dict[str, bool]:
 
 
 def _short(entry: ScorecardEntry) -> str:
-    """The entry's measurement, cut to its first clause for a compact row."""
+    """The entry's measurement, its first clause whole, for a compact row.
+
+    (It was cut at 110 characters with "…", which hid the part a reader needed; the
+    book's tables wrap their cells.)
+    """
     text = entry.measured or entry.reason
-    first = text.split("; ")[0]
-    return first if len(first) <= 110 else first[:107].rstrip() + "…"
+    return text.split("; ")[0]
 
 
 def markdown_table(entries: list[ScorecardEntry]) -> str:
