@@ -133,3 +133,34 @@ def test_the_scorecard_table_has_one_row_per_item(server, browser):
         "t.tHead.textContent.includes('status')); "
         "return t ? t.querySelectorAll('tbody > tr').length : -1;")
     assert rows == len(load_scorecard())
+
+
+#: What a reader cannot see: the page wider than the window, a cell output or code block
+#: whose text runs past its box, or a table wider than the article.
+HIDDEN = """
+const article = document.querySelector('.bd-article') || document.body;
+const width = article.getBoundingClientRect().width;
+const clipped = [...document.querySelectorAll('div.cell_output pre, div.output pre')]
+  .filter(p => p.scrollWidth > p.clientWidth + 1).map(p => p.innerText.slice(0, 60));
+const tables = [...article.querySelectorAll('table')]
+  .filter(t => t.getBoundingClientRect().width > width + 1)
+  .map(t => (t.tHead ? t.tHead.innerText : t.innerText).slice(0, 60));
+return {page: document.documentElement.scrollWidth - window.innerWidth, clipped, tables};
+"""
+
+
+@pytest.mark.parametrize("width", [1280, 800])
+def test_no_output_is_clipped_and_nothing_overflows(server, browser, width):
+    """Issue 28: display traces, summaries and warnings were clipped; tables overflowed."""
+    browser.set_window_size(width, 1000)
+    failures = {}
+    try:
+        for page in PAGES:
+            browser.get(server + page)
+            browser.execute_async_script(INSPECT)
+            found = browser.execute_script(HIDDEN)
+            if found["page"] > 1 or found["clipped"] or found["tables"]:
+                failures[page] = found
+    finally:
+        browser.set_window_size(1280, 1600)
+    assert failures == {}
