@@ -306,6 +306,11 @@ class DiscreteLQGLTRDesign(DesignReport):
     lqr: LQRDesign
     warnings: tuple[str, ...] = ()
 
+    @property
+    def state_feedback(self) -> LQRDesign:
+        """The design behind K_c, ``lqr``, under the name every two-step design uses for it."""
+        return self.lqr
+
 
 def discrete_lqg_ltr(Gz: SystemLike, H: ArrayLike, rho: float, *, q: float | None = None,
                      delay: bool = False, side: Side = "input",

@@ -332,6 +332,16 @@ class LQGLTRDesign(DesignReport):
     q: float
     warnings: tuple[str, ...] = ()
 
+    @property
+    def state_feedback(self) -> LQRDesign:
+        """The design behind K_c, ``lqr``, under the name every two-step design uses for it."""
+        return self.lqr
+
+    @property
+    def observer_gain_design(self) -> KalmanBucyFilter:
+        """The design behind K_f, ``kbf``, under the name every two-step design uses for it."""
+        return self.kbf
+
 
 def check_side(side: object) -> Side:
     """Return ``side`` if it is ``"input"`` or ``"output"``, else raise ParameterError."""

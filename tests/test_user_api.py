@@ -69,11 +69,16 @@ HINF = {"gamma", "gamma_lower", "closed_loop", "closed_loop_norm", "controller",
 RECOVERY = {"Kc", "Kf", "controller", "target_or_state_feedback_loop", "recovery",
             "recovery_error", "closed_loop", "closed_loop_norm", "warnings"}
 SHARED = {
-    "LQGLTRDesign": RECOVERY | {"relative_recovery_error", "side", "plant"},
-    "DiscreteLQGLTRDesign": RECOVERY | {"relative_recovery_error", "side", "plant"},
-    "HinfCLTRDesign": HINF | RECOVERY | {"state_feedback"},
+    # Issue 28: the step-1 design is `state_feedback` on every two-step design, and the
+    # design behind K_f `observer_gain_design` where there is one.
+    "LQGLTRDesign": RECOVERY | {"relative_recovery_error", "side", "plant", "state_feedback",
+                                "observer_gain_design"},
+    "DiscreteLQGLTRDesign": RECOVERY | {"relative_recovery_error", "side", "plant",
+                                        "state_feedback"},
+    "HinfCLTRDesign": HINF | RECOVERY | {"state_feedback", "observer_gain_design"},
     "DiscreteHinfCLTRDesign": HINF | {"recovery", "recovery_error", "state_feedback"},
-    "DiscreteHinfCLTRDirectDesign": HINF | RECOVERY | {"state_feedback", "estimator"},
+    "DiscreteHinfCLTRDirectDesign": HINF | RECOVERY | {"state_feedback", "observer_gain_design",
+                                                       "estimator"},
     "HinfDesign": HINF,
     "HinfStateFeedbackDesign": HINF | {"Kc"},
     "DiscreteHinfStateFeedbackDesign": HINF | {"Kc"},
