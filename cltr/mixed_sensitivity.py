@@ -20,6 +20,8 @@ The controller returned is used as u = K e, e = r − y: its inputs are named
 
 from __future__ import annotations
 
+import inspect
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Literal
 
@@ -36,10 +38,10 @@ __all__ = ["mixed_sensitivity"]
 Method = Literal["cltr", "dgkf"]
 
 
-#: The options ``mixed_sensitivity`` passes to :func:`cltr.recovery.hinf_cltr`.
-CONTINUOUS_OPTIONS = ("origin_shift", "observer_margin", "eps_choice")
-#: The options it passes to :func:`cltr.discrete.discrete_hinf_cltr`.
-DISCRETE_OPTIONS = ("alpha", "origin_shift", "observer_margin")
+def _options_of(synthesis: Callable[..., object], passed: tuple[str, ...]) -> tuple[str, ...]:
+    """The keyword options of ``synthesis`` that ``mixed_sensitivity`` does not set itself."""
+    return tuple(name for name, parameter in inspect.signature(synthesis).parameters.items()
+                 if parameter.kind is parameter.KEYWORD_ONLY and name not in passed)
 
 
 def mixed_sensitivity(G: SystemLike, ws: object, wks: object = None, wt: object = None, *,
@@ -99,8 +101,11 @@ def mixed_sensitivity(G: SystemLike, ws: object, wks: object = None, wt: object 
     if method not in ("cltr", "dgkf"):
         raise ParameterError(f"method must be 'cltr' or 'dgkf', got {method!r}")
     plant = as_statespace(G, name="G")
-    accepted = (DISCRETE_OPTIONS if domain_of(plant) == "discrete"
-                else CONTINUOUS_OPTIONS if method == "cltr" else ())
+    accepted = (_options_of(discrete_hinf_cltr, ("ws", "wks", "wt", "gamma", "tol", "balance",
+                                                 "display"))
+                if domain_of(plant) == "discrete"
+                else _options_of(hinf_cltr, ("tol", "balance", "display")) if method == "cltr"
+                else ())
     unknown = sorted(set(options) - set(accepted))
     if unknown:
         raise ParameterError(

@@ -648,14 +648,14 @@ def hinf_state_feedback(P: GeneralizedPlant, gamma: float | None = None, *, tol:
     # ε = 0 equation then has no stabilizing solution at any γ, and only the εQ term
     # (Q > 0) makes the regularized one regular.
     singular = _rank(np.linalg.svd(P.D12, compute_uv=False)) < P.nu
-    regularized = singular or bool(P.axis_zero_findings(measured=False))
+    findings = P.axis_zero_findings(measured=False)     # [] for a singular D12
+    regularized = singular or bool(findings)
     # Solved in balanced units (states, u, and one factor each for z and w), the gain
     # mapped back, so that the result does not depend on units or realization.
     levels = _StateFeedbackLevels(P, weight, balance, eps_choice, limit_decides=not regularized)
     try:
         search = synthesize(levels.level_tests(lower, regularized), gamma, tol, display)
     except (InfeasibleGammaError, UndecidedGammaError) as exc:
-        findings = P.axis_zero_findings(measured=False)
         if not findings:
             raise
         note = f" (a likely cause: {'; '.join(findings)})"
