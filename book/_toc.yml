@@ -65,6 +65,7 @@ parts:
       - file: api/hinf_synthesis
       - file: api/hinf_cltr
       - file: api/discrete_time
+      - file: api/loop_shaping_after_the_thesis
       - file: api/checks_errors_and_renames
       - file: api/plots
       - file: api/benchmarks

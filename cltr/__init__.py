@@ -95,6 +95,7 @@ from cltr.extrema import (
 )
 from cltr.generalized import GeneralizedPlant, augment
 from cltr.hinf import HinfDesign, hinf_dgkf
+from cltr.loop_shaping import NcfLoopShapingDesign, NcfMargin, ncf_loop_shaping, ncf_margin
 from cltr.lti import (
     InternalStability,
     balanced_frequency_response,
@@ -183,6 +184,8 @@ __all__ = [
     "LQGLTRDesign",
     "LQRDesign",
     "LuenbergerObserver",
+    "NcfLoopShapingDesign",
+    "NcfMargin",
     "NonFiniteError",
     "NonMinimumPhaseWarning",
     "ParameterError",
@@ -247,6 +250,8 @@ __all__ = [
     "mixed_sensitivity",
     "multiplicative_uncertainty_bound",
     "named_controller",
+    "ncf_loop_shaping",
+    "ncf_margin",
     "observer_compensator",
     "prewarped_weight",
     "reached_level",

@@ -56,6 +56,7 @@ def designs() -> dict[str, DesignReport]:
             cltr.augment(Gz, ws=ct.c2d(WS, T_SAMPLE, "tustin"), wks=0.1)),
         "SimplifiedSISOLTRDesign": cltr.simplified_siso_ltr(
             ct.tf([1.0, -0.5], [1.0, -1.5, 0.56], 1.0), [0.2]),
+        "NcfLoopShapingDesign": cltr.ncf_loop_shaping(G, ct.tf([1.0, 1.0], [1.0, 0.0])),
     }
 
 
@@ -83,6 +84,7 @@ SHARED = {
     "HinfStateFeedbackDesign": HINF | {"Kc"},
     "DiscreteHinfStateFeedbackDesign": HINF | {"Kc"},
     "SimplifiedSISOLTRDesign": {"controller", "closed_loop", "warnings"},
+    "NcfLoopShapingDesign": HINF | {"plant", "gamma_min", "margin"},
 }
 KINDS = {"gamma": float, "gamma_lower": float, "closed_loop_norm": float, "recovery_error": float,
          "relative_recovery_error": float, "recovery": str, "warnings": tuple,
