@@ -142,6 +142,7 @@ from cltr.recovery import (
     reached_level,
     recovery_error_system,
 )
+from cltr.reduction import ControllerReduction, hankel_singular_values, reduce_controller
 from cltr.renames import renamed_attribute
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
 from cltr.sampled_data import SampledDataGain, prewarped_weight, sampled_data_gain
@@ -162,6 +163,7 @@ __all__ = [
     "ArgumentTypeError",
     "CLTRError",
     "CLTRWarning",
+    "ControllerReduction",
     "ConvergenceError",
     "DelayedLoopShapingDesign",
     "DesignFileError",
@@ -225,6 +227,7 @@ __all__ = [
     "frequency_grid",
     "frequency_response",
     "full_order_observer",
+    "hankel_singular_values",
     "hinf_cltr",
     "hinf_dgkf",
     "hinf_norm",
@@ -258,6 +261,7 @@ __all__ = [
     "recovery_error",
     "recovery_error_response",
     "recovery_error_system",
+    "reduce_controller",
     "refined_extremum",
     "robust_stability_margin",
     "sampled_data_gain",

@@ -54,7 +54,7 @@ from cltr.errors import (
 from cltr.lti import internal_stability, named_controller
 from cltr.norms import hinf_norm
 from cltr.report import DesignReport
-from cltr.riccati import RiccatiSolution, certified_stable, solve_care
+from cltr.riccati import RiccatiSolution, certified_stable, psd_sqrt, solve_care
 from cltr.validation import (
     SystemLike,
     as_real,
@@ -232,11 +232,6 @@ def _coprime_riccati(Gs: ct.StateSpace) -> tuple[RiccatiSolution, RiccatiSolutio
     return X, Z
 
 
-def _psd_root(M: NDArray) -> NDArray:
-    values, vectors = np.linalg.eigh((M + M.T) / 2)
-    return (vectors * np.sqrt(np.clip(values, 0.0, None))) @ vectors.T
-
-
 def optimal_level(X: RiccatiSolution, Z: RiccatiSolution) -> tuple[float, float, float]:
     """γ_min = (1 + ρ(XZ))^½ and its bracket from the forward errors of X and Z.
 
@@ -250,7 +245,7 @@ def optimal_level(X: RiccatiSolution, Z: RiccatiSolution) -> tuple[float, float,
     tuple of float
         (γ_min, lower end, upper end).
     """
-    root_x, root_z = _psd_root(X.X), _psd_root(Z.X)
+    root_x, root_z = psd_sqrt(X.X), psd_sqrt(Z.X)
     s = float(np.linalg.norm(root_x @ root_z, 2))
     error_x, error_z = 2.0 * X.forward_error, 2.0 * Z.forward_error
     slack = (np.sqrt(error_x * (np.linalg.norm(Z.X, 2) + error_z))

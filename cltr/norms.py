@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 from cltr.bilinear import z_to_w
 from cltr.errors import ConvergenceError, UnstableSystemError
 from cltr.lti import is_stable
-from cltr.realization import balance_states
+from cltr.realization import balance_states, split_modes
 from cltr.validation import (
     SystemLike,
     as_statespace,
@@ -160,11 +160,8 @@ def _without_boundary_modes(system: ct.StateSpace, domain: str) -> ct.StateSpace
         return bool(_boundary_distance(np.array([real + 1j * imag]), domain)[0]
                     <= BOUNDARY_TOLERANCE)
 
-    schur, Z, count = sla.schur(system.A, output="real", sort=on_boundary)
-    B, C = Z.T @ system.B, system.C @ Z
-    A11, A12, A22 = schur[:count, :count], schur[:count, count:], schur[count:, count:]
-    X = sla.solve_sylvester(A11, -A22, -A12)
-    B_b, C_b = B[:count] - X @ B[count:], C[:, :count]
+    boundary, rest = split_modes(system, on_boundary)
+    A11, B_b, C_b, count = boundary.A, boundary.B, boundary.C, boundary.nstates
     scale = max(np.linalg.norm(system.C, 2) * np.linalg.norm(system.B, 2), np.finfo(float).tiny)
     markov, power = [], np.eye(count)
     for _ in range(count):
@@ -172,7 +169,7 @@ def _without_boundary_modes(system: ct.StateSpace, domain: str) -> ct.StateSpace
         power = power @ A11
     if max(markov) > CANCELLATION_RTOL * scale:
         return None
-    return ct.ss(A22, B[count:], C_b @ X + C[:, count:], system.D, system.dt)
+    return rest
 
 
 def difference_norm(first: ct.StateSpace, second: ct.StateSpace) -> float:

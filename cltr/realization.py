@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import control as ct
 import numpy as np
+import scipy.linalg as sla
 from numpy.typing import NDArray
 
 from cltr.validation import SystemLike, as_statespace, is_numerically_singular
 
-__all__ = ["balance_states", "balanced", "balancing_factors", "minimal_realization"]
+__all__ = ["balance_states", "balanced", "balancing_factors", "minimal_realization", "split_modes"]
 
 
 def balancing_factors(A: NDArray, B: NDArray, C: NDArray, sweeps: int = 60) -> NDArray:
@@ -213,3 +216,28 @@ def _reachable_basis(A: NDArray, B: NDArray, rtol: float, scale: float) -> NDArr
         basis = np.hstack([basis, new])
         block = A @ new
     return basis
+
+
+def split_modes(system: ct.StateSpace, selected: Callable[[float, float], bool]
+                ) -> tuple[ct.StateSpace, ct.StateSpace]:
+    """``system`` = first + second, the poles ``selected`` (by real and imaginary part) in first.
+
+    An ordered real Schur form puts the selected modes first and a Sylvester
+    equation A₁₁X − XA₂₂ + A₁₂ = 0 decouples them from the rest (the additive,
+    or modal, decomposition). ``first`` has no direct term; ``second`` keeps D.
+    Fails (scipy's LinAlgError) only where a selected and an unselected pole coincide.
+
+    Examples
+    --------
+    >>> G = ct.ss(ct.tf([1.0], [1.0, -1.0]) + ct.tf([2.0], [1.0, 1.0]))
+    >>> unstable, stable = split_modes(G, lambda real, imag: real >= 0)
+    >>> unstable.poles().round(6), round(float(stable.dcgain()), 6)
+    (array([1.+0.j]), 2.0)
+    """
+    schur, Z, count = sla.schur(system.A, output="real", sort=selected)
+    B, C = Z.T @ system.B, system.C @ Z
+    A11, A12, A22 = schur[:count, :count], schur[:count, count:], schur[count:, count:]
+    X = sla.solve_sylvester(A11, -A22, -A12)
+    first = ct.ss(A11, B[:count] - X @ B[count:], C[:, :count],
+                  np.zeros_like(system.D), system.dt)
+    return first, ct.ss(A22, B[count:], C[:, :count] @ X + C[:, count:], system.D, system.dt)

@@ -40,7 +40,7 @@ from cltr.realization import balancing_factors
 from cltr.validation import Domain, as_matrix, is_numerically_singular, unstable_region
 
 __all__ = ["HamiltonianSpectrum", "RiccatiSolution", "Screening", "certified_stable",
-           "definiteness", "hamiltonian_spectrum", "screen_care",
+           "definiteness", "hamiltonian_spectrum", "psd_sqrt", "screen_care",
            "solve_care", "solve_dare", "stability_margins"]
 
 Definiteness = Literal["positive definite", "positive semidefinite", "negative semidefinite",
@@ -228,6 +228,19 @@ class RiccatiSolution:
     definiteness: Definiteness
     min_eigenvalue: float
     domain: Domain
+
+
+def psd_sqrt(M: NDArray) -> NDArray:
+    """The symmetric square root of M's positive semidefinite part (negative eigenvalues → 0).
+
+    Examples
+    --------
+    >>> psd_sqrt(np.array([[4.0, 0.0], [0.0, -1e-18]]))
+    array([[2., 0.],
+           [0., 0.]])
+    """
+    values, vectors = np.linalg.eigh((M + M.T) / 2)
+    return vectors @ np.diag(np.sqrt(np.clip(values, 0.0, None))) @ vectors.T
 
 
 def definiteness(X: ArrayLike, rtol: float = 1e-10, absolute: float = 0.0) -> Definiteness:

@@ -52,6 +52,7 @@ from cltr.report import DesignReport
 from cltr.riccati import (
     RiccatiSolution,
     Screening,
+    psd_sqrt,
     screen_care,
     solve_care,
 )
@@ -164,11 +165,6 @@ class HinfStateFeedbackDesign(DesignReport):
         return state_feedback_controller(self.Kc)
 
 
-def _psd_sqrt(M: NDArray) -> NDArray:
-    values, vectors = np.linalg.eigh((M + M.T) / 2)
-    return vectors @ np.diag(np.sqrt(np.clip(values, 0.0, None))) @ vectors.T
-
-
 def _rank(singular_values: NDArray) -> int:
     """The rank of D₁₂ that section 2.6.2's factorization D₁₂ = UΣ₂ uses."""
     largest = singular_values[0] if singular_values.size else 0.0
@@ -208,11 +204,11 @@ def zhou_khargonekar_data(P: GeneralizedPlant, gamma: float) -> ZhouKhargonekarD
         Xi = Sigma2.T @ gram_inv @ np.linalg.inv(U.T @ R @ U) @ gram_inv @ Sigma2
     else:
         Xi = np.zeros((P.nu, P.nu))
-    root_R = _psd_sqrt(R)
+    root_R = psd_sqrt(R)
     return ZhouKhargonekarData(
         U=U, Sigma2=Sigma2, Phi=Phi, Xi=Xi, R=R,
         A_H=P.A + P.B1 @ N @ D11.T @ P.C1, B_H=P.B2 + P.B1 @ N @ D11.T @ D12,
-        C_H=root_R @ P.C1, D_H=P.B1 @ _psd_sqrt(N), E_H=root_R @ D12)
+        C_H=root_R @ P.C1, D_H=P.B1 @ psd_sqrt(N), E_H=root_R @ D12)
 
 
 def riccati_matrices(P: GeneralizedPlant, data: ZhouKhargonekarData, eps: float, Q: NDArray
