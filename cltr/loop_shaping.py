@@ -66,7 +66,7 @@ from cltr.validation import (
 )
 
 __all__ = ["NcfLoopShapingDesign", "NcfMargin", "central_controller", "four_block",
-           "ncf_loop_shaping", "ncf_margin", "optimal_level"]
+           "ncf_loop_shaping", "ncf_margin", "normalized_coprime_riccati", "optimal_level"]
 
 
 class NcfMargin(NamedTuple):
@@ -219,17 +219,23 @@ def _weight(W: SystemLike | None, size: int, name: str, G: ct.StateSpace) -> ct.
     return weight
 
 
+def normalized_coprime_riccati(A: NDArray, B: NDArray, C: NDArray, D: NDArray
+                               ) -> RiccatiSolution:
+    """X of the control equation of the normalized right coprime factors of [A B; C D], verified.
+
+    The LQR of ‖y‖² + ‖u‖² with y = Cx + Du: Q = CᵀC, R = I + DᵀD, cross term CᵀD
+    (I − DS⁻¹Dᵀ = R⁻¹ gives the printed form). The filter equation's Z, of the left
+    coprime factors, is this of the dual (Aᵀ, Cᵀ, Bᵀ, Dᵀ).
+    """
+    return solve_care(A, B, C.T @ C, np.eye(B.shape[1]) + D.T @ D, C.T @ D)
+
+
 def _coprime_riccati(Gs: ct.StateSpace) -> tuple[RiccatiSolution, RiccatiSolution]:
     """X and Z of the normalized coprime factorizations of G_s (the module's equations)."""
     A, B, C, D = (np.asarray(part, dtype=float) for part in (Gs.A, Gs.B, Gs.C, Gs.D))
     require_stabilizable(A, B, names=("A of G_s", "B of G_s"))
     require_detectable(A, C, names=("A of G_s", "C of G_s"))
-    # The control equation is the LQR of ‖y‖² + ‖u‖² with y = Cx + Du, so Q = CᵀC,
-    # R = I + DᵀD, cross term CᵀD (I − D S⁻¹Dᵀ = R⁻¹ gives the printed form); the
-    # filter equation is its dual.
-    X = solve_care(A, B, C.T @ C, np.eye(B.shape[1]) + D.T @ D, C.T @ D)
-    Z = solve_care(A.T, C.T, B @ B.T, np.eye(C.shape[0]) + D @ D.T, B @ D.T)
-    return X, Z
+    return normalized_coprime_riccati(A, B, C, D), normalized_coprime_riccati(A.T, C.T, B.T, D.T)
 
 
 def optimal_level(X: RiccatiSolution, Z: RiccatiSolution) -> tuple[float, float, float]:

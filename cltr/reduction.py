@@ -1,32 +1,44 @@
-"""Controller reduction: balanced truncation of the stable part, with its bound and its truth.
+"""Controller reduction with what theory guarantees and what was measured, both exactly.
 
 An H∞/CLTR or LQG/LTR compensator has the order of the plant and its weights.
-:func:`reduce_controller` gives one of lower order and says both what theory
-guarantees and what was measured:
+:func:`reduce_controller` gives one of lower order by one of three methods:
 
-- K is split into its stable part K_s and the rest K_u (poles on or beyond the
-  stability boundary: integrators, unstable modes), by an ordered Schur form and
-  a Sylvester equation (:func:`cltr.realization.split_modes`); K_u is kept whole.
-- K_s is balanced and truncated (square-root method): with its Hankel singular
-  values σ₁ ≥ σ₂ ≥ …, the truncation to r states keeps
+- ``"balanced"``: K is split into its stable part K_s and the rest K_u (poles on or
+  beyond the stability boundary: integrators, unstable modes) by an ordered Schur
+  form and a Sylvester equation (:func:`cltr.realization.split_modes`); K_u is kept
+  whole and K_s balanced and truncated (square-root method). With K_s's Hankel
+  singular values σ₁ ≥ σ₂ ≥ …,
 
-      ‖K − K_r‖∞ ≤ 2 (σ_{r+1} + … + σ_n)              (Enns 1984; Glover 1984)
+      ‖K − K_r‖∞ ≤ 2 (σ_{r+1} + … + σ_n)            (Enns 1984; Glover 1984).
 
-  (each σ counted as often as it repeats, which only loosens the bound).
-- The true ‖K − K_r‖∞ is then computed exactly (:func:`cltr.norms.difference_norm`),
-  and, given the generalized plant, the loop K_r closes: its internal stability
-  and its exact level ‖T_zw‖∞.
+- ``"coprime"``: the normalized left coprime factors K = M̃⁻¹Ñ (always stable, so
+  an unstable K needs no split) are balanced and truncated, and K_r = M̃_r⁻¹Ñ_r;
+  the same bound holds for ‖[Ñ − Ñ_r, M̃ − M̃_r]‖∞, and K_r stabilizes the plant
+  whenever that factor error is below the loop's margin b(G, K)
+  (:func:`cltr.loop_shaping.ncf_margin`; McFarlane and Glover 1990, Vinnicombe 2001).
+- ``"weighted"``: frequency-weighted balanced truncation of K_s (Enns 1984) with
+  the loop's own weights, W_i = (I − P₂₂K)⁻¹P₂₁ before K and W_o = P₁₂(I − KP₂₂)⁻¹
+  after it, so that ‖W_o(K − K_r)W_i‖∞ is the first-order change of T_zw. It has
+  no a-priori bound; the weighted error is measured.
+
+Every bound uses certified upper ends of the Hankel singular values (from the
+Gramians' residuals). The true ‖K − K_r‖∞ is computed exactly
+(:func:`cltr.norms.difference_norm`), and, given the generalized plant, the loop
+K_r closes: its internal stability and its exact level ‖T_zw‖∞.
 
 A discrete controller is reduced in its w-plane (:func:`cltr.bilinear.z_to_w`),
-which preserves the Hankel singular values and every H∞ norm, and mapped back.
-The high-gain controllers of the thesis (gains of 10⁸–10¹⁶) are balanced by exact
-powers of two before their Gramians are formed (:func:`cltr.realization.balance_states`),
-and the reduced controller is checked against the original on a frequency grid.
+which preserves Hankel singular values, coprime factors' norms and every H∞ norm,
+and mapped back. The high-gain controllers of the thesis (gains of 10⁸–10¹⁶) are
+balanced by exact powers of two before their Gramians are formed
+(:func:`cltr.realization.balance_states`), and the round-off of the whole
+computation is measured on the same computation kept at full order.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Literal
 
 import control as ct
 import numpy as np
@@ -36,13 +48,19 @@ from numpy.typing import NDArray
 from cltr.bilinear import w_to_z, z_to_w
 from cltr.errors import DimensionError, ParameterError, UnstableSystemError
 from cltr.generalized import GeneralizedPlant
+from cltr.loop_shaping import ncf_margin, normalized_coprime_riccati
 from cltr.lti import is_stable
-from cltr.norms import BOUNDARY_TOLERANCE, difference_norm, hinf_norm
+from cltr.norms import BOUNDARY_TOLERANCE, cancelled_linf_norm, difference_norm, hinf_norm
 from cltr.realization import balance_states, split_modes
 from cltr.riccati import DATA_ERROR_UNITS, psd_sqrt
 from cltr.validation import SystemLike, as_statespace, domain_of, sample_period
 
-__all__ = ["ControllerReduction", "hankel_singular_values", "reduce_controller"]
+__all__ = ["ControllerReduction", "Method", "hankel_singular_values", "reduce_controller"]
+
+Method = Literal["balanced", "coprime", "weighted"]
+#: A reduction of one order: K_r (continuous) and the exact value of what the bound is on
+#: (None where that is ‖K − K_r‖∞ itself).
+Reducer = Callable[[int], tuple[ct.StateSpace, float | None]]
 
 
 @dataclass(frozen=True)
@@ -55,28 +73,37 @@ class ControllerReduction:
         K_r, with the original's signal names.
     original
         K.
+    method
+        ``"balanced"``, ``"coprime"`` or ``"weighted"``.
     order
-        K_r's number of states (the kept unstable part's included).
+        K_r's number of states (a kept unstable part's included).
     kept_states
-        States of K's part on or beyond the stability boundary, kept unreduced.
+        States of K's part on or beyond the stability boundary, kept unreduced
+        (``"balanced"`` and ``"weighted"``; 0 for ``"coprime"``).
     hankel_singular_values
-        Those of K's stable part, largest first (of its w-plane image for a discrete K,
-        which has the same ones).
+        Those of what is truncated (K's stable part, its coprime factors, or the
+        weighted ones), largest first; of the w-plane image for a discrete K.
     hankel_upper_ends
         Upper ends of their error bounds (from the Gramians' residuals): each exact
-        value lies below its upper end. The bound is formed from them.
+        value lies below its upper end (``"weighted"``: the values themselves).
     bound
-        The a-priori bound 2·Σ_{i>r} σᵢ on ‖K − K_r‖∞, each σᵢ taken at its upper end
-        (``hankel_upper_ends``): a bound for the exact Hankel singular values of the
-        computed stable part.
-    rounding
-        ‖K − K_n‖∞, exact, with K_n the same computation kept at full order (the
-        split, the balanced realization of the stable part, the bilinear maps of a
-        discrete K): the round-off of the computation, which the bound does not
-        cover (10⁻¹²–10⁻¹⁰ of K's size on random controllers). An error or a bound
-        near it is round-off.
+        The a-priori bound 2·Σ_{i>r} σᵢ, at the upper ends, on ``bounded_error``
+        (``None`` for ``"weighted"``, which has none).
+    bounded_error
+        The exact value of what the bound is on: ‖K − K_r‖∞ (``"balanced"``),
+        ‖[Ñ − Ñ_r, M̃ − M̃_r]‖∞ (``"coprime"``), ‖W_o(K − K_r)W_i‖∞ (``"weighted"``).
     error
-        ‖K − K_r‖∞, computed exactly: at most ``bound`` plus about ``rounding``.
+        ‖K − K_r‖∞, computed exactly (an L∞ norm where K is unstable).
+    rounding
+        ``bounded_error`` of the same computation kept at full order (the split or
+        the factors, the balancing bases, the bilinear maps): the round-off that the
+        bound, a theorem of exact arithmetic, does not cover.
+    margin
+        b(G, K) of the loop with the plant's P₂₂ (:func:`cltr.loop_shaping.ncf_margin`),
+        ``None`` without a plant.
+    stability_guaranteed
+        ``"coprime"`` with a plant: whether the factor error is below b(G, K),
+        which proves that K_r stabilizes G; ``None`` otherwise.
     closed_loop_stable
         Whether K_r stabilizes the generalized plant given (``None`` without one).
     closed_loop_norm
@@ -88,13 +115,17 @@ class ControllerReduction:
 
     controller: ct.StateSpace
     original: ct.StateSpace
+    method: str
     order: int
     kept_states: int
     hankel_singular_values: NDArray[np.float64]
     hankel_upper_ends: NDArray[np.float64]
-    bound: float
-    rounding: float
+    bound: float | None
+    bounded_error: float
     error: float
+    rounding: float
+    margin: float | None
+    stability_guaranteed: bool | None
     closed_loop_stable: bool | None
     closed_loop_norm: float | None
     original_closed_loop_norm: float | None
@@ -121,32 +152,92 @@ def _gramian(A: NDArray, M: NDArray) -> tuple[NDArray, float]:
     return G, (residual + rounding) * sensitivity
 
 
+def _square_root_truncation(system: tuple[NDArray, ...], P: NDArray, Q: NDArray,
+                            order: int | None) -> tuple[NDArray, ct.StateSpace | None]:
+    """The singular values of L_qᵀLₚ and the truncation of (A, B, C, D) to ``order`` states.
+
+    P = LₚLₚᵀ, Q = L_qL_qᵀ, L_qᵀLₚ = UΣVᵀ; with T = LₚV₁Σ₁^(−½) and W = L_qU₁Σ₁^(−½)
+    (WᵀT = I) the truncation is (WᵀAT, WᵀB, CT, D).
+    """
+    A, B, C, D = system
+    root_p, root_q = psd_sqrt(P), psd_sqrt(Q)
+    U, sigma, Vt = np.linalg.svd(root_q.T @ root_p)
+    if order is None:
+        return sigma, None
+    inverse_root = 1.0 / np.sqrt(sigma[:order])
+    T = (root_p @ Vt[:order].T) * inverse_root[None, :]
+    W = (root_q @ U[:, :order]) * inverse_root[None, :]
+    return sigma, ct.ss(W.T @ A @ T, W.T @ B, C @ T, D)
+
+
 def _balanced_truncation(K: ct.StateSpace, order: int | None
                          ) -> tuple[NDArray, NDArray, ct.StateSpace | None]:
     """Hankel singular values of a stable continuous K, their upper ends, and the truncation.
 
-    Square-root method on the power-of-two balanced realization: Gramians
-    P = LₚLₚᵀ, Q = L_qL_qᵀ, L_qᵀLₚ = UΣVᵀ; with T = LₚV₁Σ₁^(−½) and W = L_qU₁Σ₁^(−½)
-    (WᵀT = I) the truncation to ``order`` states is (WᵀAT, WᵀB, CT, D). The upper
-    ends bound the exact values: σᵢ² = λᵢ(Q^½PQ^½) moves by at most
-    ‖Q‖e_P + ‖P‖e_Q + e_Pe_Q (Weyl) for Gramian errors e (:func:`_gramian`, doubled for
-    the clipping of the roots to ≥ 0), and the SVD adds n·u·‖L_q‖‖Lₚ‖ to σᵢ.
+    Square-root method (:func:`_square_root_truncation`) on the power-of-two balanced
+    realization. The upper ends bound the exact values: σᵢ² = λᵢ(Q^½PQ^½) moves by at
+    most ‖Q‖e_P + ‖P‖e_Q + e_Pe_Q (Weyl) for Gramian errors e (:func:`_gramian`,
+    doubled for the clipping of the roots to ≥ 0), and the SVD adds n·u·‖L_q‖‖Lₚ‖
+    to σᵢ.
     """
     A, B, C = balance_states(np.asarray(K.A), np.asarray(K.B), np.asarray(K.C))
     (P, error_p), (Q, error_q) = _gramian(A, B @ B.T), _gramian(A.T, C.T @ C)
-    root_p, root_q = psd_sqrt(P), psd_sqrt(Q)
-    U, sigma, Vt = np.linalg.svd(root_q.T @ root_p)
+    sigma, truncated = _square_root_truncation((A, B, C, np.asarray(K.D)), P, Q, order)
     error_p, error_q = 2 * error_p, 2 * error_q
-    spread = (np.linalg.norm(Q, 2) * error_p + np.linalg.norm(P, 2) * error_q
-              + error_p * error_q)
-    svd = len(A) * np.finfo(float).eps * np.linalg.norm(root_q, 2) * np.linalg.norm(root_p, 2)
-    upper = np.sqrt((sigma + svd) ** 2 + spread)
-    if order is None:
-        return sigma, upper, None
-    inverse_root = 1.0 / np.sqrt(sigma[:order])
-    T = (root_p @ Vt[:order].T) * inverse_root[None, :]
-    W = (root_q @ U[:, :order]) * inverse_root[None, :]
-    return sigma, upper, ct.ss(W.T @ A @ T, W.T @ B, C @ T, K.D)
+    size_p, size_q = np.linalg.norm(P, 2), np.linalg.norm(Q, 2)
+    spread = size_q * error_p + size_p * error_q + error_p * error_q
+    svd = len(A) * np.finfo(float).eps * np.sqrt(size_p * size_q)
+    return sigma, np.sqrt((sigma + svd) ** 2 + spread), truncated
+
+
+def _weighted_truncation(K: ct.StateSpace, weights: tuple[ct.StateSpace, ct.StateSpace],
+                         order: int | None) -> tuple[NDArray, ct.StateSpace | None]:
+    """Enns's frequency-weighted balanced truncation of a stable continuous K.
+
+    P is the leading block of the controllability Gramian of K·W_i, Q that of the
+    observability Gramian of W_o·K (each solved with the weight's states).
+    """
+    A, B, C = balance_states(np.asarray(K.A), np.asarray(K.B), np.asarray(K.C))
+    n, (Wi, Wo) = A.shape[0], weights
+    Ai, Bi, Ci, Di = (np.asarray(part) for part in (Wi.A, Wi.B, Wi.C, Wi.D))
+    Ao, Bo, Co, Do = (np.asarray(part) for part in (Wo.A, Wo.B, Wo.C, Wo.D))
+    A_in = np.block([[A, B @ Ci], [np.zeros((len(Ai), n)), Ai]])
+    B_in = np.vstack([B @ Di, Bi])
+    A_out = np.block([[A, np.zeros((n, len(Ao)))], [Bo @ C, Ao]])
+    C_out = np.hstack([Do @ C, Co])
+    P = sla.solve_continuous_lyapunov(A_in, -B_in @ B_in.T)[:n, :n]
+    Q = sla.solve_continuous_lyapunov(A_out.T, -C_out.T @ C_out)[:n, :n]
+    return _square_root_truncation((A, B, C, np.asarray(K.D)), (P + P.T) / 2, (Q + Q.T) / 2,
+                                   order)
+
+
+def _left_coprime_factors(K: ct.StateSpace) -> ct.StateSpace:
+    """[Ñ M̃], the normalized left coprime factors of K = M̃⁻¹Ñ (a stable system).
+
+    With Z of the filter equation (:func:`cltr.loop_shaping.normalized_coprime_riccati`
+    on the dual), R = I + DDᵀ and H = −(ZCᵀ + BDᵀ)R⁻¹:
+    [Ñ M̃] = R^(−½)[C | D  I] on (A + HC, [B + HD  H]).
+    """
+    A, B, C = balance_states(np.asarray(K.A), np.asarray(K.B), np.asarray(K.C))
+    D = np.asarray(K.D)
+    R = np.eye(C.shape[0]) + D @ D.T
+    Z = normalized_coprime_riccati(A.T, C.T, B.T, D.T).X
+    H = -np.linalg.solve(R, C @ Z + D @ B.T).T
+    scale = np.linalg.inv(psd_sqrt(R))
+    return ct.ss(A + H @ C, np.hstack([B + H @ D, H]), scale @ C,
+                 scale @ np.hstack([D, np.eye(C.shape[0])]))
+
+
+def _from_left_factors(factors: ct.StateSpace, inputs: int) -> ct.StateSpace:
+    """K = M̃⁻¹Ñ from [Ñ M̃] (Ñ has ``inputs`` columns).
+
+    (A − B_MD_M⁻¹C, B_N − B_MD_M⁻¹D_N, D_M⁻¹C, D_M⁻¹D_N).
+    """
+    A, B, C, D = (np.asarray(part) for part in (factors.A, factors.B, factors.C, factors.D))
+    B_n, B_m, D_n, D_m = B[:, :inputs], B[:, inputs:], D[:, :inputs], D[:, inputs:]
+    gain = np.linalg.solve(D_m, np.hstack([C, D_n]))
+    return ct.ss(A - B_m @ gain[:, :A.shape[0]], B_n - B_m @ gain[:, A.shape[0]:],
+                 gain[:, :A.shape[0]], gain[:, A.shape[0]:])
 
 
 def _continuous(K: ct.StateSpace) -> ct.StateSpace:
@@ -184,56 +275,125 @@ def _level(plant: GeneralizedPlant | None, K: ct.StateSpace) -> tuple[bool | Non
     return True, hinf_norm(closed).norm
 
 
-def _reduced(kept: ct.StateSpace, stable: ct.StateSpace, order: int, original: ct.StateSpace
-             ) -> ct.StateSpace:
-    """The kept part plus the stable part truncated to ``order`` states, in K's domain."""
-    truncated = _balanced_truncation(stable, order)[2]
-    total = ct.ss(ct.parallel(kept, truncated)) if kept.nstates else truncated
+def _loop_parts(plant: GeneralizedPlant) -> dict[str, ct.StateSpace]:
+    """P₂₂ (u → y), P₂₁ (w → y) and P₁₂ (u → z) of the generalized plant."""
+    P = plant
+    return {"P22": ct.ss(P.A, P.B2, P.C2, P.D22, P.dt or 0),
+            "P21": ct.ss(P.A, P.B1, P.C2, P.D21, P.dt or 0),
+            "P12": ct.ss(P.A, P.B2, P.C1, P.D12, P.dt or 0)}
+
+
+def _loop_weights(plant: GeneralizedPlant, K: ct.StateSpace) -> tuple[ct.StateSpace, ...]:
+    """W_i = (I − P₂₂K)⁻¹P₂₁ and W_o = P₁₂(I − KP₂₂)⁻¹ of the loop u = Ky, continuous."""
+    parts = _loop_parts(plant)
+    P22 = parts["P22"]
+    identity_y = ct.ss(np.zeros((0, 0)), np.zeros((0, P22.noutputs)), np.zeros((P22.noutputs, 0)),
+                       np.eye(P22.noutputs), P22.dt)
+    identity_u = ct.ss(np.zeros((0, 0)), np.zeros((0, P22.ninputs)), np.zeros((P22.ninputs, 0)),
+                       np.eye(P22.ninputs), P22.dt)
+    inner = ct.ss(ct.feedback(identity_y, P22 * K, sign=+1) * parts["P21"])
+    outer = ct.ss(parts["P12"] * ct.feedback(identity_u, K * P22, sign=+1))
+    return _continuous(inner), _continuous(outer)
+
+
+def _reducer(system: ct.StateSpace, method: str, weights: tuple[ct.StateSpace, ...] | None
+             ) -> tuple[int, NDArray, NDArray, Reducer, int]:
+    """The kept states, σ, their upper ends, K_r of an order (continuous), and the full order."""
+    if method == "coprime":
+        factors = _left_coprime_factors(system)
+        sigma, upper, _ = _balanced_truncation(factors, None)
+
+        def by_factors(order: int) -> tuple[ct.StateSpace, float | None]:
+            reduced = _balanced_truncation(factors, order)[2]
+            return (_from_left_factors(reduced, system.ninputs),
+                    difference_norm(factors, reduced))
+        return 0, sigma, upper, by_factors, system.nstates
+    kept, stable = split_modes(system, _kept_pole)
+    if method == "weighted":
+        sigma = _weighted_truncation(stable, weights, None)[0]
+        upper = sigma
+
+        def truncate(order: int) -> ct.StateSpace:
+            return _weighted_truncation(stable, weights, order)[1]
+    else:
+        sigma, upper, _ = _balanced_truncation(stable, None) if stable.nstates else (
+            np.zeros(0), np.zeros(0), None)
+
+        def truncate(order: int) -> ct.StateSpace:
+            return _balanced_truncation(stable, order)[2]
+
+    def by_parts(order: int) -> tuple[ct.StateSpace, float | None]:
+        truncated = truncate(order - kept.nstates)
+        return (ct.ss(ct.parallel(kept, truncated)) if kept.nstates else truncated), None
+    return kept.nstates, sigma, upper, by_parts, system.nstates
+
+
+def _in_domain(reduced: ct.StateSpace, original: ct.StateSpace) -> ct.StateSpace:
+    """A continuous K_r in K's domain (the w-plane mapped back), with K's signal names."""
     if domain_of(original) == "discrete":
         period = sample_period(original)
-        total = w_to_z(total, period / 2.0, period)
-    return ct.ss(total.A, total.B, total.C, total.D, original.dt,
+        reduced = w_to_z(reduced, period / 2.0, period)
+    return ct.ss(reduced.A, reduced.B, reduced.C, reduced.D, original.dt,
                  inputs=original.input_labels, outputs=original.output_labels, name=original.name)
 
 
-def reduce_controller(K: SystemLike, order: int | None = None, *,
+def _measured(method: str, original: ct.StateSpace, reduced: ct.StateSpace,
+              factor_error: float | None, weights: tuple[ct.StateSpace, ...] | None) -> float:
+    """The exact value of what the method's bound is on."""
+    if method == "coprime":
+        return float(factor_error)
+    if method == "weighted":
+        difference = ct.ss(ct.parallel(_continuous(original), -_continuous(reduced)))
+        return cancelled_linf_norm(ct.ss(weights[1] * difference * weights[0]))
+    return difference_norm(original, reduced)
+
+
+def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method = "balanced",
                       plant: GeneralizedPlant | None = None, level_within: float = 0.01
                       ) -> ControllerReduction:
-    """A lower-order K_r: K's stable part balanced and truncated, its bound and its exact error.
+    """A lower-order K_r with its a-priori bound, its exact errors and, given P, its loop.
 
     Parameters
     ----------
     K
         The controller, continuous or discrete (e.g. ``design.controller``).
     order
-        K_r's number of states, at least the states of K's part on or beyond the
-        stability boundary (kept whole). ``None`` picks the lowest order whose
-        loop with ``plant`` is stable and reaches a level within ``level_within``
-        of K's.
+        K_r's number of states (``"balanced"`` and ``"weighted"``: at least the
+        states of K's part on or beyond the stability boundary, kept whole).
+        ``None`` picks the lowest order whose loop with ``plant`` is stable and
+        reaches a level within ``level_within`` of K's.
+    method
+        ``"balanced"`` (default), ``"coprime"`` or ``"weighted"`` (needs ``plant``);
+        see the module docstring.
     plant
         The generalized plant K closes as u = K y
         (:meth:`~cltr.generalized.GeneralizedPlant.closed_loop`); with it the
-        reduction reports stability and the level reached.
+        reduction reports b(G, K), stability and the level reached.
     level_within
         The relative rise of ‖T_zw‖∞ the automatic order accepts (default 1 %).
 
     Returns
     -------
     ControllerReduction
-        K_r, the Hankel singular values, the bound 2Σ_{i>r}σᵢ, the exact
-        ‖K − K_r‖∞ and, with a plant, the loop's stability and level.
+        K_r, the Hankel singular values, the bound, the exact errors, the
+        computation's round-off and, with a plant, the loop's margin, stability and
+        level.
 
     Raises
     ------
     ParameterError
-        If ``order`` is outside [kept states, n], or is ``None`` without a plant.
+        If ``order`` is out of range, ``order`` is ``None`` without a plant, the
+        method is unknown, or ``"weighted"`` is asked without a plant.
+    DimensionError
+        If ``plant`` is not a :class:`~cltr.generalized.GeneralizedPlant`.
 
     References
     ----------
     D. F. Enns, Model reduction with balanced realizations: an error bound and a
     frequency weighted generalization, CDC 1984. K. Glover, All optimal Hankel-norm
     approximations of linear multivariable systems and their L∞-error bounds,
-    Int. J. Control 39 (1984). Zhou, Doyle and Glover (1996), Theorem 7.9.
+    Int. J. Control 39 (1984). Zhou, Doyle and Glover (1996), Theorem 7.9 and
+    section 19.2; McFarlane and Glover (1990), section 6.
 
     Examples
     --------
@@ -245,33 +405,40 @@ def reduce_controller(K: SystemLike, order: int | None = None, *,
     original = as_statespace(K, name="K")
     if plant is not None and not isinstance(plant, GeneralizedPlant):
         raise DimensionError("plant must be a GeneralizedPlant (the loop K closes as u = K y)")
-    system = _continuous(original)
-    kept, stable = split_modes(system, _kept_pole)
-    sigma, upper = (_balanced_truncation(stable, None)[:2] if stable.nstates
-                    else (np.zeros(0), np.zeros(0)))
-    orders = range(kept.nstates, original.nstates + 1)
-    if order is None and plant is None:
-        raise ParameterError("reduce_controller needs an order, or the plant to choose one by "
-                             "the level reached")
-    if order is not None and order not in orders:
-        raise ParameterError(f"order must be between {kept.nstates} (the states of K's part on "
-                             f"or beyond the stability boundary, kept whole) and "
-                             f"{original.nstates}, got {order}")
+    if method not in ("balanced", "coprime", "weighted"):
+        raise ParameterError(f"method must be 'balanced', 'coprime' or 'weighted', got {method!r}")
+    if plant is None and (order is None or method == "weighted"):
+        raise ParameterError("reduce_controller needs the plant to choose the order by the level "
+                             "reached, and for the loop's weights of method='weighted'")
+    weights = _loop_weights(plant, original) if method == "weighted" else None
+    kept, sigma, upper, reduce, full = _reducer(_continuous(original), method, weights)
+    if order is not None and order not in range(kept, full + 1):
+        raise ParameterError(f"order must be between {kept} (the states of K's part on or beyond "
+                             f"the stability boundary, kept whole) and {full}, got {order}")
     original_level = _level(plant, original)[1]
-    for candidate in ([order] if order is not None else orders):
-        reduced = (original if candidate == original.nstates
-                   else _reduced(kept, stable, candidate - kept.nstates, original))
+    for candidate in ([order] if order is not None else range(kept, full + 1)):
+        reduced, factor_error = ((original, 0.0) if candidate == full else reduce(candidate))
+        reduced = reduced if candidate == full else _in_domain(reduced, original)
         stable_loop, level = _level(plant, reduced)
         if order is not None or (stable_loop and level <= original_level * (1 + level_within)):
             break
-    bound = 2.0 * float(np.sum(upper[candidate - kept.nstates:]))
     unchanged = reduced is original
+    bounded, rounding = 0.0, 0.0
+    if not unchanged:
+        bounded = _measured(method, original, reduced, factor_error, weights)
+        full_order, full_factor_error = reduce(full)
+        rounding = _measured(method, original, _in_domain(full_order, original),
+                             full_factor_error, weights)
+    margin = None if plant is None else ncf_margin(_loop_parts(plant)["P22"], -original).margin
     return ControllerReduction(
-        controller=reduced, original=original, order=candidate, kept_states=kept.nstates,
-        hankel_singular_values=sigma, hankel_upper_ends=upper,
-        bound=0.0 if unchanged else bound,
-        rounding=0.0 if unchanged else difference_norm(
-            original, _reduced(kept, stable, stable.nstates, original)),
-        error=0.0 if unchanged else difference_norm(original, reduced),
+        controller=reduced, original=original, method=method, order=candidate,
+        kept_states=kept, hankel_singular_values=sigma, hankel_upper_ends=upper,
+        bound=None if method == "weighted" else 0.0 if unchanged else 2.0 * float(
+            np.sum(upper[candidate - kept:])),
+        bounded_error=bounded, error=0.0 if unchanged else difference_norm(original, reduced),
+        rounding=rounding,
+        margin=margin,
+        stability_guaranteed=(None if method != "coprime" or plant is None
+                              else bool(bounded < margin)),
         closed_loop_stable=stable_loop, closed_loop_norm=level,
         original_closed_loop_norm=original_level)

@@ -14,10 +14,12 @@ from hypothesis import strategies as st
 from cltr.bilinear import z_to_w
 from cltr.errors import DimensionError, ParameterError, UnstableSystemError
 from cltr.generalized import augment
+from cltr.loop_shaping import ncf_loop_shaping, ncf_margin
 from cltr.lti import frequency_response
 from cltr.norms import difference_norm
 from cltr.recovery import hinf_cltr
 from cltr.reduction import hankel_singular_values, reduce_controller
+from tests.test_loop_shaping import four_block_plant, random_plant
 
 SLYCOT = importlib.util.find_spec("slycot") is not None
 #: The exact error is a value of σ̄ at a frequency, evaluated in floating point: where
@@ -163,7 +165,11 @@ def test_the_order_is_chosen_by_the_level_reached():
 @pytest.mark.parametrize(("call", "error", "words"), [
     (lambda: reduce_controller(random_controller(1, unstable=2), 1), ParameterError,
      "order must be between 2"),
-    (lambda: reduce_controller(random_controller(1)), ParameterError, "needs an order"),
+    (lambda: reduce_controller(random_controller(1)), ParameterError, "needs the plant"),
+    (lambda: reduce_controller(random_controller(1), 1, method="weighted"), ParameterError,
+     "needs the plant"),
+    (lambda: reduce_controller(random_controller(1), 1, method="hankel"), ParameterError,
+     "method must be"),
     (lambda: reduce_controller(random_controller(1), 1, plant=ct.tf([1.0], [1.0, 1.0])),
      DimensionError, "GeneralizedPlant"),
     (lambda: hankel_singular_values(ct.tf([1.0], [1.0, -1.0])), UnstableSystemError,
@@ -172,3 +178,38 @@ def test_the_order_is_chosen_by_the_level_reached():
 def test_bad_input_is_refused_by_name(call, error, words):
     with pytest.raises(error, match=words):
         call()
+
+
+@settings(max_examples=8, deadline=None)
+@given(seed=st.integers(0, 10_000))
+def test_coprime_reduction_keeps_its_bound_and_its_stability_guarantee(seed):
+    """On loop-shaping controllers: σ < 1 (normalized factors), the factor error within its
+    bound, and K_r stabilizing wherever that error is below b(G, K), as the theorem says."""
+    G = random_plant(seed)
+    design = ncf_loop_shaping(G, factor=1.1)
+    K, P = -design.shaped_controller, four_block_plant(G)    # u = K y, positive form
+    for order in range(0, K.nstates + 1):
+        reduced = reduce_controller(K, order, method="coprime", plant=P)
+        assert np.all(reduced.hankel_singular_values < 1.0)
+        assert reduced.margin == pytest.approx(design.margin, rel=1e-8)
+        assert reduced.bounded_error <= (reduced.bound + ROUNDING_FACTOR * reduced.rounding) * (
+            1 + EVALUATION_RTOL)
+        if reduced.stability_guaranteed:
+            assert reduced.closed_loop_stable
+        if reduced.closed_loop_stable:
+            # T_zw is the four-block transfer: its level is 1/b of the reduced loop.
+            assert reduced.closed_loop_norm == pytest.approx(
+                1.0 / ncf_margin(G, -reduced.controller).margin, rel=1e-7)
+
+
+def test_the_loop_weighted_reduction_reports_its_weighted_error():
+    G = ct.tf([1.0], [1.0, 2.0, 1.0]) * ct.tf([1.0], [0.1, 1.0])
+    P = augment(ct.ss(G), ws=ct.tf([1.0], [1.0, 0.01]), wks=0.1, wt=ct.tf([1.0, 1.0], [0.01, 10.0]))
+    K = hinf_cltr(P, 1.2 * hinf_cltr(P).gamma).controller
+    chosen = reduce_controller(K, method="weighted", plant=P)
+    assert chosen.bound is None and chosen.order < K.nstates
+    assert chosen.closed_loop_stable and (
+        chosen.closed_loop_norm <= 1.01 * chosen.original_closed_loop_norm)
+    values = chosen.hankel_singular_values
+    assert np.all(np.diff(values) <= 0) and chosen.bounded_error > 0
+    assert reduce_controller(K, K.nstates, method="weighted", plant=P).controller is K
