@@ -46,7 +46,7 @@ import scipy.linalg as sla
 from numpy.typing import NDArray
 
 from cltr.bilinear import w_to_z, z_to_w
-from cltr.errors import DimensionError, ParameterError, UnstableSystemError
+from cltr.errors import DimensionError, ParameterError, RiccatiError, UnstableSystemError
 from cltr.generalized import GeneralizedPlant
 from cltr.loop_shaping import ncf_margin, normalized_coprime_riccati
 from cltr.lti import is_stable
@@ -170,24 +170,52 @@ def _square_root_truncation(system: tuple[NDArray, ...], P: NDArray, Q: NDArray,
     return sigma, ct.ss(W.T @ A @ T, W.T @ B, C @ T, D)
 
 
-def _balanced_truncation(K: ct.StateSpace, order: int | None
-                         ) -> tuple[NDArray, NDArray, ct.StateSpace | None]:
-    """Hankel singular values of a stable continuous K, their upper ends, and the truncation.
+def _certified_hankel(K: ct.StateSpace) -> tuple[NDArray, NDArray, ct.StateSpace]:
+    """σ of a stable continuous K (one square-root pass), their upper ends, and that realization.
 
-    Square-root method (:func:`_square_root_truncation`) on the power-of-two balanced
-    realization. The upper ends bound the exact values: σᵢ² = λᵢ(Q^½PQ^½) moves by at
-    most ‖Q‖e_P + ‖P‖e_Q + e_Pe_Q (Weyl) for Gramian errors e (:func:`_gramian`,
-    doubled for the clipping of the roots to ≥ 0), and the SVD adds n·u·‖L_q‖‖Lₚ‖
-    to σᵢ.
+    The upper ends bound the exact values of *this* realization: σᵢ² = λᵢ(Q^½PQ^½)
+    moves by at most ‖Q‖e_P + ‖P‖e_Q + e_Pe_Q (Weyl) for Gramian errors e
+    (:func:`_gramian`, doubled for the clipping of the roots to ≥ 0), and the SVD adds
+    n·u·‖L_q‖‖Lₚ‖ to σᵢ.
     """
     A, B, C = balance_states(np.asarray(K.A), np.asarray(K.B), np.asarray(K.C))
     (P, error_p), (Q, error_q) = _gramian(A, B @ B.T), _gramian(A.T, C.T @ C)
-    sigma, truncated = _square_root_truncation((A, B, C, np.asarray(K.D)), P, Q, order)
+    sigma = _square_root_truncation((A, B, C, np.asarray(K.D)), P, Q, None)[0]
     error_p, error_q = 2 * error_p, 2 * error_q
     size_p, size_q = np.linalg.norm(P, 2), np.linalg.norm(Q, 2)
     spread = size_q * error_p + size_p * error_q + error_p * error_q
     svd = len(A) * np.finfo(float).eps * np.sqrt(size_p * size_q)
-    return sigma, np.sqrt((sigma + svd) ** 2 + spread), truncated
+    nonzero = int(np.sum(sigma > len(A) * np.finfo(float).eps * sigma[0]))
+    balanced = _square_root_truncation((A, B, C, np.asarray(K.D)), P, Q, nonzero)[1]
+    return sigma, np.sqrt((sigma + svd) ** 2 + spread), balanced
+
+
+def _balanced_truncation(K: ct.StateSpace, order: int | None
+                         ) -> tuple[NDArray, NDArray, ct.StateSpace | None]:
+    """Hankel singular values of a stable continuous K, their upper ends, and the truncation.
+
+    Two square-root passes (:func:`_square_root_truncation`). The first gives a
+    balanced realization K_b, whose own Gramians are then well conditioned: the
+    Hankel singular values of a high-gain controller's small modes, lost to ~3 % in
+    the first pass (the section-4.3 H∞/CLTR compensator's σ₄), come out of the
+    second to ~10⁻⁹. The upper ends are the second pass's (:func:`_certified_hankel`)
+    plus ‖K − K_b‖∞, computed exactly, since |σᵢ(K) − σᵢ(K_b)| ≤ ‖K − K_b‖_H ≤
+    ‖K − K_b‖∞. The truncation to ``order`` states is that of K_b.
+    """
+    _, _, balanced = _certified_hankel(K)
+    sigma, upper, _ = _certified_hankel(balanced)
+    moved = difference_norm(K, balanced)
+    # Modes the first pass found to have σ ≈ 0 are not in K_b: their σ(K) is at most the move.
+    dropped = K.nstates - balanced.nstates
+    sigma = np.concatenate([sigma, np.zeros(dropped)])
+    upper = np.concatenate([upper + moved, np.full(dropped, moved)])
+    if order is None:
+        return sigma, upper, None
+    if order >= balanced.nstates:
+        return sigma, upper, balanced
+    A, B, C, D = (np.asarray(part) for part in (balanced.A, balanced.B, balanced.C, balanced.D))
+    (P, _), (Q, _) = _gramian(A, B @ B.T), _gramian(A.T, C.T @ C)
+    return sigma, upper, _square_root_truncation((A, B, C, D), P, Q, order)[1]
 
 
 def _weighted_truncation(K: ct.StateSpace, weights: tuple[ct.StateSpace, ct.StateSpace],
@@ -221,7 +249,10 @@ def _left_coprime_factors(K: ct.StateSpace) -> ct.StateSpace:
     A, B, C = balance_states(np.asarray(K.A), np.asarray(K.B), np.asarray(K.C))
     D = np.asarray(K.D)
     R = np.eye(C.shape[0]) + D @ D.T
-    Z = normalized_coprime_riccati(A.T, C.T, B.T, D.T).X
+    try:
+        Z = normalized_coprime_riccati(A.T, C.T, B.T, D.T).X
+    except RiccatiError as exc:
+        raise type(exc)(f"the normalized coprime factors of K cannot be formed: {exc}") from exc
     H = -np.linalg.solve(R, C @ Z + D @ B.T).T
     scale = np.linalg.inv(psd_sqrt(R))
     return ct.ss(A + H @ C, np.hstack([B + H @ D, H]), scale @ C,
@@ -386,6 +417,10 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
         method is unknown, or ``"weighted"`` is asked without a plant.
     DimensionError
         If ``plant`` is not a :class:`~cltr.generalized.GeneralizedPlant`.
+    RiccatiError
+        ``"coprime"``: if the Riccati equation of K's normalized coprime factors has
+        no verified solution (undecided, e.g. for gains of 10¹⁵ whose Hamiltonian
+        eigenvalues lie within round-off of the axis).
 
     References
     ----------
@@ -431,7 +466,7 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
                              full_factor_error, weights)
     margin = None if plant is None else ncf_margin(_loop_parts(plant)["P22"], -original).margin
     return ControllerReduction(
-        controller=reduced, original=original, method=method, order=candidate,
+        controller=reduced, original=original, method=method, order=reduced.nstates,
         kept_states=kept, hankel_singular_values=sigma, hankel_upper_ends=upper,
         bound=None if method == "weighted" else 0.0 if unchanged else 2.0 * float(
             np.sum(upper[candidate - kept:])),
