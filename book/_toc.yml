@@ -45,6 +45,11 @@ parts:
       - file: ch5/delayed_loop_shaping
       - file: ch5/sampled_data_specifications
       - file: ch5/performance
+  - caption: After the thesis
+    chapters:
+      - file: after/index
+      - file: after/loop_shaping
+      - file: after/controller_reduction
   - caption: Appendices
     chapters:
       - file: appendix_a
