@@ -1,7 +1,7 @@
 """Controller reduction with what theory guarantees and what was measured, both exactly.
 
 An H∞/CLTR or LQG/LTR compensator has the order of the plant and its weights.
-:func:`reduce_controller` gives one of lower order by one of three methods:
+:func:`reduce_controller` gives one of lower order by one of four methods:
 
 - ``"balanced"``: K is split into its stable part K_s and the rest K_u (poles on or
   beyond the stability boundary: integrators, unstable modes) by an ordered Schur
@@ -10,6 +10,12 @@ An H∞/CLTR or LQG/LTR compensator has the order of the plant and its weights.
   singular values σ₁ ≥ σ₂ ≥ …,
 
       ‖K − K_r‖∞ ≤ 2 (σ_{r+1} + … + σ_n)            (Enns 1984; Glover 1984).
+
+- ``"hankel"``: the same split, and the stable part's smallest Hankel singular value
+  removed by Glover's optimal Hankel-norm approximation, one at a time until r states
+  remain (each step's error is an all-pass of that σ), so that
+
+      ‖K − K_r‖∞ ≤ σ_{r+1} + … + σ_n                   (each distinct σ once).
 
 - ``"coprime"``: the normalized left coprime factors K = M̃⁻¹Ñ (always stable, so
   an unstable K needs no split) are balanced and truncated, and K_r = M̃_r⁻¹Ñ_r;
@@ -57,7 +63,7 @@ from cltr.validation import SystemLike, as_statespace, domain_of, sample_period
 
 __all__ = ["ControllerReduction", "Method", "hankel_singular_values", "reduce_controller"]
 
-Method = Literal["balanced", "coprime", "weighted"]
+Method = Literal["balanced", "hankel", "coprime", "weighted"]
 #: A reduction of one order: K_r (continuous) and the exact value of what the bound is on
 #: (None where that is ‖K − K_r‖∞ itself).
 Reducer = Callable[[int], tuple[ct.StateSpace, float | None]]
@@ -74,12 +80,12 @@ class ControllerReduction:
     original
         K.
     method
-        ``"balanced"``, ``"coprime"`` or ``"weighted"``.
+        ``"balanced"``, ``"hankel"``, ``"coprime"`` or ``"weighted"``.
     order
         K_r's number of states (a kept unstable part's included).
     kept_states
         States of K's part on or beyond the stability boundary, kept unreduced
-        (``"balanced"`` and ``"weighted"``; 0 for ``"coprime"``).
+        (0 for ``"coprime"``).
     hankel_singular_values
         Those of what is truncated (K's stable part, its coprime factors, or the
         weighted ones), largest first; of the w-plane image for a discrete K.
@@ -87,10 +93,11 @@ class ControllerReduction:
         Upper ends of their error bounds (from the Gramians' residuals): each exact
         value lies below its upper end (``"weighted"``: the values themselves).
     bound
-        The a-priori bound 2·Σ_{i>r} σᵢ, at the upper ends, on ``bounded_error``
-        (``None`` for ``"weighted"``, which has none).
+        The a-priori bound on ``bounded_error``, from the upper ends: 2·Σ_{i>r} σᵢ,
+        or Σ of the distinct σᵢ removed for ``"hankel"`` (``None`` for ``"weighted"``,
+        which has none).
     bounded_error
-        The exact value of what the bound is on: ‖K − K_r‖∞ (``"balanced"``),
+        The exact value of what the bound is on: ‖K − K_r‖∞ (``"balanced"``, ``"hankel"``),
         ‖[Ñ − Ñ_r, M̃ − M̃_r]‖∞ (``"coprime"``), ‖W_o(K − K_r)W_i‖∞ (``"weighted"``).
     error
         ‖K − K_r‖∞, computed exactly (an L∞ norm where K is unstable).
@@ -239,6 +246,74 @@ def _weighted_truncation(K: ct.StateSpace, weights: tuple[ct.StateSpace, ct.Stat
                                    order)
 
 
+#: Hankel singular values within this relative distance of each other count as one
+#: repeated value (a symmetric or decoupled system's; computed, they agree to ~1e-9).
+REPEATED_RTOL = 1e-7
+
+
+def _repeated_tail(sigma: NDArray) -> int:
+    """How many of the smallest σ equal the last one, to ``REPEATED_RTOL`` of it."""
+    return int(np.sum(np.abs(sigma - sigma[-1]) <= REPEATED_RTOL * sigma[-1]))
+
+
+def _distinct(values: NDArray, sigma: NDArray) -> NDArray:
+    """``values`` with one entry per repeated value of ``sigma`` (sorted, largest first)."""
+    first = np.concatenate([[True], np.abs(np.diff(sigma)) > REPEATED_RTOL * sigma[1:]])
+    return values[first]
+
+
+def _all_pass_step(balanced: ct.StateSpace, sigma: NDArray, count: int) -> ct.StateSpace:
+    """Glover's optimal Hankel-norm approximation of degree n − ``count``: the smallest σ removed.
+
+    For a balanced (A, B, C, D) with Gramians Σ = diag(Σ₁, σI), made square by zero
+    rows or columns, and a unitary U with B₂ = −C₂ᵀU:
+    Â = Γ⁻¹(σ²A₁₁ᵀ + Σ₁A₁₁Σ₁ − σC₁ᵀUB₁ᵀ), B̂ = Γ⁻¹(Σ₁B₁ + σC₁ᵀU), Ĉ = C₁Σ₁ + σUB₁ᵀ,
+    D̂ = D − σU, Γ = Σ₁² − σ²I. Removing the smallest σ leaves no unstable part, and
+    G − Ĝ is σ times an all-pass: ‖G − Ĝ‖∞ = σ (Zhou, Doyle and Glover 1996, Theorem 8.6).
+    """
+    A, B, C, D = (np.asarray(part) for part in (balanced.A, balanced.B, balanced.C, balanced.D))
+    (p, m), keep = D.shape, A.shape[0] - count
+    size = max(p, m)
+    B = np.hstack([B, np.zeros((len(A), size - m))])
+    C = np.vstack([C, np.zeros((size - p, len(A)))])
+    D = np.pad(D, ((0, size - p), (0, size - m)))
+    level, kept = float(np.mean(sigma[keep:])), sigma[:keep]
+    A11, B1, C1, B2, C2 = A[:keep, :keep], B[:keep], C[:, :keep], B[keep:], C[:, keep:]
+    # B₂B₂ᵀ = C₂ᵀC₂ (balanced), so C₂ᵀ = WSV₁ᵀ and B₂ = −WSV₂ᵀ; U = V₁V₂ᵀ + V₁⊥V₂⊥ᵀ.
+    W, S, V1t = np.linalg.svd(C2.T, full_matrices=False)
+    rank = int(np.sum(S > size * np.finfo(float).eps * max(S.max(initial=0.0), 1.0)))
+    V1 = V1t[:rank].T
+    V2 = -(B2.T @ W[:, :rank]) / S[:rank]
+    U = V1 @ V2.T + sla.null_space(V1.T) @ sla.null_space(V2.T).T
+    gamma = kept**2 - level**2
+    A_hat = (level**2 * A11.T + kept[:, None] * A11 * kept[None, :]
+             - level * C1.T @ U @ B1.T) / gamma[:, None]
+    B_hat = (kept[:, None] * B1 + level * C1.T @ U) / gamma[:, None]
+    C_hat = C1 * kept[None, :] + level * U @ B1.T
+    return ct.ss(A_hat, B_hat[:, :m], C_hat[:p], (D - level * U)[:p, :m])
+
+
+def _hankel_reduction(K: ct.StateSpace, order: int) -> ct.StateSpace:
+    """K reduced to ``order`` states by removing its smallest Hankel singular value, repeatedly.
+
+    Each step is :func:`_all_pass_step` on a balanced realization of the current
+    system, whose Hankel singular values are the remaining ones of K; so
+    ‖K − K_r‖∞ ≤ Σ of the distinct σᵢ removed (Glover 1984, Theorem 9.7's argument).
+    """
+    current = K
+    while current.nstates > order:
+        _, _, balanced = _certified_hankel(current)
+        sigma, _, balanced = _certified_hankel(balanced)
+        count = _repeated_tail(sigma)
+        if balanced.nstates - count < order:
+            raise ParameterError(
+                f"order {order} would split the repeated Hankel singular value "
+                f"{sigma[-1]:.6g} (multiplicity {count}): ask {balanced.nstates - count} or "
+                f"{balanced.nstates} states")
+        current = _all_pass_step(balanced, sigma, count)
+    return current
+
+
 def _left_coprime_factors(K: ct.StateSpace) -> ct.StateSpace:
     """[Ñ M̃], the normalized left coprime factors of K = M̃⁻¹Ñ (a stable system).
 
@@ -351,12 +426,26 @@ def _reducer(system: ct.StateSpace, method: str, weights: tuple[ct.StateSpace, .
             np.zeros(0), np.zeros(0), None)
 
         def truncate(order: int) -> ct.StateSpace:
+            if method == "hankel":
+                return _hankel_reduction(stable, order)
             return _balanced_truncation(stable, order)[2]
 
     def by_parts(order: int) -> tuple[ct.StateSpace, float | None]:
         truncated = truncate(order - kept.nstates)
         return (ct.ss(ct.parallel(kept, truncated)) if kept.nstates else truncated), None
     return kept.nstates, sigma, upper, by_parts, system.nstates
+
+
+def _bound(method: str, sigma: NDArray, upper: NDArray, order: int, unchanged: bool
+           ) -> float | None:
+    """2Σ_{i>r} σᵢ (truncations), Σ of the distinct σᵢ removed (``"hankel"``), or None."""
+    if method == "weighted":
+        return None
+    if unchanged:
+        return 0.0
+    if method == "hankel":
+        return float(np.sum(_distinct(upper[order:], sigma[order:])))
+    return 2.0 * float(np.sum(upper[order:]))
 
 
 def _in_domain(reduced: ct.StateSpace, original: ct.StateSpace) -> ct.StateSpace:
@@ -394,8 +483,8 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
         ``None`` picks the lowest order whose loop with ``plant`` is stable and
         reaches a level within ``level_within`` of K's.
     method
-        ``"balanced"`` (default), ``"coprime"`` or ``"weighted"`` (needs ``plant``);
-        see the module docstring.
+        ``"balanced"`` (default), ``"hankel"``, ``"coprime"`` or ``"weighted"`` (needs
+        ``plant``); see the module docstring.
     plant
         The generalized plant K closes as u = K y
         (:meth:`~cltr.generalized.GeneralizedPlant.closed_loop`); with it the
@@ -440,8 +529,9 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
     original = as_statespace(K, name="K")
     if plant is not None and not isinstance(plant, GeneralizedPlant):
         raise DimensionError("plant must be a GeneralizedPlant (the loop K closes as u = K y)")
-    if method not in ("balanced", "coprime", "weighted"):
-        raise ParameterError(f"method must be 'balanced', 'coprime' or 'weighted', got {method!r}")
+    if method not in ("balanced", "hankel", "coprime", "weighted"):
+        raise ParameterError("method must be 'balanced', 'hankel', 'coprime' or 'weighted', got "
+                             f"{method!r}")
     if plant is None and (order is None or method == "weighted"):
         raise ParameterError("reduce_controller needs the plant to choose the order by the level "
                              "reached, and for the loop's weights of method='weighted'")
@@ -452,7 +542,12 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
                              f"the stability boundary, kept whole) and {full}, got {order}")
     original_level = _level(plant, original)[1]
     for candidate in ([order] if order is not None else range(kept, full + 1)):
-        reduced, factor_error = ((original, 0.0) if candidate == full else reduce(candidate))
+        try:
+            reduced, factor_error = ((original, 0.0) if candidate == full else reduce(candidate))
+        except ParameterError:
+            if order is not None:
+                raise
+            continue                         # an order that splits a repeated σ ("hankel")
         reduced = reduced if candidate == full else _in_domain(reduced, original)
         stable_loop, level = _level(plant, reduced)
         if order is not None or (stable_loop and level <= original_level * (1 + level_within)):
@@ -468,8 +563,7 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
     return ControllerReduction(
         controller=reduced, original=original, method=method, order=reduced.nstates,
         kept_states=kept, hankel_singular_values=sigma, hankel_upper_ends=upper,
-        bound=None if method == "weighted" else 0.0 if unchanged else 2.0 * float(
-            np.sum(upper[candidate - kept:])),
+        bound=_bound(method, sigma, upper, candidate - kept, unchanged),
         bounded_error=bounded, error=0.0 if unchanged else difference_norm(original, reduced),
         rounding=rounding,
         margin=margin,

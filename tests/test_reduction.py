@@ -50,12 +50,13 @@ def random_controller(seed: int, unstable: int = 0, dt: float = 0.0) -> ct.State
 
 @settings(max_examples=12, deadline=None)
 @given(seed=st.integers(0, 10_000), unstable=st.sampled_from([0, 0, 1, 2]),
-       discrete=st.booleans())
-def test_every_order_keeps_its_bound(seed, unstable, discrete):
-    """‖K − K_r‖∞ ≤ 2Σ_{i>r}σᵢ at every order, for stable, unstable and discrete controllers."""
+       discrete=st.booleans(), method=st.sampled_from(["balanced", "hankel"]))
+def test_every_order_keeps_its_bound(seed, unstable, discrete, method):
+    """‖K − K_r‖∞ ≤ 2Σ_{i>r}σᵢ (balanced truncation) or Σ of the distinct σᵢ removed
+    (Hankel-norm steps) at every order, for stable, unstable and discrete controllers."""
     K = random_controller(seed, unstable, dt=0.1 if discrete else 0.0)
     for order in range(unstable, K.nstates + 1):
-        reduced = reduce_controller(K, order)
+        reduced = reduce_controller(K, order, method=method)
         assert reduced.order == reduced.controller.nstates == order
         assert reduced.kept_states == unstable
         assert reduced.error <= (reduced.bound + ROUNDING_FACTOR * reduced.rounding) * (
@@ -86,6 +87,18 @@ def test_the_hankel_singular_values_do_not_depend_on_the_units_of_the_states():
     reduced = reduce_controller(scaled, 2)
     assert reduced.error <= (reduced.bound + ROUNDING_FACTOR * reduced.rounding) * (
         1 + EVALUATION_RTOL)
+
+
+@settings(max_examples=8, deadline=None)
+@given(seed=st.integers(0, 10_000))
+def test_one_hankel_step_leaves_an_all_pass_error_of_the_smallest_value(seed):
+    """Removing the last state by Glover's formula: ‖K − K_r‖∞ = σₙ exactly, and the
+    Hankel-norm bound Σσᵢ is half the truncation's 2Σσᵢ."""
+    K = random_controller(seed)
+    hankel = reduce_controller(K, K.nstates - 1, method="hankel")
+    assert hankel.error == pytest.approx(hankel.hankel_singular_values[-1], rel=1e-6)
+    truncated = reduce_controller(K, K.nstates - 1)
+    assert hankel.bound == pytest.approx(truncated.bound / 2, rel=1e-12)
 
 
 def test_the_first_order_lag_has_hankel_value_one_half():
@@ -168,7 +181,7 @@ def test_the_order_is_chosen_by_the_level_reached():
     (lambda: reduce_controller(random_controller(1)), ParameterError, "needs the plant"),
     (lambda: reduce_controller(random_controller(1), 1, method="weighted"), ParameterError,
      "needs the plant"),
-    (lambda: reduce_controller(random_controller(1), 1, method="hankel"), ParameterError,
+    (lambda: reduce_controller(random_controller(1), 1, method="optimal"), ParameterError,
      "method must be"),
     (lambda: reduce_controller(random_controller(1), 1, plant=ct.tf([1.0], [1.0, 1.0])),
      DimensionError, "GeneralizedPlant"),
