@@ -96,7 +96,9 @@ def test_one_hankel_step_leaves_an_all_pass_error_of_the_smallest_value(seed):
     Hankel-norm bound Σσᵢ is half the truncation's 2Σσᵢ."""
     K = random_controller(seed)
     hankel = reduce_controller(K, K.nstates - 1, method="hankel")
-    assert hankel.error == pytest.approx(hankel.hankel_singular_values[-1], rel=1e-6)
+    smallest = hankel.hankel_singular_values[-1]
+    # Near the round-off floor (σₙ ≈ 1e-10·σ₁) the computation's own error shows.
+    assert abs(hankel.error - smallest) <= 1e-6 * smallest + ROUNDING_FACTOR * hankel.rounding
     truncated = reduce_controller(K, K.nstates - 1)
     assert hankel.bound == pytest.approx(truncated.bound / 2, rel=1e-12)
 
