@@ -326,15 +326,19 @@ def _above(A: NDArray, B: NDArray, C: NDArray, D: NDArray, gamma: float, pencil:
     """The largest σ̄ above γ at the candidate crossings and the midpoints between them.
 
     σ̄ − γ changes sign only at crossings, and every crossing is a candidate, so if
-    σ̄ > γ anywhere, it is so at a candidate or at a midpoint between two adjacent
-    ones. Returns (value, frequency, bracket of the neighbouring points), or
+    σ̄ > γ anywhere, it is so at a candidate, at a midpoint between two adjacent
+    ones, or beyond the last one (tested at twice its frequency: σ̄ can stay above γ
+    from the last crossing on and approach it as ω → ∞, as a difference of two
+    controllers equal at ω = ∞ to 10⁻⁷ does). Returns (value, frequency, bracket of
+    the neighbouring points), or
     ``None`` if σ̄ ≤ γ at every point tested, and whether the candidates were
     accurate enough for ``None`` to certify σ̄ ≤ γ everywhere
     (:func:`_candidate_frequencies`).
     """
     candidates, certifying = _candidate_frequencies(A, B, C, D, gamma, pencil)
     edges = np.unique(np.concatenate([[0.0], candidates]))
-    points = np.sort(np.concatenate([edges, (edges[:-1] + edges[1:]) / 2.0]))
+    beyond = 2.0 * edges[-1] if edges[-1] > 0 else 1.0
+    points = np.sort(np.concatenate([edges, (edges[:-1] + edges[1:]) / 2.0, [beyond]]))
     values = _sigma_max_many(A, B, C, D, points)
     best = int(np.argmax(values))
     if not values[best] > gamma:

@@ -118,6 +118,11 @@ class ControllerReduction:
         where K_r does not stabilize it).
     original_closed_loop_norm
         The same with K.
+    recovery_error
+        ‖T_zw(K_r) − T‖∞, exact, for the ``target`` loop T given (the state-feedback
+        loop T_cs an H∞/CLTR compensator recovers); ``None`` without one.
+    original_recovery_error
+        The same with K.
     """
 
     controller: ct.StateSpace
@@ -136,6 +141,8 @@ class ControllerReduction:
     closed_loop_stable: bool | None
     closed_loop_norm: float | None
     original_closed_loop_norm: float | None
+    recovery_error: float | None
+    original_recovery_error: float | None
 
 
 def _kept_pole(real: float, imag: float) -> bool:
@@ -304,6 +311,8 @@ def _hankel_reduction(K: ct.StateSpace, order: int) -> ct.StateSpace:
     while current.nstates > order:
         _, _, balanced = _certified_hankel(current)
         sigma, _, balanced = _certified_hankel(balanced)
+        if balanced.nstates <= order:        # the states dropped had σ ≈ 0
+            return balanced
         count = _repeated_tail(sigma)
         if balanced.nstates - count < order:
             raise ParameterError(
@@ -468,9 +477,17 @@ def _measured(method: str, original: ct.StateSpace, reduced: ct.StateSpace,
     return difference_norm(original, reduced)
 
 
+def _recovery_error(plant: GeneralizedPlant | None, K: ct.StateSpace,
+                    target: ct.StateSpace | None) -> float | None:
+    """‖T_zw(K) − T‖∞ of the loop K closes and the target loop, exact (``None`` without one)."""
+    if plant is None or target is None:
+        return None
+    return difference_norm(plant.closed_loop(K), target)
+
+
 def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method = "balanced",
-                      plant: GeneralizedPlant | None = None, level_within: float = 0.01
-                      ) -> ControllerReduction:
+                      plant: GeneralizedPlant | None = None, level_within: float = 0.01,
+                      target: SystemLike | None = None) -> ControllerReduction:
     """A lower-order K_r with its a-priori bound, its exact errors and, given P, its loop.
 
     Parameters
@@ -478,8 +495,9 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
     K
         The controller, continuous or discrete (e.g. ``design.controller``).
     order
-        K_r's number of states (``"balanced"`` and ``"weighted"``: at least the
-        states of K's part on or beyond the stability boundary, kept whole).
+        K_r's number of states, at most (states whose Hankel singular value is zero
+        to round-off are removed in any case); for every method but ``"coprime"`` at
+        least the states of K's part on or beyond the stability boundary, kept whole.
         ``None`` picks the lowest order whose loop with ``plant`` is stable and
         reaches a level within ``level_within`` of K's.
     method
@@ -491,6 +509,9 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
         reduction reports b(G, K), stability and the level reached.
     level_within
         The relative rise of ‖T_zw‖∞ the automatic order accepts (default 1 %).
+    target
+        A loop the controller is meant to recover, e.g. ``design.state_feedback_loop``
+        (T_cs of an H∞/CLTR design); with ``plant``, the recovery error of K and K_r.
 
     Returns
     -------
@@ -532,6 +553,10 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
     if method not in ("balanced", "hankel", "coprime", "weighted"):
         raise ParameterError("method must be 'balanced', 'hankel', 'coprime' or 'weighted', got "
                              f"{method!r}")
+    if target is not None:
+        if plant is None:
+            raise ParameterError("a target loop needs the plant whose loop it is compared with")
+        target = as_statespace(target, name="target", domain=domain_of(original))
     if plant is None and (order is None or method == "weighted"):
         raise ParameterError("reduce_controller needs the plant to choose the order by the level "
                              "reached, and for the loop's weights of method='weighted'")
@@ -570,4 +595,6 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
         stability_guaranteed=(None if method != "coprime" or plant is None
                               else bool(bounded < margin)),
         closed_loop_stable=stable_loop, closed_loop_norm=level,
-        original_closed_loop_norm=original_level)
+        original_closed_loop_norm=original_level,
+        recovery_error=_recovery_error(plant, reduced, target),
+        original_recovery_error=_recovery_error(plant, original, target))

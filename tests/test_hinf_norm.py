@@ -107,3 +107,29 @@ def test_a_compiled_peak_that_is_not_the_peak_is_not_returned():
     assert norm > 5 * low
     assert norm == pytest.approx(hinf_norm(G).norm, rel=1e-9)
     assert peak == pytest.approx(1.0, rel=1e-3)
+
+
+def test_a_peak_beyond_the_last_crossing_is_found():
+    """The level's crossings are tested between each other and beyond the last one.
+
+    A discrete controller minus its 5-state Hankel-norm reduction: the error equals
+    σ̄(D) = 1.063172e-7 at z = −1 and stays above it from the one crossing of the
+    next level on, peaking at 17.99 rad/s. Before, the interval beyond the last
+    crossing was never tested and the norm was reported 0.2 % low, at the wrong peak.
+    """
+    import mpmath as mp
+
+    from cltr.reduction import reduce_controller
+    from tests.test_reduction import random_controller
+
+    K = random_controller(71, dt=0.1)
+    difference = ct.ss(ct.parallel(K, -reduce_controller(K, 5, method="hankel").controller))
+    mp.mp.dps = 40
+    z = mp.exp(1j * 17.988515563906557 * 0.1)
+    A, B, C, D = (mp.matrix(np.asarray(M).tolist()) for M in (
+        difference.A, difference.B, difference.C, difference.D))
+    exact = max(abs(v) for v in mp.svd_c(C * mp.inverse(z * mp.eye(A.rows) - A) * B + D,
+                                          compute_uv=False))
+    norm = hinf_norm(difference)
+    assert norm.norm >= float(exact) * (1 - 1e-9)
+    assert abs(norm.peak_frequency - 17.9885) < 0.05

@@ -57,13 +57,24 @@ def test_every_order_keeps_its_bound(seed, unstable, discrete, method):
     K = random_controller(seed, unstable, dt=0.1 if discrete else 0.0)
     for order in range(unstable, K.nstates + 1):
         reduced = reduce_controller(K, order, method=method)
-        assert reduced.order == reduced.controller.nstates == order
+        assert reduced.order == reduced.controller.nstates <= order
         assert reduced.kept_states == unstable
         assert reduced.error <= (reduced.bound + ROUNDING_FACTOR * reduced.rounding) * (
             1 + EVALUATION_RTOL)
         # Measured up to 3.2e-7 of σ₁ on the 2 700 (badly conditioned modal bases).
         assert reduced.rounding <= 1e-6 * max(1.0, reduced.hankel_singular_values.max())
         if reduced.controller is not K:
+            # A grid of the responses never exceeds the exact error (it is a lower bound).
+            omega = np.linspace(1e-3, np.pi / K.dt, 200) if K.dt else np.logspace(-3, 3, 200)
+            response = frequency_response(K, omega)
+            gap = response - frequency_response(reduced.controller, omega)
+            # Both evaluations have a round-off floor: differences of responses of K's
+            # size through (jωI − A)⁻¹ of a non-normal A. Where the error is at that floor
+            # (2e-10 for K of size 1) they were measured to differ by up to 2.1e-11 of
+            # max|K|; above it, by nothing beyond 1e-9 relative.
+            slack = 1e-10 * np.abs(response).max()
+            assert np.linalg.svd(gap, compute_uv=False)[:, 0].max() <= reduced.error * (
+                1 + 1e-9) + slack
             # The exact error is the difference's norm, computed apart from the reduction.
             assert reduced.error == pytest.approx(difference_norm(K, reduced.controller),
                                                   rel=1e-9)
@@ -172,6 +183,13 @@ def test_the_order_is_chosen_by_the_level_reached():
     assert reduced.closed_loop_stable
     assert reduced.closed_loop_norm <= 1.01 * reduced.original_closed_loop_norm
     assert reduced.order < design.controller.nstates
+    # The recovery error against T_cs: exactly zero for K (a stable plant, K_f = B₁),
+    # measured for K_r.
+    recovered = reduce_controller(design.controller, reduced.order, plant=P,
+                                  target=design.state_feedback_loop)
+    assert recovered.original_recovery_error == pytest.approx(design.recovery_error, abs=1e-9)
+    assert recovered.recovery_error == pytest.approx(
+        difference_norm(P.closed_loop(reduced.controller), design.state_feedback_loop), rel=1e-9)
     below = reduce_controller(design.controller, reduced.order - 1, plant=P)
     assert not below.closed_loop_stable or (
         below.closed_loop_norm > 1.01 * reduced.original_closed_loop_norm)
@@ -185,6 +203,8 @@ def test_the_order_is_chosen_by_the_level_reached():
      "needs the plant"),
     (lambda: reduce_controller(random_controller(1), 1, method="optimal"), ParameterError,
      "method must be"),
+    (lambda: reduce_controller(random_controller(1), 1, target=random_controller(2)),
+     ParameterError, "target loop needs the plant"),
     (lambda: reduce_controller(random_controller(1), 1, plant=ct.tf([1.0], [1.0, 1.0])),
      DimensionError, "GeneralizedPlant"),
     (lambda: hankel_singular_values(ct.tf([1.0], [1.0, -1.0])), UnstableSystemError,
