@@ -142,7 +142,12 @@ from cltr.recovery import (
     reached_level,
     recovery_error_system,
 )
-from cltr.reduction import ControllerReduction, hankel_singular_values, reduce_controller
+from cltr.reduction import (
+    ControllerReduction,
+    checked_difference_norm,
+    hankel_singular_values,
+    reduce_controller,
+)
 from cltr.renames import renamed_attribute
 from cltr.riccati import RiccatiSolution, solve_care, solve_dare
 from cltr.sampled_data import SampledDataGain, prewarped_weight, sampled_data_gain
@@ -213,6 +218,7 @@ __all__ = [
     "balanced",
     "balanced_frequency_response",
     "bandwidth",
+    "checked_difference_norm",
     "compare_systems",
     "crossing_frequencies",
     "crossover_estimate",

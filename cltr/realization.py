@@ -222,9 +222,10 @@ def split_modes(system: ct.StateSpace, selected: Callable[[float, float], bool]
                 ) -> tuple[ct.StateSpace, ct.StateSpace]:
     """``system`` = first + second, the poles ``selected`` (by real and imaginary part) in first.
 
-    An ordered real Schur form puts the selected modes first and a Sylvester
-    equation A₁₁X − XA₂₂ + A₁₂ = 0 decouples them from the rest (the additive,
-    or modal, decomposition). ``first`` has no direct term; ``second`` keeps D.
+    An ordered real Schur form of the balanced realization (:func:`balance_states`)
+    puts the selected modes first and a Sylvester equation A₁₁X − XA₂₂ + A₁₂ = 0
+    decouples them from the rest (the additive, or modal, decomposition). ``first``
+    has no direct term; ``second`` keeps D.
     Fails (scipy's LinAlgError) only where a selected and an unselected pole coincide.
 
     Examples
@@ -234,8 +235,13 @@ def split_modes(system: ct.StateSpace, selected: Callable[[float, float], bool]
     >>> unstable.poles().round(6), round(float(stable.dcgain()), 6)
     (array([1.+0.j]), 2.0)
     """
-    schur, Z, count = sla.schur(system.A, output="real", sort=selected)
-    B, C = Z.T @ system.B, system.C @ Z
+    # On the power-of-two balanced realization (an exact similarity): the Schur form is
+    # backward stable relative to ‖A‖, and a compensator of gains 10¹⁰ realized as a
+    # product has ‖A‖ ≈ 9·10¹⁰ with poles of 500, which the unbalanced split moved by 10².
+    A, B, C = balance_states(np.asarray(system.A, dtype=float), np.asarray(system.B, dtype=float),
+                             np.asarray(system.C, dtype=float))
+    schur, Z, count = sla.schur(A, output="real", sort=selected)
+    B, C = Z.T @ B, C @ Z
     A11, A12, A22 = schur[:count, :count], schur[:count, count:], schur[count:, count:]
     X = sla.solve_sylvester(A11, -A22, -A12)
     first = ct.ss(A11, B[:count] - X @ B[count:], C[:, :count],

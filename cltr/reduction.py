@@ -52,16 +52,23 @@ import scipy.linalg as sla
 from numpy.typing import NDArray
 
 from cltr.bilinear import w_to_z, z_to_w
-from cltr.errors import DimensionError, ParameterError, RiccatiError, UnstableSystemError
+from cltr.errors import (
+    ConvergenceError,
+    DimensionError,
+    ParameterError,
+    RiccatiError,
+    UnstableSystemError,
+)
 from cltr.generalized import GeneralizedPlant
 from cltr.loop_shaping import ncf_margin, normalized_coprime_riccati
-from cltr.lti import is_stable
+from cltr.lti import balanced_frequency_response, frequency_grid, is_stable
 from cltr.norms import BOUNDARY_TOLERANCE, cancelled_linf_norm, difference_norm, hinf_norm
 from cltr.realization import balance_states, split_modes
 from cltr.riccati import DATA_ERROR_UNITS, psd_sqrt
 from cltr.validation import SystemLike, as_statespace, domain_of, sample_period
 
-__all__ = ["ControllerReduction", "Method", "hankel_singular_values", "reduce_controller"]
+__all__ = ["ControllerReduction", "Method", "checked_difference_norm", "hankel_singular_values",
+           "reduce_controller"]
 
 Method = Literal["balanced", "hankel", "coprime", "weighted"]
 #: A reduction of one order: K_r (continuous) and the exact value of what the bound is on
@@ -100,7 +107,8 @@ class ControllerReduction:
         The exact value of what the bound is on: ‖K − K_r‖∞ (``"balanced"``, ``"hankel"``),
         ‖[Ñ − Ñ_r, M̃ − M̃_r]‖∞ (``"coprime"``), ‖W_o(K − K_r)W_i‖∞ (``"weighted"``).
     error
-        ‖K − K_r‖∞, computed exactly (an L∞ norm where K is unstable).
+        ‖K − K_r‖∞, computed exactly (an L∞ norm where K is unstable), and checked
+        against the responses on a grid and at K's pole frequencies.
     rounding
         ``bounded_error`` of the same computation kept at full order (the split or
         the factors, the balancing bases, the bilinear maps): the round-off that the
@@ -477,6 +485,61 @@ def _measured(method: str, original: ct.StateSpace, reduced: ct.StateSpace,
     return difference_norm(original, reduced)
 
 
+#: How far a grid value of σ̄(K − K_r) may exceed the exact norm before the norm is taken
+#: to have failed: relatively, and as a floor relative to K's largest response. Both
+#: difference responses of K's size, and a kept unstable part cancels only to the split's
+#: round-off: on random controllers they differed by up to 8e-7 relatively (an error of
+#: 2e-3 beside an unstable part) and 2.1e-11 of max|K| (errors at the round-off floor).
+#: The failures the check exists for were 0.2 % and 23 % (before two fixes of the norms).
+GRID_RTOL, GRID_FLOOR = 1e-5, 1e-9
+
+
+def checked_difference_norm(original: SystemLike, reduced: SystemLike) -> float:
+    """‖K − K_r‖∞, exact, checked against σ̄(K − K_r) on a grid and at K's pole frequencies.
+
+    For any two controllers of the same domain (e.g. one reduced by another tool).
+
+    Both responses are evaluated on their power-of-two balanced realizations (the
+    high-gain compensators of the thesis lose digits otherwise). A grid value above
+    the exact norm, beyond ``GRID_RTOL`` and ``GRID_FLOOR``, means the norm
+    computation failed: it raises instead of reporting a wrong error.
+
+    Raises
+    ------
+    ConvergenceError
+        If the exact norm and the grid disagree beyond round-off (undecided).
+    TimeDomainError
+        If the two controllers are not of the same time domain.
+
+    Examples
+    --------
+    >>> K = ct.tf([1.0], [1.0, 1.0])
+    >>> round(checked_difference_norm(K, ct.tf([1.0], [1.0, 2.0])), 6)     # at ω = 0
+    0.5
+    """
+    original = as_statespace(original, name="K")
+    reduced = as_statespace(reduced, name="K_r", domain=domain_of(original))
+    error = difference_norm(original, reduced)
+    omega = frequency_grid(original, reduced)
+    poles = original.poles()
+    if domain_of(original) == "discrete":
+        poles = np.log(poles[np.abs(poles) > 0].astype(complex)) / sample_period(original)
+    omega = np.unique(np.concatenate([omega, np.abs(poles.imag[poles.imag > 0]),
+                                      np.abs(poles[np.abs(poles) > 0])]))
+    if domain_of(original) == "discrete":
+        omega = omega[omega < np.pi / sample_period(original)]
+    response = balanced_frequency_response(original, omega)
+    gap = np.linalg.svd(response - balanced_frequency_response(reduced, omega),
+                        compute_uv=False)[:, 0]
+    floor = GRID_FLOOR * float(np.abs(response).max(initial=0.0))
+    if gap.max(initial=0.0) > error * (1 + GRID_RTOL) + floor:
+        raise ConvergenceError(
+            f"‖K − K_r‖∞ was computed as {error:.6g}, but the responses differ by "
+            f"{gap.max():.6g} at {omega[int(np.argmax(gap))]:.6g} rad/s: the norm computation "
+            "failed on this difference (undecided)")
+    return error
+
+
 def _recovery_error(plant: GeneralizedPlant | None, K: ct.StateSpace,
                     target: ct.StateSpace | None) -> float | None:
     """‖T_zw(K) − T‖∞ of the loop K closes and the target loop, exact (``None`` without one)."""
@@ -527,6 +590,9 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
         method is unknown, or ``"weighted"`` is asked without a plant.
     DimensionError
         If ``plant`` is not a :class:`~cltr.generalized.GeneralizedPlant`.
+    ConvergenceError
+        If the exact error falls below a grid value of the responses' difference
+        (the norm computation failed; undecided rather than wrong).
     RiccatiError
         ``"coprime"``: if the Riccati equation of K's normalized coprime factors has
         no verified solution (undecided, e.g. for gains of 10¹⁵ whose Hamiltonian
@@ -578,9 +644,11 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
         if order is not None or (stable_loop and level <= original_level * (1 + level_within)):
             break
     unchanged = reduced is original
-    bounded, rounding = 0.0, 0.0
+    bounded, rounding, error = 0.0, 0.0, 0.0
     if not unchanged:
-        bounded = _measured(method, original, reduced, factor_error, weights)
+        error = checked_difference_norm(original, reduced)
+        bounded = (error if method in ("balanced", "hankel")
+                   else _measured(method, original, reduced, factor_error, weights))
         full_order, full_factor_error = reduce(full)
         rounding = _measured(method, original, _in_domain(full_order, original),
                              full_factor_error, weights)
@@ -589,7 +657,7 @@ def reduce_controller(K: SystemLike, order: int | None = None, *, method: Method
         controller=reduced, original=original, method=method, order=reduced.nstates,
         kept_states=kept, hankel_singular_values=sigma, hankel_upper_ends=upper,
         bound=_bound(method, sigma, upper, candidate - kept, unchanged),
-        bounded_error=bounded, error=0.0 if unchanged else difference_norm(original, reduced),
+        bounded_error=bounded, error=error,
         rounding=rounding,
         margin=margin,
         stability_guaranteed=(None if method != "coprime" or plant is None

@@ -120,6 +120,14 @@ def test_the_margin_is_that_of_negative_feedback_and_symmetric(seed):
     assert np.allclose(peer, ours, rtol=1e-6, atol=1e-9) and (peer.real < 0).all()
 
 
+def test_the_margin_matches_matlabs_printed_example():
+    """MathWorks' ncfmargin page: p = 4/(s − 0.001) with the controllers 1 and 10 (negative
+    feedback) prints margins 0.7069 and 0.0995."""
+    plant = ct.tf([4.0], [1.0, -0.001])
+    assert round(ncf_margin(plant, 1.0).margin, 4) == 0.7069
+    assert round(ncf_margin(plant, 10.0).margin, 4) == 0.0995
+
+
 def test_an_unstable_loop_has_margin_zero():
     assert ncf_margin(ct.tf([1.0], [1.0, -1.0]), 0.5) == (0.0, pytest.approx(np.nan, nan_ok=True))
 

@@ -64,17 +64,6 @@ def test_every_order_keeps_its_bound(seed, unstable, discrete, method):
         # Measured up to 3.2e-7 of σ₁ on the 2 700 (badly conditioned modal bases).
         assert reduced.rounding <= 1e-6 * max(1.0, reduced.hankel_singular_values.max())
         if reduced.controller is not K:
-            # A grid of the responses never exceeds the exact error (it is a lower bound).
-            omega = np.linspace(1e-3, np.pi / K.dt, 200) if K.dt else np.logspace(-3, 3, 200)
-            response = frequency_response(K, omega)
-            gap = response - frequency_response(reduced.controller, omega)
-            # Both evaluations have a round-off floor: differences of responses of K's
-            # size through (jωI − A)⁻¹ of a non-normal A. Where the error is at that floor
-            # (2e-10 for K of size 1) they were measured to differ by up to 2.1e-11 of
-            # max|K|; above it, by nothing beyond 1e-9 relative.
-            slack = 1e-10 * np.abs(response).max()
-            assert np.linalg.svd(gap, compute_uv=False)[:, 0].max() <= reduced.error * (
-                1 + 1e-9) + slack
             # The exact error is the difference's norm, computed apart from the reduction.
             assert reduced.error == pytest.approx(difference_norm(K, reduced.controller),
                                                   rel=1e-9)
@@ -112,6 +101,17 @@ def test_one_hankel_step_leaves_an_all_pass_error_of_the_smallest_value(seed):
     assert abs(hankel.error - smallest) <= 1e-6 * smallest + ROUNDING_FACTOR * hankel.rounding
     truncated = reduce_controller(K, K.nstates - 1)
     assert hankel.bound == pytest.approx(truncated.bound / 2, rel=1e-12)
+
+
+def test_an_exact_error_below_the_responses_is_refused(monkeypatch):
+    """The exact ‖K − K_r‖∞ is checked against a grid: a norm computation that fails
+    (here: made to report half) raises instead of returning a wrong error."""
+    import cltr.reduction as reduction
+
+    monkeypatch.setattr(reduction, "difference_norm",
+                        lambda first, second: 0.5 * difference_norm(first, second))
+    with pytest.raises(reduction.ConvergenceError, match="the norm computation failed"):
+        reduce_controller(random_controller(3), 2)
 
 
 def test_the_first_order_lag_has_hankel_value_one_half():
