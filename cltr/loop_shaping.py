@@ -143,8 +143,10 @@ class NcfLoopShapingDesign(DesignReport):
     ----------
     plant
         G.
-    W1, W2
-        The input and output weights (identity by default).
+    W1
+        The input weight (identity by default).
+    W2
+        The output weight (identity by default).
     shaped_plant
         G_s = W₂GW₁.
     gamma_min
@@ -158,9 +160,10 @@ class NcfLoopShapingDesign(DesignReport):
         The upper end of that bracket.
     gamma
         The level the central controller was built for, above ``gamma_upper``.
-    X, Z
-        The verified control and filter Riccati solutions (of the w-plane plant
-        for a discrete G).
+    X
+        The verified control Riccati solution (of the w-plane plant for a discrete G).
+    Z
+        The verified filter Riccati solution, likewise.
     shaped_controller
         K_s, for negative feedback u = −K_s y around G_s.
     controller
