@@ -244,10 +244,11 @@ def _coprime_riccati(Gs: ct.StateSpace) -> tuple[RiccatiSolution, RiccatiSolutio
 def optimal_level(X: RiccatiSolution, Z: RiccatiSolution) -> tuple[float, float, float]:
     """γ_min = (1 + ρ(XZ))^½ and its bracket from the forward errors of X and Z.
 
-    ρ(XZ)^½ = ‖X^½Z^½‖₂ is computed from the roots of X and Z clipped to ≥ 0. The
+    ρ(XZ) = ‖X^½Z^½‖₂² is computed from the roots of X and Z clipped to ≥ 0. The
     true X, Z (≥ 0, each within its forward error e of the computed one, so within
-    2e of the clipped one) move it by at most √(2e_X)·(‖Z‖ + 2e_Z)^½ + ‖X‖^½·√(2e_Z),
-    since ‖P^½ − Q^½‖ ≤ ‖P − Q‖^½ for P, Q ≥ 0.
+    2e of the clipped one) move it by at most (‖Z‖ + 2e_Z)·2e_X + ‖X‖·2e_Z: Weyl's
+    inequality twice, on Z^½XZ^½ for δX and on X^½ZX^½ for δZ. The SVD adds its own
+    rounding, n·u·‖X‖^½‖Z‖^½, to ρ^½.
 
     Returns
     -------
@@ -256,14 +257,13 @@ def optimal_level(X: RiccatiSolution, Z: RiccatiSolution) -> tuple[float, float,
     """
     root_x, root_z = psd_sqrt(X.X), psd_sqrt(Z.X)
     s = float(np.linalg.norm(root_x @ root_z, 2))
+    size_x, size_z = float(np.linalg.norm(X.X, 2)), float(np.linalg.norm(Z.X, 2))
     error_x, error_z = 2.0 * X.forward_error, 2.0 * Z.forward_error
-    slack = (np.sqrt(error_x * (np.linalg.norm(Z.X, 2) + error_z))
-             + np.sqrt(np.linalg.norm(X.X, 2) * error_z) + 8 * np.finfo(float).eps * s)
-
-    def level(value: float) -> float:
-        return float(np.sqrt(1.0 + max(value, 0.0) ** 2))
-
-    return level(s), level(s - slack), level(s + slack)
+    spread = (size_z + error_z) * error_x + size_x * error_z
+    svd = len(X.X) * np.finfo(float).eps * np.sqrt(size_x * size_z)
+    low, high = max(s - svd, 0.0) ** 2 - spread, (s + svd) ** 2 + spread
+    return (float(np.sqrt(1.0 + s * s)), float(np.sqrt(1.0 + max(low, 0.0))),
+            float(np.sqrt(1.0 + high)))
 
 
 def central_controller(Gs: ct.StateSpace, X: NDArray, Z: NDArray, gamma: float
