@@ -179,13 +179,16 @@ def _square_root_truncation(system: tuple[NDArray, ...], P: NDArray, Q: NDArray,
     """The singular values of L_qᵀLₚ and the truncation of (A, B, C, D) to ``order`` states.
 
     P = LₚLₚᵀ, Q = L_qL_qᵀ, L_qᵀLₚ = UΣVᵀ; with T = LₚV₁Σ₁^(−½) and W = L_qU₁Σ₁^(−½)
-    (WᵀT = I) the truncation is (WᵀAT, WᵀB, CT, D).
+    (WᵀT = I) the truncation is (WᵀAT, WᵀB, CT, D), to at most the number of σ that
+    are not zero to round-off.
     """
     A, B, C, D = system
     root_p, root_q = psd_sqrt(P), psd_sqrt(Q)
     U, sigma, Vt = np.linalg.svd(root_q.T @ root_p)
     if order is None:
         return sigma, None
+    # States whose σ is zero to round-off have no basis vector to keep (Σ^(−½) is infinite).
+    order = min(order, int(np.sum(sigma > len(A) * np.finfo(float).eps * sigma[0])))
     inverse_root = 1.0 / np.sqrt(sigma[:order])
     T = (root_p @ Vt[:order].T) * inverse_root[None, :]
     W = (root_q @ U[:, :order]) * inverse_root[None, :]
@@ -433,7 +436,7 @@ def _reducer(system: ct.StateSpace, method: str, weights: tuple[ct.StateSpace, .
         return 0, sigma, upper, by_factors, system.nstates
     kept, stable = split_modes(system, _kept_pole)
     if method == "weighted":
-        sigma = _weighted_truncation(stable, weights, None)[0]
+        sigma = _weighted_truncation(stable, weights, None)[0] if stable.nstates else np.zeros(0)
         upper = sigma
 
         def truncate(order: int) -> ct.StateSpace:
