@@ -43,7 +43,7 @@ computation is measured on the same computation kept at full order.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import control as ct
@@ -174,29 +174,53 @@ def _gramian(A: NDArray, M: NDArray) -> tuple[NDArray, float]:
     return G, (residual + rounding) * sensitivity
 
 
-def _square_root_truncation(system: tuple[NDArray, ...], P: NDArray, Q: NDArray,
-                            order: int | None) -> tuple[NDArray, ct.StateSpace | None]:
-    """The singular values of L_qᵀLₚ and the truncation of (A, B, C, D) to ``order`` states.
+@dataclass(frozen=True)
+class _SquareRoots:
+    """The square-root factors of a pair of Gramians, and the truncations they give.
 
-    P = LₚLₚᵀ, Q = L_qL_qᵀ, L_qᵀLₚ = UΣVᵀ; with T = LₚV₁Σ₁^(−½) and W = L_qU₁Σ₁^(−½)
-    (WᵀT = I) the truncation is (WᵀAT, WᵀB, CT, D), to at most the number of σ that
-    are not zero to round-off.
+    With P = LₚLₚᵀ, Q = L_qL_qᵀ and L_qᵀLₚ = UΣVᵀ for the realization (A, B, C, D) in
+    which P and Q were solved, ``sigma`` is Σ and ``upper`` bounds it from above.
     """
-    A, B, C, D = system
+
+    system: tuple[NDArray, ...]
+    root_p: NDArray
+    root_q: NDArray
+    U: NDArray
+    sigma: NDArray
+    Vt: NDArray
+    upper: NDArray
+
+    def truncated(self, order: int) -> ct.StateSpace:
+        """(WᵀAT, WᵀB, CT, D) with T = LₚV₁Σ₁^(−½), W = L_qU₁Σ₁^(−½) (WᵀT = I).
+
+        At most the states whose σ is not zero to round-off are kept (Σ^(−½) is
+        infinite for the others).
+        """
+        A, B, C, D = self.system
+        order = min(order, int(np.sum(self.sigma > len(A) * np.finfo(float).eps
+                                      * self.sigma[0])))
+        inverse_root = 1.0 / np.sqrt(self.sigma[:order])
+        T = (self.root_p @ self.Vt[:order].T) * inverse_root[None, :]
+        W = (self.root_q @ self.U[:, :order]) * inverse_root[None, :]
+        return ct.ss(W.T @ A @ T, W.T @ B, C @ T, D)
+
+    @property
+    def balanced(self) -> ct.StateSpace:
+        """The balanced realization of every state whose σ is not zero to round-off."""
+        return self.truncated(len(self.sigma))
+
+
+def _square_roots(system: tuple[NDArray, ...], P: NDArray, Q: NDArray,
+                  upper: NDArray | None = None) -> _SquareRoots:
+    """The factors of P and Q (:class:`_SquareRoots`); ``upper`` defaults to σ itself."""
     root_p, root_q = psd_sqrt(P), psd_sqrt(Q)
     U, sigma, Vt = np.linalg.svd(root_q.T @ root_p)
-    if order is None:
-        return sigma, None
-    # States whose σ is zero to round-off have no basis vector to keep (Σ^(−½) is infinite).
-    order = min(order, int(np.sum(sigma > len(A) * np.finfo(float).eps * sigma[0])))
-    inverse_root = 1.0 / np.sqrt(sigma[:order])
-    T = (root_p @ Vt[:order].T) * inverse_root[None, :]
-    W = (root_q @ U[:, :order]) * inverse_root[None, :]
-    return sigma, ct.ss(W.T @ A @ T, W.T @ B, C @ T, D)
+    return _SquareRoots(system, root_p, root_q, U, sigma, Vt,
+                        sigma if upper is None else upper)
 
 
-def _certified_hankel(K: ct.StateSpace) -> tuple[NDArray, NDArray, ct.StateSpace]:
-    """σ of a stable continuous K (one square-root pass), their upper ends, and that realization.
+def _certified_hankel(K: ct.StateSpace) -> _SquareRoots:
+    """One square-root pass on the power-of-two balanced realization of a stable continuous K.
 
     The upper ends bound the exact values of *this* realization: σᵢ² = λᵢ(Q^½PQ^½)
     moves by at most ‖Q‖e_P + ‖P‖e_Q + e_Pe_Q (Weyl) for Gramian errors e
@@ -205,47 +229,37 @@ def _certified_hankel(K: ct.StateSpace) -> tuple[NDArray, NDArray, ct.StateSpace
     """
     A, B, C = balance_states(np.asarray(K.A), np.asarray(K.B), np.asarray(K.C))
     (P, error_p), (Q, error_q) = _gramian(A, B @ B.T), _gramian(A.T, C.T @ C)
-    sigma = _square_root_truncation((A, B, C, np.asarray(K.D)), P, Q, None)[0]
+    roots = _square_roots((A, B, C, np.asarray(K.D)), P, Q)
     error_p, error_q = 2 * error_p, 2 * error_q
     size_p, size_q = np.linalg.norm(P, 2), np.linalg.norm(Q, 2)
     spread = size_q * error_p + size_p * error_q + error_p * error_q
     svd = len(A) * np.finfo(float).eps * np.sqrt(size_p * size_q)
-    nonzero = int(np.sum(sigma > len(A) * np.finfo(float).eps * sigma[0]))
-    balanced = _square_root_truncation((A, B, C, np.asarray(K.D)), P, Q, nonzero)[1]
-    return sigma, np.sqrt((sigma + svd) ** 2 + spread), balanced
+    return replace(roots, upper=np.sqrt((roots.sigma + svd) ** 2 + spread))
 
 
-def _balanced_truncation(K: ct.StateSpace, order: int | None
-                         ) -> tuple[NDArray, NDArray, ct.StateSpace | None]:
-    """Hankel singular values of a stable continuous K, their upper ends, and the truncation.
+def _balanced_form(K: ct.StateSpace) -> _SquareRoots:
+    """The Hankel singular values of a stable continuous K, their upper ends, its truncations.
 
-    Two square-root passes (:func:`_square_root_truncation`). The first gives a
-    balanced realization K_b, whose own Gramians are then well conditioned: the
-    Hankel singular values of a high-gain controller's small modes, lost to ~3 % in
-    the first pass (the section-4.3 H∞/CLTR compensator's σ₄), come out of the
-    second to ~10⁻⁹. The upper ends are the second pass's (:func:`_certified_hankel`)
-    plus ‖K − K_b‖∞, computed exactly, since |σᵢ(K) − σᵢ(K_b)| ≤ ‖K − K_b‖_H ≤
-    ‖K − K_b‖∞. The truncation to ``order`` states is that of K_b.
+    Two square-root passes. The first gives a balanced realization K_b, whose own
+    Gramians are then well conditioned: the Hankel singular values of a high-gain
+    controller's small modes, lost to ~3 % in the first pass (the section-4.3
+    H∞/CLTR compensator's σ₄), come out of the second to ~10⁻⁹. The upper ends are
+    the second pass's (:func:`_certified_hankel`) plus ‖K − K_b‖∞, computed exactly,
+    since |σᵢ(K) − σᵢ(K_b)| ≤ ‖K − K_b‖_H ≤ ‖K − K_b‖∞. The truncations are those
+    of K_b.
     """
-    _, _, balanced = _certified_hankel(K)
-    sigma, upper, _ = _certified_hankel(balanced)
+    balanced = _certified_hankel(K).balanced
+    second = _certified_hankel(balanced)
     moved = difference_norm(K, balanced)
     # Modes the first pass found to have σ ≈ 0 are not in K_b: their σ(K) is at most the move.
     dropped = K.nstates - balanced.nstates
-    sigma = np.concatenate([sigma, np.zeros(dropped)])
-    upper = np.concatenate([upper + moved, np.full(dropped, moved)])
-    if order is None:
-        return sigma, upper, None
-    if order >= balanced.nstates:
-        return sigma, upper, balanced
-    A, B, C, D = (np.asarray(part) for part in (balanced.A, balanced.B, balanced.C, balanced.D))
-    (P, _), (Q, _) = _gramian(A, B @ B.T), _gramian(A.T, C.T @ C)
-    return sigma, upper, _square_root_truncation((A, B, C, D), P, Q, order)[1]
+    return replace(second, sigma=np.concatenate([second.sigma, np.zeros(dropped)]),
+                   upper=np.concatenate([second.upper + moved, np.full(dropped, moved)]))
 
 
-def _weighted_truncation(K: ct.StateSpace, weights: tuple[ct.StateSpace, ct.StateSpace],
-                         order: int | None) -> tuple[NDArray, ct.StateSpace | None]:
-    """Enns's frequency-weighted balanced truncation of a stable continuous K.
+def _weighted_truncation(K: ct.StateSpace, weights: tuple[ct.StateSpace, ct.StateSpace]
+                         ) -> _SquareRoots:
+    """Enns's frequency-weighted balancing of a stable continuous K (its σ are the weighted ones).
 
     P is the leading block of the controllability Gramian of K·W_i, Q that of the
     observability Gramian of W_o·K (each solved with the weight's states).
@@ -260,8 +274,7 @@ def _weighted_truncation(K: ct.StateSpace, weights: tuple[ct.StateSpace, ct.Stat
     C_out = np.hstack([Do @ C, Co])
     P = sla.solve_continuous_lyapunov(A_in, -B_in @ B_in.T)[:n, :n]
     Q = sla.solve_continuous_lyapunov(A_out.T, -C_out.T @ C_out)[:n, :n]
-    return _square_root_truncation((A, B, C, np.asarray(K.D)), (P + P.T) / 2, (Q + Q.T) / 2,
-                                   order)
+    return _square_roots((A, B, C, np.asarray(K.D)), (P + P.T) / 2, (Q + Q.T) / 2)
 
 
 #: Hankel singular values within this relative distance of each other count as one
@@ -311,19 +324,20 @@ def _all_pass_step(balanced: ct.StateSpace, sigma: NDArray, count: int) -> ct.St
     return ct.ss(A_hat, B_hat[:, :m], C_hat[:p], (D - level * U)[:p, :m])
 
 
-def _hankel_reduction(K: ct.StateSpace, order: int) -> ct.StateSpace:
-    """K reduced to ``order`` states by removing its smallest Hankel singular value, repeatedly.
+def _hankel_reduction(form: _SquareRoots, order: int) -> ct.StateSpace:
+    """A stable K reduced to ``order`` states by removing its smallest σ, repeatedly.
 
-    Each step is :func:`_all_pass_step` on a balanced realization of the current
-    system, whose Hankel singular values are the remaining ones of K; so
-    ‖K − K_r‖∞ ≤ Σ of the distinct σᵢ removed (Glover 1984, Theorem 9.7's argument).
+    ``form`` is K's balanced form (:func:`_balanced_form`). Each step is
+    :func:`_all_pass_step` on a balanced realization of the current system, whose
+    Hankel singular values are the remaining ones of K; so ‖K − K_r‖∞ ≤ Σ of the
+    distinct σᵢ removed (Glover 1984, Theorem 9.7's argument).
     """
-    current = K
-    while current.nstates > order:
-        _, _, balanced = _certified_hankel(current)
-        sigma, _, balanced = _certified_hankel(balanced)
-        if balanced.nstates <= order:        # the states dropped had σ ≈ 0
+    roots = form
+    while True:
+        balanced = roots.balanced
+        if balanced.nstates <= order:        # what remains (states with σ ≈ 0 dropped)
             return balanced
+        sigma = roots.sigma[:balanced.nstates]
         count = _repeated_tail(sigma)
         if balanced.nstates - count < order:
             raise ParameterError(
@@ -331,7 +345,9 @@ def _hankel_reduction(K: ct.StateSpace, order: int) -> ct.StateSpace:
                 f"{sigma[-1]:.6g} (multiplicity {count}): ask {balanced.nstates - count} or "
                 f"{balanced.nstates} states")
         current = _all_pass_step(balanced, sigma, count)
-    return current
+        if current.nstates <= order:
+            return current
+        roots = _certified_hankel(_certified_hankel(current).balanced)
 
 
 def _left_coprime_factors(K: ct.StateSpace) -> ct.StateSpace:
@@ -388,7 +404,7 @@ def hankel_singular_values(K: SystemLike) -> NDArray[np.float64]:
     if not is_stable(system):
         raise UnstableSystemError("Hankel singular values are defined for stable systems; "
                                   "reduce_controller keeps an unstable part whole")
-    return _balanced_truncation(system, None)[0]
+    return _balanced_form(system).sigma
 
 
 def _level(plant: GeneralizedPlant | None, K: ct.StateSpace) -> tuple[bool | None, float | None]:
@@ -413,42 +429,42 @@ def _loop_weights(plant: GeneralizedPlant, K: ct.StateSpace) -> tuple[ct.StateSp
     """W_i = (I − P₂₂K)⁻¹P₂₁ and W_o = P₁₂(I − KP₂₂)⁻¹ of the loop u = Ky, continuous."""
     parts = _loop_parts(plant)
     P22 = parts["P22"]
-    identity_y = ct.ss(np.zeros((0, 0)), np.zeros((0, P22.noutputs)), np.zeros((P22.noutputs, 0)),
-                       np.eye(P22.noutputs), P22.dt)
-    identity_u = ct.ss(np.zeros((0, 0)), np.zeros((0, P22.ninputs)), np.zeros((P22.ninputs, 0)),
-                       np.eye(P22.ninputs), P22.dt)
-    inner = ct.ss(ct.feedback(identity_y, P22 * K, sign=+1) * parts["P21"])
-    outer = ct.ss(parts["P12"] * ct.feedback(identity_u, K * P22, sign=+1))
+
+    def identity(size: int) -> ct.StateSpace:
+        return ct.ss(np.zeros((0, 0)), np.zeros((0, size)), np.zeros((size, 0)), np.eye(size),
+                     P22.dt)
+
+    inner = ct.ss(ct.feedback(identity(P22.noutputs), P22 * K, sign=+1) * parts["P21"])
+    outer = ct.ss(parts["P12"] * ct.feedback(identity(P22.ninputs), K * P22, sign=+1))
     return _continuous(inner), _continuous(outer)
 
 
 def _reducer(system: ct.StateSpace, method: str, weights: tuple[ct.StateSpace, ...] | None
              ) -> tuple[int, NDArray, NDArray, Reducer, int]:
-    """The kept states, σ, their upper ends, K_r of an order (continuous), and the full order."""
+    """The kept states, σ, their upper ends, K_r of an order (continuous), and the full order.
+
+    What every order shares (the split, the balanced form) is computed once here.
+    """
     if method == "coprime":
         factors = _left_coprime_factors(system)
-        sigma, upper, _ = _balanced_truncation(factors, None)
+        form = _balanced_form(factors)
 
         def by_factors(order: int) -> tuple[ct.StateSpace, float | None]:
-            reduced = _balanced_truncation(factors, order)[2]
+            reduced = form.truncated(order)
             return (_from_left_factors(reduced, system.ninputs),
                     difference_norm(factors, reduced))
-        return 0, sigma, upper, by_factors, system.nstates
+        return 0, form.sigma, form.upper, by_factors, system.nstates
     kept, stable = split_modes(system, _kept_pole)
-    if method == "weighted":
-        sigma = _weighted_truncation(stable, weights, None)[0] if stable.nstates else np.zeros(0)
-        upper = sigma
+    form: _SquareRoots | None = None
+    if stable.nstates:
+        form = (_weighted_truncation(stable, weights) if method == "weighted"
+                else _balanced_form(stable))
+    sigma, upper = (form.sigma, form.upper) if form is not None else (np.zeros(0), np.zeros(0))
 
-        def truncate(order: int) -> ct.StateSpace:
-            return _weighted_truncation(stable, weights, order)[1]
-    else:
-        sigma, upper, _ = _balanced_truncation(stable, None) if stable.nstates else (
-            np.zeros(0), np.zeros(0), None)
-
-        def truncate(order: int) -> ct.StateSpace:
-            if method == "hankel":
-                return _hankel_reduction(stable, order)
-            return _balanced_truncation(stable, order)[2]
+    def truncate(order: int) -> ct.StateSpace:
+        if form is None:
+            return stable
+        return _hankel_reduction(form, order) if method == "hankel" else form.truncated(order)
 
     def by_parts(order: int) -> tuple[ct.StateSpace, float | None]:
         truncated = truncate(order - kept.nstates)
